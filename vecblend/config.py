@@ -1,0 +1,26 @@
+"""Every tolerance, limit and default of vecblend, named, in one place."""
+
+from __future__ import annotations
+
+# --- SVG input limits (untrusted XML) -------------------------------------------------
+#: Largest SVG file read, in bytes.
+MAX_SVG_BYTES = 64 * 1024 * 1024
+#: Most elements in one document.
+MAX_ELEMENTS = 200_000
+#: Deepest element nesting, counting ``use`` indirections.
+MAX_DEPTH = 256
+#: Most characters that internal entity expansion may add to a document.
+MAX_ENTITY_EXPANSION = 1_000_000
+#: Most path segments in one document (after ``use`` expansion).
+MAX_SEGMENTS = 5_000_000
+
+# --- Geometry ---------------------------------------------------------------------------
+#: Largest sweep of one cubic approximating an elliptical arc (radians). A quarter turn
+#: keeps the radial error of the standard approximation below 2.7e-4 of the radius.
+ARC_MAX_SWEEP = 0.5 * 3.141592653589793
+
+# --- Rendering --------------------------------------------------------------------------
+#: Largest canvas side rendered, in pixels.
+MAX_RENDER_SIDE = 16384
+#: Canvas size used when the drawing gives none.
+DEFAULT_RENDER_SIZE = 512

@@ -1,0 +1,50 @@
+"""The exceptions vecblend raises.
+
+Every failure that comes from the input (a file, a document, a pair of drawings) is a
+:class:`VecblendError`; the CLI turns one into a single line and exit status 1. Bad
+arguments to a function (a negative width, an unknown option) raise ``ValueError`` or
+``TypeError`` naming the value, as Python code expects.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "VecblendError",
+    "SVGError",
+    "RenderError",
+    "OutputError",
+    "CorrespondenceError",
+    "IncompatibleError",
+]
+
+
+class VecblendError(Exception):
+    """Base class of every error about vecblend's input or output.
+
+    ``source`` names the file (or ``"<string>"``) the problem was found in, when known.
+    """
+
+    def __init__(self, message: str, source: str | None = None):
+        self.message = message
+        self.source = source
+        super().__init__(f"{source}: {message}" if source else message)
+
+
+class SVGError(VecblendError):
+    """The SVG document cannot be read: malformed, hostile, too large or unsupported."""
+
+
+class RenderError(VecblendError):
+    """A drawing cannot be rendered (e.g. a zero-sized or gigantic canvas)."""
+
+
+class OutputError(VecblendError):
+    """An output file cannot be written."""
+
+
+class CorrespondenceError(VecblendError):
+    """No correspondence satisfies the request (bad pins, empty contours, ...)."""
+
+
+class IncompatibleError(VecblendError):
+    """Two outlines cannot be made compatible as asked."""

@@ -1,0 +1,1 @@
+"""Geometry on arrays: Bézier evaluation, splitting and flattening, polygon measures."""

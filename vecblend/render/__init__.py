@@ -1,0 +1,1 @@
+"""Rendering with skia (:mod:`.raster`)."""

@@ -1,0 +1,256 @@
+"""Rendering drawings with skia: anti-aliased fills, strokes, gradients and layers.
+
+The viewBox is mapped onto the canvas as SVG maps a root viewBox (preserveAspectRatio).
+Fills are drawn in drawing space; strokes and gradients in the shape's own coordinate
+system (``Shape.transform``), so a stroke under a non-uniform scale is as thick as SVG makes
+it. Groups with opacity are composited as one layer (``saveLayerAlpha``); nested viewports
+clip; an element with both fill and stroke and ``opacity`` below 1 is its own layer.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .. import config
+from ..color import parse_color
+from ..errors import RenderError
+from ..model import (
+    Affine,
+    Color,
+    Contour,
+    Drawing,
+    LinearGradient,
+    Paint,
+    RadialGradient,
+    Shape,
+    apply_affine,
+    compose,
+    invert,
+)
+from ..svg.values import viewbox_transform
+
+__all__ = ["render_array", "render_png", "canvas_size", "draw_drawing"]
+
+
+def canvas_size(drawing: Drawing, width: int | None = None, height: int | None = None) -> tuple[int, int]:
+    """Pixel size for a render: both given, one given (the other keeps the drawing's
+    aspect ratio), or the drawing's own size."""
+    for name, v in (("width", width), ("height", height)):
+        if v is not None and (not isinstance(v, (int, np.integer)) or v <= 0):
+            raise ValueError(f"{name} must be a positive integer, got {v!r}")
+    if width is None and height is None:
+        width, height = math.ceil(drawing.width), math.ceil(drawing.height)
+    elif width is None:
+        width = max(1, round(height * drawing.width / drawing.height))  # type: ignore[operator]
+    elif height is None:
+        height = max(1, round(width * drawing.height / drawing.width))
+    if max(width, height) > config.MAX_RENDER_SIDE:  # type: ignore[type-var]
+        raise RenderError(f"canvas {width}x{height} exceeds the limit of {config.MAX_RENDER_SIDE} pixels a side")
+    return int(width), int(height)  # type: ignore[arg-type]
+
+
+def _skia():
+    import skia  # heavy: imported only when rendering
+
+    return skia
+
+
+def _matrix(m: Affine) -> Any:
+    skia = _skia()
+    a, b, c, d, e, f = m
+    return skia.Matrix.MakeAll(a, c, e, b, d, f, 0, 0, 1)
+
+
+def _path(contours: tuple[Contour, ...] | list[Contour], fill_rule: str = "nonzero", m: Affine | None = None) -> Any:
+    skia = _skia()
+    p = skia.Path()
+    for c in contours:
+        seg = c.segments if m is None else apply_affine(m, c.segments)
+        lines = c.is_line
+        p.moveTo(float(seg[0, 0, 0]), float(seg[0, 0, 1]))
+        for s, is_line in zip(seg.tolist(), lines.tolist()):
+            if is_line:
+                p.lineTo(s[3][0], s[3][1])
+            else:
+                p.cubicTo(s[1][0], s[1][1], s[2][0], s[2][1], s[3][0], s[3][1])
+        if c.closed:
+            p.close()
+    p.setFillType(skia.PathFillType.kEvenOdd if fill_rule == "evenodd" else skia.PathFillType.kWinding)
+    return p
+
+
+def _argb(c: Color, alpha: float = 1.0) -> int:
+    skia = _skia()
+    r, g, b, a = c.to_rgba8()
+    return skia.ColorSetARGB(round(a * alpha), r, g, b)
+
+
+def _shader(src: LinearGradient | RadialGradient, bbox: Any, to_canvas: Affine, alpha: float) -> Any:
+    """A skia shader for a gradient; ``to_canvas`` maps gradient user space to the space
+    the path is drawn in."""
+    skia = _skia()
+    m = to_canvas
+    if src.units == "objectBoundingBox":
+        x, y, w, h = bbox.left(), bbox.top(), bbox.width(), bbox.height()
+        if w <= 0 or h <= 0:
+            return None
+        m = compose(m, (w, 0.0, 0.0, h, x, y))
+    m = compose(m, src.transform)
+    if invert(m) is None:
+        return None
+    colors = [_argb(s.color, alpha) for s in src.stops]
+    pos = [s.offset for s in src.stops]
+    mode = {"pad": skia.TileMode.kClamp, "reflect": skia.TileMode.kMirror, "repeat": skia.TileMode.kRepeat}[src.spread]
+    local = _matrix(m)
+    if isinstance(src, LinearGradient):
+        if (src.x1, src.y1) == (src.x2, src.y2):
+            return ("solid", src.stops[-1].color)
+        return skia.GradientShader.MakeLinear(
+            [skia.Point(src.x1, src.y1), skia.Point(src.x2, src.y2)], colors, pos, mode, 0, local
+        )
+    fx, fy, fr = src.fx, src.fy, src.fr
+    # SVG 1.1: a focal point outside the end circle is moved onto it
+    d = math.hypot(fx - src.cx, fy - src.cy)
+    if d > src.r * 0.999:
+        k = src.r * 0.999 / d
+        fx, fy = src.cx + (fx - src.cx) * k, src.cy + (fy - src.cy) * k
+    return skia.GradientShader.MakeTwoPointConical(
+        skia.Point(fx, fy), fr, skia.Point(src.cx, src.cy), src.r, colors, pos, mode, 0, local
+    )
+
+
+def _set_source(p: Any, src: Any, alpha: float, bbox: Any, to_canvas: Affine) -> bool:
+    skia = _skia()
+    if isinstance(src, Color):
+        p.setColor4f(skia.Color4f(src.r, src.g, src.b, src.a * alpha))
+        return True
+    sh = _shader(src, bbox, to_canvas, alpha)
+    if sh is None:
+        return False
+    if isinstance(sh, tuple):
+        c = sh[1]
+        p.setColor4f(skia.Color4f(c.r, c.g, c.b, c.a * alpha))
+        return True
+    p.setShader(sh)
+    return True
+
+
+_JOIN = {"miter": "kMiter_Join", "miter-clip": "kMiter_Join", "arcs": "kMiter_Join", "round": "kRound_Join", "bevel": "kBevel_Join"}
+_CAP = {"butt": "kButt_Cap", "round": "kRound_Cap", "square": "kSquare_Cap"}
+
+
+def _draw_shape(canvas: Any, shape: Shape) -> None:
+    skia = _skia()
+    paint: Paint = shape.paint
+    fill = paint.fill is not None and paint.fill_opacity > 0
+    stroke = paint.stroke is not None and paint.stroke_opacity > 0 and paint.stroke_width > 0
+    layer = paint.opacity < 1.0 and fill and stroke
+    alpha = 1.0 if layer else paint.opacity
+    if layer:
+        canvas.saveLayerAlpha(None, round(paint.opacity * 255))
+    inv = invert(shape.transform)
+    local_path = None
+    if (stroke or (fill and not isinstance(paint.fill, Color))) and inv is not None:
+        local_path = _path(shape.contours, paint.fill_rule, inv)
+    bbox = local_path.computeTightBounds() if local_path is not None else None
+    if fill:
+        p = skia.Paint(AntiAlias=True)
+        if _set_source(p, paint.fill, paint.fill_opacity * alpha, bbox, shape.transform):
+            canvas.drawPath(_path(shape.contours, paint.fill_rule), p)
+    if stroke and local_path is not None:
+        p = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style)
+        p.setStrokeWidth(paint.stroke_width)
+        p.setStrokeJoin(getattr(skia.Paint, _JOIN[paint.stroke_linejoin]))
+        p.setStrokeCap(getattr(skia.Paint, _CAP[paint.stroke_linecap]))
+        p.setStrokeMiter(paint.stroke_miterlimit)
+        if paint.stroke_dasharray:
+            p.setPathEffect(skia.DashPathEffect.Make(list(paint.stroke_dasharray), paint.stroke_dashoffset))
+        if _set_source(p, paint.stroke, paint.stroke_opacity * alpha, bbox, (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)):
+            canvas.save()
+            canvas.concat(_matrix(shape.transform))
+            canvas.drawPath(local_path, p)
+            canvas.restore()
+    if layer:
+        canvas.restore()
+
+
+def draw_drawing(canvas: Any, drawing: Drawing, width: int, height: int) -> None:
+    """Draw ``drawing`` onto a skia canvas of ``width`` × ``height`` pixels."""
+    skia = _skia()
+    vb = drawing.view_box
+    assert vb is not None
+    canvas.save()
+    canvas.concat(_matrix(viewbox_transform(vb, 0, 0, width, height, drawing.preserve_aspect_ratio)))
+    # clip to the viewBox only where it is not the whole canvas (slice)
+    open_groups: list[int] = []
+    saves: list[int] = []
+    for shape in drawing.shapes:
+        chain = list(shape.groups)
+        k = 0
+        while k < len(open_groups) and k < len(chain) and open_groups[k] == chain[k]:
+            k += 1
+        while len(open_groups) > k:
+            open_groups.pop()
+            canvas.restoreToCount(saves.pop())
+        for gid in chain[k:]:
+            g = drawing.groups[gid]
+            saves.append(canvas.getSaveCount())
+            canvas.save()
+            if g.clip is not None:
+                canvas.clipPath(_path(g.clip), skia.ClipOp.kIntersect, True)
+            if g.opacity < 1.0:
+                canvas.saveLayerAlpha(None, round(g.opacity * 255))
+            open_groups.append(gid)
+        _draw_shape(canvas, shape)
+    while saves:
+        canvas.restoreToCount(saves.pop())
+    canvas.restore()
+
+
+def _surface(drawing: Drawing, width: int | None, height: int | None, background: str | Color | None):
+    skia = _skia()
+    w, h = canvas_size(drawing, width, height)
+    surface = skia.Surface(w, h)
+    canvas = surface.getCanvas()
+    if background is not None:
+        bg = parse_color(background) if isinstance(background, str) else background
+        if not isinstance(bg, Color):
+            raise ValueError(f"background {background!r} is not a colour")
+        canvas.clear(skia.Color4f(bg.r, bg.g, bg.b, bg.a))
+    else:
+        canvas.clear(skia.ColorTRANSPARENT)
+    draw_drawing(canvas, drawing, w, h)
+    return surface
+
+
+def render_array(
+    drawing: Drawing, width: int | None = None, height: int | None = None, background: str | Color | None = None
+) -> NDArray[np.uint8]:
+    """Render to an ``(h, w, 4)`` uint8 RGBA array (straight alpha).
+
+    >>> from vecblend import parse_svg
+    >>> d = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 2 2">'
+    ...               '<rect width="1" height="2" fill="red"/></svg>')
+    >>> render_array(d, 4, 4)[0, :, 0].tolist()
+    [255, 255, 0, 0]
+    """
+    skia = _skia()
+    img = _surface(drawing, width, height, background).makeImageSnapshot()
+    return img.toarray(colorType=skia.ColorType.kRGBA_8888_ColorType, alphaType=skia.AlphaType.kUnpremul_AlphaType)
+
+
+def render_png(
+    drawing: Drawing, width: int | None = None, height: int | None = None, background: str | Color | None = None
+) -> bytes:
+    """Render to PNG bytes. ``width``/``height`` in pixels (see :func:`canvas_size`);
+    ``background`` a CSS colour, transparent when ``None``."""
+    skia = _skia()
+    img = _surface(drawing, width, height, background).makeImageSnapshot()
+    data = img.encodeToData(skia.EncodedImageFormat.kPNG, 100)
+    if data is None:
+        raise RenderError("skia could not encode the PNG")
+    return bytes(data)

@@ -1,0 +1,1 @@
+"""SVG in (:mod:`.read`) and out (:mod:`.write`)."""
