@@ -179,6 +179,8 @@ class _Reader:
                 self.ids[i] = el
         self.specified = specified_styles(self.root)
         self.parent = {c: p for p in self.root.iter() for c in p}
+        self.root_fs = 16.0
+        self._tree_style: dict[ET.Element, dict[str, str]] = {}
 
     def error(self, msg: str) -> SVGError:
         return SVGError(msg, self.source)
@@ -208,13 +210,24 @@ class _Reader:
             out["font-size"] = f"{val}px"
         return out
 
+    def tree_style(self, el: ET.Element) -> dict[str, str]:
+        """Computed style of an element where it stands in the document (for elements that
+        are not rendered by the walk but referenced, such as gradient stops)."""
+        if el not in self._tree_style:
+            parent = self.parent.get(el)
+            base = self.tree_style(parent) if parent is not None else dict(PROPERTIES)
+            self._tree_style[el] = self.computed(el, base)
+        return self._tree_style[el]
+
     def font_size(self, style: dict[str, str]) -> float:
         return parse_length(style.get("font-size"), default=16.0) or 16.0
 
     def length(self, el: ET.Element, name: str, ctx: _Ctx, axis: str, default: float | None = 0.0) -> float | None:
         w, h = ctx.viewport
         ref = w if axis == "x" else h if axis == "y" else math.hypot(w, h) / math.sqrt(2)
-        return parse_length(el.get(name), reference=ref, font_size=self.font_size(ctx.style), default=default)
+        return parse_length(
+            el.get(name), reference=ref, font_size=self.font_size(ctx.style), default=default, root_font_size=self.root_fs
+        )
 
     # -- entry ---------------------------------------------------------------------------
 
@@ -222,7 +235,7 @@ class _Reader:
         root = self.root
         style = self.computed(root, dict(PROPERTIES))
         vb = parse_view_box(root.get("viewBox"))
-        fs = self.font_size(style)
+        fs = self.root_fs = self.font_size(style)
         width = parse_length(root.get("width"), reference=vb[2] if vb else 100.0, font_size=fs)
         height = parse_length(root.get("height"), reference=vb[3] if vb else 100.0, font_size=fs)
         if root.get("width") is None or width is None or width <= 0:
@@ -437,7 +450,8 @@ class _Reader:
             style = self.computed(target, sub.style)
             if style.get("display") == "none":
                 return
-            local = self.element_transform(target, style, sub)
+            # SVG 1.1 has no transform on symbol; browsers and resvg ignore it
+            local = self.element_transform(target, style, sub) if tname == "svg" else IDENTITY
             if local is None:
                 return
             inner = _Ctx(compose(sub.transform, local), style, sub.viewport, sub.groups, sub.uses, sub.depth + 1)
@@ -530,8 +544,8 @@ class _Reader:
         s = ctx.style
         color = parse_color(s.get("color", "black"))
         current = color if isinstance(color, Color) else Color(0, 0, 0)
-        fill = self.paint_source(s.get("fill", "black"), current, Color(0, 0, 0))
-        stroke = self.paint_source(s.get("stroke", "none"), current, None)
+        fill, fill_fb = self.paint_source(s.get("fill", "black"), current, Color(0, 0, 0))
+        stroke, stroke_fb = self.paint_source(s.get("stroke", "none"), current, None)
         fs = self.font_size(s)
         diag = math.hypot(*ctx.viewport) / math.sqrt(2)
         width = parse_length(s.get("stroke-width"), reference=diag, font_size=fs, default=1.0)
@@ -553,9 +567,9 @@ class _Reader:
             degenerate = hi[0] - lo[0] <= 0 or hi[1] - lo[1] <= 0
             if degenerate:
                 if isinstance(fill, (LinearGradient, RadialGradient)) and fill.units == "objectBoundingBox":
-                    fill = None
+                    fill = fill_fb
                 if isinstance(stroke, (LinearGradient, RadialGradient)) and stroke.units == "objectBoundingBox":
-                    stroke = None
+                    stroke = stroke_fb
         join = s.get("stroke-linejoin", "miter")
         cap = s.get("stroke-linecap", "butt")
         miter = _float(s.get("stroke-miterlimit"), 4.0)
@@ -581,28 +595,26 @@ class _Reader:
             opacity=_unit_float(s.get("opacity"), 1.0),
         )
 
-    def paint_source(self, text: str, current: Color, invalid: Color | None):
+    def paint_source(self, text: str, current: Color, invalid: Color | None) -> tuple:
+        """``(source, fallback)``: what paints, and the fallback colour of a ``url()``
+        (used where the gradient cannot apply, e.g. a bounding box of zero width)."""
         text = text.strip()
         if text == "none":
-            return None
+            return None, None
         if text.startswith("url("):
             end = text.find(")")
             ref = text[4:end].strip().strip("'\"")
-            fallback = text[end + 1 :].strip()
+            fallback = self.paint_source(text[end + 1 :], current, None)[0] if text[end + 1 :].strip() else None
             server = self.gradient(ref[1:]) if ref.startswith("#") else None
             if server is not False and server is not None:
-                return server
-            if server is False:  # a gradient with no stops paints nothing
-                return None
-            if fallback:
-                return self.paint_source(fallback, current, None)
-            return None
+                return server, fallback
+            return fallback, None  # a missing or stop-less server: the fallback, or nothing
         c = parse_color(text)
         if c == CURRENT_COLOR:
-            return current
+            return current, None
         if c is None:
-            return invalid
-        return c
+            return invalid, None
+        return c, None
 
     def gradient(self, ref: str):
         """The gradient ``ref`` names, a :class:`Color` for one stop, ``False`` for none."""
@@ -636,7 +648,7 @@ class _Reader:
             for st in stops_el:
                 if local_name(st.tag) != "stop":
                     continue
-                style = self.computed(st, dict(PROPERTIES))
+                style = self.tree_style(st)
                 off_text = st.get("offset", "0").strip()
                 try:
                     off = float(off_text[:-1]) / 100 if off_text.endswith("%") else float(off_text)
@@ -659,6 +671,12 @@ class _Reader:
             return stops[0].color
         units = "userSpaceOnUse" if attr("gradientUnits") == "userSpaceOnUse" else "objectBoundingBox"
         t = parse_transform(attr("gradientTransform")) or IDENTITY
+        origin = attr("transform-origin")
+        if origin and t != IDENTITY:
+            nums = parse_number_list(origin)
+            if len(nums) == 2:
+                ox, oy = nums
+                t = compose(compose((1.0, 0.0, 0.0, 1.0, ox, oy), t), (1.0, 0.0, 0.0, 1.0, -ox, -oy))
         spread = attr("spreadMethod")
         spread = spread if spread in ("pad", "reflect", "repeat") else "pad"
         vw, vh = self.root_viewport()

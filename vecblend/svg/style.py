@@ -78,7 +78,11 @@ def local_name(tag: object) -> str:
 
 def _declarations(tokens: list) -> list[tuple[str, str, bool]]:
     out = []
-    for decl in tinycss2.parse_declaration_list(tokens, skip_comments=True, skip_whitespace=True):
+    if tokens and not isinstance(tokens, str) and getattr(tokens[0], "type", "") == "declaration":
+        decls = tokens
+    else:
+        decls = tinycss2.parse_declaration_list(tokens, skip_comments=True, skip_whitespace=True)
+    for decl in decls:
         if decl.type != "declaration":
             continue
         name = decl.lower_name
@@ -89,7 +93,7 @@ def _declarations(tokens: list) -> list[tuple[str, str, bool]]:
 
 
 def parse_style_attribute(text: str) -> list[tuple[str, str, bool]]:
-    return _declarations(tinycss2.parse_blocks_contents(text))
+    return _declarations(tinycss2.parse_declaration_list(text))
 
 
 def _sheet_text(el: ET.Element) -> str | None:

@@ -26,6 +26,7 @@ def parse_length(
     reference: float = 0.0,
     font_size: float = 16.0,
     default: float | None = None,
+    root_font_size: float = 16.0,
 ) -> float | None:
     """A length in user units; percentages are of ``reference``. ``default`` when absent
     or invalid.
@@ -46,8 +47,10 @@ def parse_length(
         return v
     if unit == "%":
         return v * reference / 100.0
-    if unit in ("em", "rem"):
+    if unit == "em":
         return v * font_size
+    if unit == "rem":
+        return v * root_font_size
     if unit == "ex":
         return v * font_size / 2
     return v * _ABS_UNITS[unit]
