@@ -60,8 +60,8 @@ class _Builder:
         self.cur.append([x0, y0, x1, y1, x2, y2, x3, y3])
 
     def line(self, x0: float, y0: float, x1: float, y1: float) -> None:
-        dx, dy = x1 - x0, y1 - y0
-        self.cur.append([x0, y0, x0 + dx / 3, y0 + dy / 3, x0 + 2 * dx / 3, y0 + 2 * dy / 3, x1, y1])
+        tx, ty = (x1 - x0) / 3, (y1 - y0) / 3
+        self.cur.append([x0, y0, x0 + tx, y0 + ty, x1 - tx, y1 - ty, x1, y1])
 
 
 def _scan_number(d: str, i: int) -> tuple[float, int] | None:

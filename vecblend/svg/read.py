@@ -479,7 +479,8 @@ class _Reader:
             self.segments += len(seg)
             if self.segments > config.MAX_SEGMENTS:
                 raise self.error(f"more than {config.MAX_SEGMENTS} path segments")
-            pts = apply_affine(ctx.transform, seg)
+            with np.errstate(over="ignore", invalid="ignore"):
+                pts = apply_affine(ctx.transform, seg)
             if not np.isfinite(pts).all():
                 raise self.error(f"<{local_name(el.tag)}> has coordinates too large to represent")
             contours.append(Contour(pts, closed))
@@ -743,24 +744,21 @@ def _unit_float(text: str | None, default: float) -> float:
     return min(1.0, max(0.0, v))
 
 
+_KAPPA = 4.0 / 3.0 * math.tan(math.pi / 8)  # handle length of a quarter-circle cubic
+
+
 def _ellipse(cx: float, cy: float, rx: float, ry: float) -> tuple[np.ndarray, bool]:
-    segs = []
-    for start in range(4):
-        segs.extend(
-            arc_to_cubics(
-                cx + rx * math.cos(start * math.pi / 2),
-                cy + ry * math.sin(start * math.pi / 2),
-                rx,
-                ry,
-                0,
-                False,
-                True,
-                cx + rx * math.cos((start + 1) * math.pi / 2),
-                cy + ry * math.sin((start + 1) * math.pi / 2),
-            )
-        )
-    # SVG starts an ellipse at (cx + rx, cy) and goes clockwise on screen (+y down)
-    return np.array(segs, dtype=np.float64).reshape(-1, 4, 2), True
+    """Four quarter-turn cubics, starting at (cx + rx, cy) and turning towards +y as SVG
+    does; the quadrant points are exact."""
+    kx, ky = _KAPPA * rx, _KAPPA * ry
+    e, s, w, n = (cx + rx, cy), (cx, cy + ry), (cx - rx, cy), (cx, cy - ry)
+    segs = [
+        [e, (e[0], e[1] + ky), (s[0] + kx, s[1]), s],
+        [s, (s[0] - kx, s[1]), (w[0], w[1] + ky), w],
+        [w, (w[0], w[1] - ky), (n[0] - kx, n[1]), n],
+        [n, (n[0] + kx, n[1]), (e[0], e[1] - ky), e],
+    ]
+    return np.array(segs, dtype=np.float64), True
 
 
 def _rect(x: float, y: float, w: float, h: float, rx: float, ry: float) -> tuple[np.ndarray, bool]:

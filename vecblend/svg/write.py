@@ -50,8 +50,8 @@ def path_data(contours: tuple[Contour, ...] | list[Contour], m=None) -> str:
         out.append(f"M{fmt(seg[0, 0, 0])} {fmt(seg[0, 0, 1])}")
         n = len(seg)
         for i, (s, is_line) in enumerate(zip(seg, lines)):
-            if c.closed and i == n - 1 and is_line and n > 1:
-                break  # Z draws the closing line
+            if c.closed and i == n - 1 and is_line and n > 1 and not np.array_equal(s[0], s[3]):
+                break  # Z draws the closing line (but not a zero-length one: keep it explicit)
             if is_line:
                 out.append(f"L{fmt(s[3, 0])} {fmt(s[3, 1])}")
             else:

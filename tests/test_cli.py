@@ -1,0 +1,38 @@
+"""The CLI verbs through main([...]), as a user runs them."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+from PIL import Image
+
+from vecblend.cli import main
+
+from .conftest import SAMPLES
+
+
+def test_render(tmp_path) -> None:
+    out = tmp_path / "star.png"
+    assert main(["render", str(SAMPLES / "star.svg"), "-o", str(out), "--width", "64", "--background", "white"]) == 0
+    im = np.array(Image.open(out).convert("RGBA"))
+    assert im.shape == (64, 64, 4) and (im[..., 3] == 255).all()
+    assert (im[32, 32, :3] != 255).any()  # the star covers the centre
+
+
+def test_info(capsys) -> None:
+    assert main(["info", str(SAMPLES / "ring.svg")]) == 0
+    out = capsys.readouterr().out
+    assert "1 shapes, 2 contours" in out and "evenodd" in out and "viewBox 0 0 240 240" in out
+
+
+def test_help_teaches() -> None:
+    r = subprocess.run([sys.executable, "-m", "vecblend.cli", "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "render" in r.stdout and "examples:" in r.stdout
+
+
+def test_missing_input_one_line(tmp_path, capsys) -> None:
+    assert main(["info", str(tmp_path / "none.svg")]) == 1
+    err = capsys.readouterr().err
+    assert err.strip().endswith("none.svg: no such file") and err.count("\n") == 1
