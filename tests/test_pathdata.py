@@ -120,6 +120,22 @@ command = st.one_of(
 subpath = st.tuples(point, st.lists(command, min_size=1, max_size=8), st.booleans())
 
 
+def commands_over(c):
+    p = st.tuples(c, c)
+    return st.one_of(
+        st.tuples(st.just("L"), p),
+        st.tuples(st.just("C"), st.tuples(p, p, p)),
+        st.tuples(st.just("Q"), st.tuples(p, p)),
+        st.tuples(st.just("H"), c),
+        st.tuples(st.just("V"), c),
+    )
+
+
+# integer coordinates: relative and absolute forms are then exactly the same numbers
+icoord = st.integers(-1000, 1000).map(float)
+isubpath = st.tuples(st.tuples(icoord, icoord), st.lists(commands_over(icoord), min_size=1, max_size=8), st.booleans())
+
+
 def to_text(subpaths, relative: bool) -> str:
     out = []
     for start, cmds, closed in subpaths:
@@ -165,7 +181,7 @@ def test_matches_svgpathtools(subpaths) -> None:
 
 
 @settings(max_examples=150, deadline=None)
-@given(st.lists(subpath, min_size=1, max_size=3))
+@given(st.lists(isubpath, min_size=1, max_size=3))
 def test_relative_equals_absolute(subpaths) -> None:
     a = parse_path_data(to_text(subpaths, relative=False))
     r = parse_path_data(to_text(subpaths, relative=True))
