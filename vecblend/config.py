@@ -24,3 +24,16 @@ ARC_MAX_SWEEP = 0.5 * 3.141592653589793
 MAX_RENDER_SIDE = 16384
 #: Canvas size used when the drawing gives none.
 DEFAULT_RENDER_SIZE = 512
+
+# --- Correspondence ---------------------------------------------------------------------
+#: Mean perimeter both contours are scaled to before the work model is evaluated; sets
+#: the balance of stretching (grows with scale) against bending (does not).
+WORK_PERIMETER = 100.0
+#: Weight of the travel term (k_d); 0 is the pure Sederberg–Greenwood 1992 model.
+WORK_TRAVEL = 1.0
+#: Start columns rescored exactly after the divide-and-conquer start search.
+WORK_START_CANDIDATES = 4
+#: Samples per contour for the circle-projection alignment.
+MERGE_SAMPLES = 512
+#: Flatness tolerance for sampling curves for matching, relative to the contour's size.
+SAMPLE_TOLERANCE = 0.004

@@ -1,0 +1,255 @@
+"""Slow, obviously correct oracles for the fast kernels (stumpy's tests/naive.py idea).
+
+Everything here is written from the definitions, independently of vecblend's kernels:
+plain Python loops, numpy's polynomial roots, brute-force enumeration of every monotone
+lattice path and every start pair.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from vecblend.correspond.work import WorkParams
+
+
+def stretch(l0: float, l1: float, p: WorkParams) -> float:
+    if l0 == 0 and l1 == 0:
+        return 0.0
+    return p.k_s * abs(l1 - l0) ** p.e_s / ((1 - p.c_s) * min(l0, l1) + p.c_s * max(l0, l1))
+
+
+def _q(b0, f0, b1, f1, t):
+    B = (1 - t) * np.asarray(b0, float) + t * np.asarray(b1, float)
+    F = (1 - t) * np.asarray(f0, float) + t * np.asarray(f1, float)
+    return np.array([F @ B, F[0] * B[1] - F[1] * B[0]])
+
+
+def bend_exact(b0, f0, b1, f1, p: WorkParams) -> float:
+    """Bending work from the definition: unwrap the angle of Q(t) through every root of
+    Q_y (axis crossings) and of Q×Q' (extrema), with midpoints between them."""
+    Q0 = _q(b0, f0, b1, f1, 0.0)
+    Q2 = _q(b0, f0, b1, f1, 1.0)
+    Qh = _q(b0, f0, b1, f1, 0.5)
+    # Q(t) = c + b t + a t² from three values
+    c = Q0
+    a = 2 * (Q0 - 2 * Qh + Q2)
+    b = Q2 - Q0 - a
+    scale = max(np.abs(Q0).max(), np.abs(Q2).max(), np.abs(Qh).max(), np.abs(a).max(), np.abs(b).max())
+    if scale == 0:
+        return 0.0
+
+    def roots(coeffs):
+        co = np.asarray(coeffs, float)
+        if np.abs(co).max() == 0:
+            return []
+        co = co / np.abs(co).max()
+        while len(co) and abs(co[0]) <= 1e-12:
+            co = co[1:]
+        if len(co) <= 1:
+            return []
+        return sorted(float(r.real) for r in np.roots(co) if abs(r.imag) < 1e-9 and 1e-12 < r.real < 1 - 1e-12)
+
+    collinear = np.abs([a[1], b[1], c[1]]).max() <= 1e-12 * scale
+    tiny = 1e-12 * scale
+
+    def nonzero(*vs):
+        return next((v for v in vs if np.abs(v).sum() > tiny), vs[-1])
+
+    # where Q vanishes at an end (a zero edge), its direction is the limit from inside:
+    # Q ≈ Q'(0)·t near 0, Q ≈ −Q'(1)·(1 − t) near 1, or the second order term a
+    d0 = nonzero(c, b, a)
+    d1 = nonzero(Q2, -(2 * a + b), a)
+    th0 = math.atan2(d0[1], d0[0])
+    fold = False
+    extrema = []
+    th = th0
+    crossings = [] if collinear else roots([a[1], b[1], c[1]])
+    cross_qq = [] if collinear else roots([-(a[0] * b[1] - a[1] * b[0]), 2 * (c[0] * a[1] - c[1] * a[0]), c[0] * b[1] - c[1] * b[0]])
+    keys = sorted([(t, "x") for t in crossings] + [(t, "e") for t in cross_qq])
+    prev = 0.0
+
+    def near(angle, ref):
+        return angle + round((ref - angle) / (2 * math.pi)) * 2 * math.pi
+
+    for t, kind in keys + [(1.0, "end")]:
+        qm = c + b * ((prev + t) / 2) + a * ((prev + t) / 2) ** 2
+        if np.abs(qm).sum() > 1e-12 * scale:
+            th = near(math.atan2(qm[1], qm[0]), th)
+        prev = t
+        if kind == "end":
+            break
+        q = c + b * t + a * t * t
+        if np.abs(q).sum() <= 1e-12 * scale:
+            fold = True
+            continue
+        th = near(math.atan2(q[1], q[0]), th)
+        if kind == "x" and q[0] > 0:
+            fold = True
+        if kind == "e":
+            extrema.append(th)
+    th1 = near(math.atan2(d1[1], d1[0]), th)
+    lo, hi = min(th0, th1), max(th0, th1)
+    over = max(0.0, max(extrema + [hi]) - hi) + max(0.0, lo - min(extrema + [lo]))
+    w = p.k_b * ((hi - lo) + p.m_b * over) ** p.e_b
+    return w + (p.p_b if fold else 0.0)
+
+
+def bend_sampled(b0, f0, b1, f1, p: WorkParams, samples: int = 20001) -> tuple[float, float, bool]:
+    """(Δθ, overshoot, fold) by dense sampling of θ(t): approximate, but plainly right."""
+    ts = np.linspace(0, 1, samples)
+    qs = np.array([_q(b0, f0, b1, f1, t) for t in ts])
+    # a vanishing end takes the direction of its neighbouring sample (the limit)
+    scale = np.abs(qs).max()
+    if np.abs(qs[0]).sum() <= 1e-12 * scale:
+        qs[0] = qs[1]
+    if np.abs(qs[-1]).sum() <= 1e-12 * scale:
+        qs[-1] = qs[-2]
+    th = np.unwrap(np.arctan2(qs[:, 1], qs[:, 0]))
+    lo, hi = min(th[0], th[-1]), max(th[0], th[-1])
+    over = max(0.0, th.max() - hi) + max(0.0, lo - th.min())
+    # folding: the angle passes through a multiple of 2π (zero) strictly inside
+    k = np.floor(th[1:-1] / (2 * np.pi) + 1e-12)
+    fold = bool(np.any(np.diff(k) != 0))
+    return hi - lo, over, fold
+
+
+def normalise(a, b, closed, p: WorkParams):
+    def per(x):
+        q = np.roll(x, -1, axis=0) if closed else x[1:]
+        base = x if closed else x[:-1]
+        return float(np.hypot(*(q - base).T).sum())
+
+    P = 0.5 * (per(a) + per(b))
+    centre = np.vstack([a, b]).mean(axis=0)
+    s = p.perimeter / P
+    return (a - centre) * s, (b - centre) * s
+
+
+def path_cost(a, b, nodes, closed, p: WorkParams) -> float:
+    """Work of one lattice path (nodes in unrolled indices; closed paths end at their start
+    node shifted by (m, n))."""
+    m, n = len(a), len(b)
+    A, B = normalise(np.asarray(a, float), np.asarray(b, float), closed, p)
+    kd = p.k_d / p.perimeter**2
+    total = 0.0
+    pts = [(A[i % m], B[j % n]) for i, j in nodes]
+    for k in range(len(nodes) - 1):
+        (a0, b0), (a1, b1) = pts[k], pts[k + 1]
+        l0 = float(np.hypot(*(a1 - a0))) if nodes[k + 1][0] != nodes[k][0] else 0.0
+        l1 = float(np.hypot(*(b1 - b0))) if nodes[k + 1][1] != nodes[k][1] else 0.0
+        total += stretch(l0, l1, p)
+        total += kd * 0.5 * (l0 + l1) * 0.5 * (np.sum((a0 - b0) ** 2) + np.sum((a1 - b1) ** 2))
+    inner = range(1, len(nodes) - 1)
+    for k in inner:
+        total += _node_bend(pts, nodes, k - 1, k, k + 1, p)
+    if closed:
+        # the start node, between the last step and the first
+        total += _node_bend(pts, nodes, len(nodes) - 2, 0, 1, p)
+    return total
+
+
+def _node_bend(pts, nodes, kp, k, kn, p):
+    (ap, bp), (a0, b0), (an, bn) = pts[kp], pts[k], pts[kn]
+    moved_in_a = nodes[k][0] != nodes[kp][0] if kp != len(nodes) - 2 or k != 0 else nodes[-1][0] != nodes[kp][0]
+    moved_in_b = nodes[k][1] != nodes[kp][1] if kp != len(nodes) - 2 or k != 0 else nodes[-1][1] != nodes[kp][1]
+    zero = np.zeros(2)
+    ba = (ap - a0) if moved_in_a else zero
+    bb = (bp - b0) if moved_in_b else zero
+    fa = (an - a0) if nodes[kn][0] != nodes[k][0] else zero
+    fb = (bn - b0) if nodes[kn][1] != nodes[k][1] else zero
+    return bend_exact(ba, fa, bb, fb, p)
+
+
+def monotone_paths(rows: int, cols: int):
+    """Every path of unit steps from (0, 0) to (rows − 1, cols − 1)."""
+    def rec(i, j, acc):
+        if (i, j) == (rows - 1, cols - 1):
+            yield list(acc)
+            return
+        for di, dj in ((1, 1), (1, 0), (0, 1)):
+            ni, nj = i + di, j + dj
+            if ni < rows and nj < cols:
+                acc.append((ni, nj))
+                yield from rec(ni, nj, acc)
+                acc.pop()
+
+    yield from rec(0, 0, [(0, 0)])
+
+
+def best_work(a, b, closed: bool, p: WorkParams, pins=None):
+    """Least work over every monotone path (and every start pair when closed).
+    Returns (cost, nodes) with nodes as vertex-index pairs (closed: without the repeat)."""
+    a = np.asarray(a, float)
+    b = np.asarray(b, float)
+    m, n = len(a), len(b)
+    best = (math.inf, None)
+    if not closed:
+        for path in monotone_paths(m, n):
+            if pins is not None and not _respects(path, pins, m, n, closed=False):
+                continue
+            c = path_cost(a, b, path, False, p)
+            if c < best[0] - 1e-12:
+                best = (c, path)
+        return best
+    for i0 in range(m):
+        for j0 in range(n):
+            for path in monotone_paths(m + 1, n + 1):
+                nodes = [(i + i0, j + j0) for i, j in path]
+                if pins is not None and not _respects(nodes[:-1], pins, m, n, closed=True):
+                    continue
+                c = path_cost(a, b, nodes, True, p)
+                if c < best[0] - 1e-12:
+                    best = (c, [(i % m, j % n) for i, j in nodes[:-1]])
+    return best
+
+
+def _respects(nodes, pins, m, n, closed) -> bool:
+    """Exclusive pins: vertex i of A meets vertex j of B and no other vertex (both ways)."""
+    seen = [(i % m, j % n) for i, j in nodes]
+    for pi, pj in pins:
+        partners_a = {j for i, j in seen if i == pi}
+        partners_b = {i for i, j in seen if j == pj}
+        if partners_a != {pj} or partners_b != {pi}:
+            return False
+    return True
+
+
+# --- circle projection -----------------------------------------------------------------
+
+
+def merge_naive(a, b, closed: bool, samples: int):
+    """Arc-length positions, the best offset by trying every one, and the merged path."""
+    def positions(x):
+        q = np.roll(x, -1, axis=0) if closed else x[1:]
+        d = np.hypot(*(q - (x if closed else x[:-1])).T)
+        s = np.concatenate([[0.0], np.cumsum(d)])
+        return s[: len(x)] / s[-1]
+
+    def at(x, pos, t):
+        # the point at circle parameter t (linear between vertices)
+        xs = list(pos) + [1.0]
+        pts = list(x) + [x[0] if closed else x[-1]]
+        for k in range(len(xs) - 1):
+            if xs[k] <= t <= xs[k + 1]:
+                f = 0.0 if xs[k + 1] == xs[k] else (t - xs[k]) / (xs[k + 1] - xs[k])
+                return (1 - f) * np.asarray(pts[k]) + f * np.asarray(pts[k + 1])
+        return np.asarray(pts[-1])
+
+    a = np.asarray(a, float)
+    b = np.asarray(b, float)
+    u, v = positions(a), positions(b)
+    if not closed:
+        ts = np.linspace(0, 1, samples)
+        cost = float(np.mean([np.sum((at(a, u, t) - at(b, v, t)) ** 2) for t in ts]))
+        q = 0
+    else:
+        ts = np.arange(samples) / samples
+        sa = [at(a, u, t) for t in ts]
+        sb = [at(b, v, t) for t in ts]
+        costs = [np.mean([np.sum((sa[k] - sb[(k + q) % samples]) ** 2) for k in range(samples)]) for q in range(samples)]
+        q = int(np.argmin(costs))
+        cost = float(costs[q])
+    vv = np.mod(v - q / samples, 1.0) if closed else v
+    return u, vv, cost

@@ -1,0 +1,215 @@
+"""From a correspondence to compatible outlines: both contours rebuilt with the same number
+of cubic segments, so that blending is a plain interpolation of control points.
+
+Both correspondence methods end in a monotone sequence of matched locations — a place on A
+(segment, parameter) with its place on B. Consecutive matches bound one piece of each
+contour; because every node of both contours is a match, each piece lies inside a single
+original segment and is cut from it exactly by de Casteljau (:func:`~vecblend.geometry.
+bezier.subcurve`). Where A stays put while B advances the piece of A is a point: an edge
+collapsing, as the correspondence says. Consecutive pieces that lie in the same pair of
+original segments are joined again (``simplify``), so the result has about as many
+segments as the two inputs together, curves stay curves, and the pieces of each side
+trace its input exactly: the blend at t=0 and t=1 reproduces the inputs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import IncompatibleError
+from ..geometry.bezier import Samples, subcurve
+from ..model import Contour
+from .core import Correspondence, correspond
+
+__all__ = ["make_compatible", "matched_locations"]
+
+Loc = tuple[int, float]
+
+
+def _norm(loc: Loc, nseg: int, closed: bool) -> Loc:
+    """Write the end of a segment as the start of the next, so equal places compare equal."""
+    s, t = loc
+    if t >= 1.0:
+        if s + 1 < nseg:
+            return (s + 1, 0.0)
+        if closed:
+            return (0, 0.0)
+    return (int(s), float(t))
+
+
+def _between(samples: Samples, nseg: int, k: int, f: float) -> Loc:
+    """The place a fraction f of the way along the sampled polygon's edge k."""
+    n = len(samples)
+    s0, t0 = int(samples.segment[k]), float(samples.t[k])
+    k1 = (k + 1) % n
+    s1, t1 = int(samples.segment[k1]), float(samples.t[k1])
+    if s1 != s0 or t1 < t0:
+        t1 = 1.0  # the next sample starts the next segment
+    return _norm((s0, t0 + f * (t1 - t0)), nseg, samples.closed)
+
+
+def _locate(samples: Samples, nseg: int, pos: NDArray[np.float64], q: float) -> Loc:
+    """The place on a contour at circle position q, from its samples' positions."""
+    n = len(samples)
+    if samples.closed:
+        rel = np.mod(pos - pos[0], 1.0)
+        qq = np.mod(q - pos[0], 1.0)
+        k = int(np.searchsorted(rel, qq, side="right") - 1)
+        end = rel[k + 1] if k + 1 < n else 1.0
+        f = 0.0 if end <= rel[k] else (qq - rel[k]) / (end - rel[k])
+        return _between(samples, nseg, k, min(max(f, 0.0), 1.0))
+    k = int(np.clip(np.searchsorted(pos, q, side="right") - 1, 0, n - 1))
+    if k == n - 1:
+        return _norm((int(samples.segment[k]), float(samples.t[k])), nseg, False)
+    f = 0.0 if pos[k + 1] <= pos[k] else (q - pos[k]) / (pos[k + 1] - pos[k])
+    return _between(samples, nseg, k, min(max(f, 0.0), 1.0))
+
+
+def matched_locations(corr: Correspondence, nseg_a: int, nseg_b: int) -> list[tuple[Loc, Loc]]:
+    """The monotone sequence of matched places (A, B) a correspondence describes."""
+    sa, sb = corr.samples_a, corr.samples_b
+    if sa is None or sb is None:
+        raise IncompatibleError("the correspondence was made from point arrays; give Contours to correspond()")
+    closed = corr.closed
+
+    def at(samples: Samples, k: int, nseg: int) -> Loc:
+        return _norm((int(samples.segment[k]), float(samples.t[k])), nseg, samples.closed)
+
+    if corr.method == "merge" and corr.positions is not None:
+        u, v = corr.positions
+        events: list[tuple[float, int, Loc, Loc]] = []
+        for i in range(len(sa)):
+            events.append((float(u[i]), 0, at(sa, i, nseg_a), _locate(sb, nseg_b, v, float(u[i]))))
+        for j in range(len(sb)):
+            events.append((float(v[j]), 1, _locate(sa, nseg_a, u, float(v[j])), at(sb, j, nseg_b)))
+        if closed:
+            events = [(float(np.mod(e[0] - u[0], 1.0)), *e[1:]) for e in events]
+        events.sort(key=lambda e: (e[0], e[1]))
+        out: list[tuple[Loc, Loc]] = []
+        for _pos, _side, la, lb in events:
+            if not out or out[-1] != (la, lb):
+                out.append((la, lb))
+        return out
+    out = []
+    n = len(sb)
+    for i, j in corr.pairs:
+        jj = (n - 1 - int(j)) if corr.reversed else int(j)
+        lb = at(sb, jj, nseg_b)
+        if corr.reversed:  # the same place on B traversed backwards
+            lb = _norm((nseg_b - 1 - lb[0], 1.0 - lb[1]), nseg_b, False)
+        out.append((at(sa, int(i), nseg_a), lb))
+    return out
+
+
+def _piece_labels(l0: Loc, l1: Loc, nseg: int, closed: bool) -> list[tuple[int, float, float]]:
+    """The ways of writing the piece from l0 to l1 as (segment, t0, t1) of one segment."""
+    s0, t0 = l0
+    s1, t1 = l1
+    if l0 == l1:
+        opts = [(s0, t0, t0)]
+        if t0 == 0.0:
+            prev = s0 - 1 if s0 > 0 else (nseg - 1 if closed else None)
+            if prev is not None:
+                opts.append((prev, 1.0, 1.0))
+        return opts
+    if s1 == s0 and t1 >= t0:
+        return [(s0, t0, t1)]
+    nxt = s0 + 1 if s0 + 1 < nseg else (0 if closed else None)
+    if nxt == s1 and t1 == 0.0:
+        return [(s0, t0, 1.0)]
+    if not closed and s1 == nseg - 1 and t1 == 1.0 and s0 == s1:
+        return [(s0, t0, 1.0)]
+    raise IncompatibleError(f"the correspondence skips a node between {l0} and {l1}")
+
+
+def make_compatible(
+    ca: Contour, cb: Contour, corr: Correspondence | None = None, *, simplify: bool = True, **kw: object
+) -> tuple[Contour, Contour]:
+    """Rebuild two contours with the same number of cubic segments, following ``corr``
+    (computed with ``correspond(ca, cb, **kw)`` when not given).
+
+    >>> sq = Contour.polygon([(0, 0), (2, 0), (2, 2), (0, 2)])
+    >>> tri = Contour.polygon([(0, 0), (2, 0), (1, 2)])
+    >>> a, b = make_compatible(sq, tri)
+    >>> len(a) == len(b)
+    True
+    """
+    if not isinstance(ca, Contour) or not isinstance(cb, Contour):
+        raise TypeError("make_compatible takes two Contours")
+    if ca.closed != cb.closed:
+        raise IncompatibleError("an open contour cannot be made compatible with a closed one")
+    if corr is None:
+        corr = correspond(ca, cb, **kw)  # type: ignore[arg-type]
+    closed = ca.closed
+    b_eff = cb.reversed() if corr.reversed else cb
+    na, nb = len(ca), len(b_eff)
+    locs = matched_locations(corr, na, nb)
+    if closed:
+        spans = [(locs[k], locs[(k + 1) % len(locs)]) for k in range(len(locs))]
+    else:
+        if locs[-1] != ((na - 1, 1.0), (nb - 1, 1.0)):
+            locs.append(((na - 1, 1.0), (nb - 1, 1.0)))
+        spans = [(locs[k], locs[k + 1]) for k in range(len(locs) - 1)]
+        spans = [s for s in spans if s[0] != s[1]]
+    labelled = [
+        (_piece_labels(a0, a1, na, closed), _piece_labels(b0, b1, nb, closed)) for (a0, b0), (a1, b1) in spans
+    ]
+    groups = _group(labelled, closed) if simplify else [[k] for k in range(len(labelled))]
+    seg_a, seg_b = [], []
+    for g in groups:
+        for side, src, out in ((0, ca, seg_a), (1, b_eff, seg_b)):
+            options = [set(o[0] for o in labelled[k][side]) for k in g]
+            common = set.intersection(*options)
+            s = min(common, key=lambda x: (x != labelled[g[0]][side][0][0], x))
+            first = next(o for o in labelled[g[0]][side] if o[0] == s)
+            last = next(o for o in labelled[g[-1]][side] if o[0] == s)
+            out.append(subcurve(src.segments[s], first[1], last[2]))
+    if not seg_a:
+        raise IncompatibleError("the correspondence is empty")
+    ra = Contour(np.array(seg_a), closed)
+    rb = Contour(np.array(seg_b), closed)
+    return _snap(ra), _snap(rb)
+
+
+def _group(labelled: list, closed: bool) -> list[list[int]]:
+    """Greedy runs of consecutive pieces that share a segment on each side."""
+    def run_from(start: int, order: list[int]) -> list[list[int]]:
+        groups: list[list[int]] = []
+        cur: list[int] = []
+        ca_set: set[int] = set()
+        cb_set: set[int] = set()
+        for k in order:
+            la = {o[0] for o in labelled[k][0]}
+            lb = {o[0] for o in labelled[k][1]}
+            if cur and (ca_set & la) and (cb_set & lb):
+                cur.append(k)
+                ca_set &= la
+                cb_set &= lb
+            else:
+                if cur:
+                    groups.append(cur)
+                cur, ca_set, cb_set = [k], set(la), set(lb)
+        if cur:
+            groups.append(cur)
+        return groups
+
+    n = len(labelled)
+    groups = run_from(0, list(range(n)))
+    if closed and len(groups) > 1:
+        # start at a boundary that is real: rotate the first group's start after the last
+        last, first = groups[-1], groups[0]
+        la = set.intersection(*[{o[0] for o in labelled[k][0]} for k in last + first])
+        lb = set.intersection(*[{o[0] for o in labelled[k][1]} for k in last + first])
+        if la and lb:
+            groups = [last + first] + groups[1:-1]
+    return groups
+
+
+def _snap(result: Contour) -> Contour:
+    """Make consecutive pieces meet exactly (de Casteljau ends can differ in the last bit)."""
+    seg = result.segments.copy()
+    k = len(seg)
+    for i in range(k - 1 if not result.closed else k):
+        seg[(i + 1) % k, 0] = seg[i, 3]
+    return Contour(seg, result.closed)

@@ -1,0 +1,160 @@
+"""Lattice-path searches: open contours, closed contours (the free start pair), and pins.
+
+Closed contours: the path must start and end at the same vertex pair, which is free. Any
+cyclic path visits a node of A's vertex 0, so the exact answer is the best over the n
+start pairs ``(0, j)`` (:func:`search_exhaustive`, the oracle). The fast default
+(:func:`search_fast`) uses Maes' divide and conquer for cyclic string correction
+(Maes 1990): optimal paths from neighbouring start columns do not cross, so the path for
+the middle start lies in the band between the paths of its neighbours, giving all n
+estimates in O(mn log n). The work model is not exactly additive (the bend at the start
+node depends on the last step), so the estimates only *propose* starts; the best few are
+rescored exactly. ``benchmarks/correspond.py`` reports how often that differs from the
+exhaustive answer.
+
+Pins (fixed correspondences) are exclusive: pin ``(i, j)`` makes vertex i of A go to
+vertex j of B and to no other vertex. A closed search starts at the first pin, so it needs
+no start search at all.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .. import config
+from ..errors import CorrespondenceError
+from . import _kernels as K
+from .work import Prepared
+
+
+@dataclass
+class Path:
+    nodes: NDArray[np.int64]  # (k, 2) rows and (doubled-grid) columns
+    cost: float
+
+    def row_bounds(self, rows: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+        lo = np.full(rows, np.iinfo(np.int64).max, dtype=np.int64)
+        hi = np.full(rows, -1, dtype=np.int64)
+        np.minimum.at(lo, self.nodes[:, 0], self.nodes[:, 1])
+        np.maximum.at(hi, self.nodes[:, 0], self.nodes[:, 1])
+        return lo, hi
+
+
+class Lattice:
+    """Work buffers for repeated lattice searches over one prepared pair."""
+
+    def __init__(self, prep: Prepared, doubled: bool):
+        self.prep = prep
+        self.rows = prep.m + 1 if prep.closed else prep.m
+        self.width = (2 * prep.n + 1) if doubled else (prep.n + 1 if prep.closed else prep.n)
+        self.cost = np.empty((self.rows, self.width, 3))
+        self.back = np.zeros((self.rows, self.width, 3), dtype=np.uint8)
+        self.path = np.empty((self.rows + self.width, 2), dtype=np.int64)
+        self.result = np.empty(2)
+
+    def run(self, c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64], first: int) -> Path | None:
+        p = self.prep
+        cols = p.n + 1 if p.closed else p.n
+        status = K.lattice_path(
+            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, p.closed, c0, self.rows, cols,
+            lo, hi, first, self.cost, self.back, self.path, self.result,
+        )  # fmt: skip
+        if status == K.NO_PATH:
+            return None
+        if status != K.OK:  # pragma: no cover
+            raise CorrespondenceError(f"lattice_path failed with status {status}")
+        k = int(self.result[1])
+        return Path(self.path[:k].copy(), float(self.result[0]))
+
+    def full_band(self, c0: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+        cols = self.prep.n + 1 if self.prep.closed else self.prep.n
+        return (np.full(self.rows, c0, dtype=np.int64), np.full(self.rows, c0 + cols - 1, dtype=np.int64))
+
+    def exact_closed(self, c0: int, lo=None, hi=None) -> Path | None:
+        """The best closed path from start column c0, the closing bend included."""
+        if lo is None:
+            lo, hi = self.full_band(c0)
+        best = None
+        for first in range(3):
+            path = self.run(c0, lo, hi, first)
+            if path is not None and (best is None or path.cost < best.cost):
+                best = path
+        return best
+
+
+def search_open(prep: Prepared, lo=None, hi=None) -> Path:
+    lat = Lattice(prep, doubled=False)
+    if lo is None:
+        lo, hi = lat.full_band(0)
+    path = lat.run(0, lo, hi, -1)
+    if path is None:
+        raise CorrespondenceError("no monotone path satisfies the pins")
+    return path
+
+
+def search_exhaustive(prep: Prepared) -> Path:
+    """Exact: every start column, each with the exact closing bend."""
+    lat = Lattice(prep, doubled=True)
+    best = None
+    for c0 in range(prep.n):
+        path = lat.exact_closed(c0)
+        if path is not None and (best is None or path.cost < best.cost):
+            best = path
+    assert best is not None
+    return best
+
+
+def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) -> Path:
+    """Maes' divide and conquer to estimate every start, then exact rescoring of the best."""
+    n = prep.n
+    lat = Lattice(prep, doubled=True)
+    rows = lat.rows
+    est = np.full(n, np.inf)
+    lo0, hi0 = lat.full_band(0)
+    p0 = lat.run(0, lo0, hi0, -1)
+    assert p0 is not None
+    est[0] = p0.cost
+    b0 = p0.row_bounds(rows)
+    bn = (b0[0] + n, b0[1] + n)  # the same path from start column n
+    stack = [(0, b0, n, bn)]
+    while stack:
+        jl, bl, jh, bh = stack.pop()
+        if jh - jl <= 1:
+            continue
+        mid = (jl + jh) // 2
+        lo = bl[0].copy()
+        hi = bh[1].copy()
+        path = lat.run(mid, lo, hi, -1)
+        if path is None:  # pragma: no cover - the band always holds a path
+            continue
+        est[mid] = path.cost
+        bm = path.row_bounds(rows)
+        stack.append((jl, bl, mid, bm))
+        stack.append((mid, bm, jh, bh))
+    order = np.argsort(est, kind="stable")[: max(1, candidates)]
+    best = None
+    for c0 in order:
+        path = lat.exact_closed(int(c0))
+        if path is not None and (best is None or path.cost < best.cost):
+            best = path
+    assert best is not None
+    return best
+
+
+def pin_band(
+    pins: NDArray[np.int64], rows: int, cols: int
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Row bounds forcing the path through each pin (r, c) exclusively: rows before it
+    stay left of c, rows after it right of c, row r holds only c."""
+    lo = np.zeros(rows, dtype=np.int64)
+    hi = np.full(rows, cols - 1, dtype=np.int64)
+    for r, c in pins:
+        lo[r] = max(lo[r], c)
+        hi[r] = min(hi[r], c)
+        hi[:r] = np.minimum(hi[:r], c - 1)
+        lo[r + 1 :] = np.maximum(lo[r + 1 :], c + 1)
+    if np.any(lo > hi):
+        raise CorrespondenceError("the pins cannot all lie on one monotone path (they cross or crowd)")
+    return lo, hi

@@ -1,0 +1,143 @@
+"""The physically based least-work correspondence (Sederberg & Greenwood, SIGGRAPH 1992).
+
+Each polygon is a wire; the correspondence is the monotone lattice path over vertex pairs
+that bends and stretches one wire into the other with the least work (eqs. 1–3 of the
+paper, in the form the issue gives), plus an optional *travel* term that ties each vertex
+to where its partner is: ``k_d · Σ step length × squared displacement / perimeter²``.
+Without it (``k_d=0``, the pure 1992 model) a square against a rotated copy of itself
+costs nothing for every rotation of the correspondence.
+
+Scale: both polygons are scaled together so that their mean perimeter is
+``params.perimeter``; stretching work grows with scale and bending work does not, so this
+sets their balance, and the answer does not depend on the drawing's units. Translation is
+irrelevant: both are centred on their joint centroid first.
+
+Zero-length edges need a policy: a step that does not advance a shape gives it a zero
+edge, and the angle at a vertex next to a zero edge is its limit from inside the blend
+(the zero edge takes the direction of its partner). Zero-length edges of the input
+(repeated points) are treated the same way. See :mod:`._kernels`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .. import config
+from ..errors import CorrespondenceError
+from . import _kernels as K
+
+__all__ = ["WorkParams", "Prepared", "prepare", "DEFAULT_PARAMS", "PURE_1992"]
+
+
+@dataclass(frozen=True)
+class WorkParams:
+    """Constants of the work model. Defaults set by measured blend quality (README)."""
+
+    k_s: float = 1.0  #: stretching stiffness
+    c_s: float = 0.5  #: collapse resistance: 0 makes collapsing an edge very expensive
+    e_s: float = 2.0  #: stretching exponent
+    k_b: float = 1.0  #: bending stiffness
+    e_b: float = 2.0  #: bending exponent
+    m_b: float = 10.0  #: weight of angle overshoot
+    p_b: float = 1000.0  #: penalty for a vertex passing through zero angle (a fold)
+    k_d: float = config.WORK_TRAVEL  #: travel weight (0: the pure 1992 model)
+    perimeter: float = config.WORK_PERIMETER  #: mean perimeter after scale normalisation
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if not np.isfinite(v) or v < 0:
+                raise ValueError(f"{f.name} must be a finite non-negative number, got {v!r}")
+        if not 0 < self.c_s <= 1:
+            raise ValueError(f"c_s must be in (0, 1], got {self.c_s!r}")
+        if self.perimeter <= 0:
+            raise ValueError(f"perimeter must be positive, got {self.perimeter!r}")
+
+    def vector(self) -> NDArray[np.float64]:
+        """The kernel's parameter vector (travel weight divided by perimeter²)."""
+        return np.array(
+            [self.k_s, self.c_s, self.e_s, self.k_b, self.e_b, self.m_b, self.p_b, self.k_d / self.perimeter**2],
+            dtype=np.float64,
+        )
+
+    @classmethod
+    def from_kwargs(cls, base: WorkParams | None = None, **kw: float) -> WorkParams:
+        names = {f.name for f in fields(cls)}
+        bad = sorted(set(kw) - names)
+        if bad:
+            raise TypeError(f"unknown work parameter(s) {bad}; valid: {sorted(names)}")
+        return replace(base or cls(), **kw)
+
+
+DEFAULT_PARAMS = WorkParams()
+PURE_1992 = WorkParams(k_d=0.0, perimeter=1.0)
+
+
+def _perimeter(p: NDArray[np.float64], closed: bool) -> float:
+    q = np.roll(p, -1, axis=0) if closed else p[1:]
+    base = p if closed else p[:-1]
+    return float(np.hypot(*(q - base).T).sum())
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """Two polygons scaled and centred for the kernels, with their edge lengths and the
+    bending tables."""
+
+    ax: NDArray[np.float64]
+    ay: NDArray[np.float64]
+    bx: NDArray[np.float64]
+    by: NDArray[np.float64]
+    la: NDArray[np.float64]
+    lb: NDArray[np.float64]
+    bend: NDArray[np.float64]
+    p: NDArray[np.float64]
+    closed: bool
+
+    @property
+    def m(self) -> int:
+        return len(self.ax)
+
+    @property
+    def n(self) -> int:
+        return len(self.bx)
+
+
+def as_points(a: object, name: str) -> NDArray[np.float64]:
+    arr = np.asarray(a, dtype=np.float64)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ValueError(f"{name} must be an (n, 2) array of points, got shape {arr.shape}")
+    if len(arr) < 2:
+        raise CorrespondenceError(f"{name} needs at least 2 vertices, got {len(arr)}")
+    if not np.isfinite(arr).all():
+        raise ValueError(f"{name} holds NaN or infinite coordinates")
+    return arr
+
+
+def prepare(a: NDArray[np.float64], b: NDArray[np.float64], closed: bool, params: WorkParams) -> Prepared:
+    """Centre, scale and tabulate: the per-pair work of every start shares this."""
+    per = 0.5 * (_perimeter(a, closed) + _perimeter(b, closed))
+    if per <= 0:
+        raise CorrespondenceError("both contours have zero length")
+    centre = np.vstack([a, b]).mean(axis=0)
+    s = params.perimeter / per
+    a2 = (a - centre) * s
+    b2 = (b - centre) * s
+    ax, ay = np.ascontiguousarray(a2[:, 0]), np.ascontiguousarray(a2[:, 1])
+    bx, by = np.ascontiguousarray(b2[:, 0]), np.ascontiguousarray(b2[:, 1])
+
+    def lengths(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
+        d = np.hypot(np.roll(x, -1) - x, np.roll(y, -1) - y)
+        if not closed:
+            d[-1] = 0.0
+        return np.ascontiguousarray(d)
+
+    p = params.vector()
+    bend = np.empty((5, len(ax), len(bx)))
+    status = K.bend_tables(ax, ay, bx, by, closed, p, bend)
+    if status != K.OK:  # pragma: no cover - shapes are built right above
+        raise CorrespondenceError(f"bend_tables failed with status {status}")
+    return Prepared(ax, ay, bx, by, lengths(ax, ay), lengths(bx, by), bend, p, closed)
