@@ -51,16 +51,18 @@ def bend_exact(b0, f0, b1, f1, p: WorkParams) -> float:
             return []
         return sorted(float(r.real) for r in np.roots(co) if abs(r.imag) < 1e-9 and 1e-12 < r.real < 1 - 1e-12)
 
-    collinear = np.abs([a[1], b[1], c[1]]).max() <= 1e-12 * scale
     tiny = 1e-12 * scale
-
-    def nonzero(*vs):
-        return next((v for v in vs if np.abs(v).sum() > tiny), vs[-1])
-
-    # where Q vanishes at an end (a zero edge), its direction is the limit from inside:
-    # Q ≈ Q'(0)·t near 0, Q ≈ −Q'(1)·(1 − t) near 1, or the second order term a
-    d0 = nonzero(c, b, a)
-    d1 = nonzero(Q2, -(2 * a + b), a)
+    # where Q vanishes at an end (a zero edge) it has the factor t or 1 − t, which does not
+    # change its angle inside (0, 1): factor it out, and the ends are the limits
+    for _ in range(2):
+        if np.abs(c).sum() <= tiny and np.abs(a).sum() + np.abs(b).sum() > tiny:  # Q = t (b + a t)
+            a, b, c = np.zeros(2), a, b
+    for _ in range(2):
+        if np.abs(a + b + c).sum() <= tiny and np.abs(a).sum() + np.abs(b).sum() > tiny:  # Q = (1 − t) (c − a t)
+            a, b = np.zeros(2), -a
+    collinear = np.abs([a[1], b[1], c[1]]).max() <= 1e-12 * scale
+    d0 = c
+    d1 = a + b + c
     th0 = math.atan2(d0[1], d0[0])
     fold = False
     extrema = []

@@ -125,19 +125,17 @@ def bend_work(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, p):
     cx, cy = q0x, q0y
     bx, by = 2.0 * (q1x - q0x), 2.0 * (q1y - q0y)
     ax, ay = q0x - 2.0 * q1x + q2x, q0y - 2.0 * q1y + q2y
-    # directions at the ends: limits from inside the blend where Q vanishes (a zero edge)
-    if abs(q0x) + abs(q0y) > tiny:
-        s0x, s0y = q0x, q0y
-    elif abs(q1x) + abs(q1y) > tiny:
-        s0x, s0y = q1x, q1y
-    else:
-        s0x, s0y = q2x, q2y
-    if abs(q2x) + abs(q2y) > tiny:
-        s1x, s1y = q2x, q2y
-    elif abs(q1x) + abs(q1y) > tiny:
-        s1x, s1y = q1x, q1y
-    else:
-        s1x, s1y = q0x, q0y
+    # A zero edge makes Q vanish at an end; dividing by t (or 1 − t) leaves the angle on
+    # (0, 1) unchanged and gives the limit at that end: Q = t·(b + a t), Q = (1 − t)·(c − a t).
+    # (twice: both edges of one shape can be zero, Q = t²·Q2 or (1 − t)²·Q0)
+    for _ in range(2):
+        if abs(cx) + abs(cy) <= tiny and abs(ax) + abs(ay) + abs(bx) + abs(by) > tiny:
+            cx, cy, bx, by, ax, ay = bx, by, ax, ay, 0.0, 0.0
+    for _ in range(2):
+        if abs(ax + bx + cx) + abs(ay + by + cy) <= tiny and abs(ax) + abs(ay) + abs(bx) + abs(by) > tiny:
+            bx, by, ax, ay = -ax, -ay, 0.0, 0.0
+    s0x, s0y = cx, cy
+    s1x, s1y = ax + bx + cx, ay + by + cy
     theta0 = math.atan2(s0y, s0x)
     collinear = abs(ay) <= tiny and abs(by) <= tiny and abs(cy) <= tiny
     fold = False

@@ -92,10 +92,8 @@ def matched_locations(corr: Correspondence, nseg_a: int, nseg_b: int) -> list[tu
                 out.append((la, lb))
         return out
     out = []
-    n = len(sb)
     for i, j in corr.pairs:
-        jj = (n - 1 - int(j)) if corr.reversed else int(j)
-        lb = at(sb, jj, nseg_b)
+        lb = at(sb, int(j), nseg_b)
         if corr.reversed:  # the same place on B traversed backwards
             lb = _norm((nseg_b - 1 - lb[0], 1.0 - lb[1]), nseg_b, False)
         out.append((at(sa, int(i), nseg_a), lb))

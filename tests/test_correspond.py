@@ -1,0 +1,402 @@
+"""Correspondence: the kernels against brute force, the invariants, pins, and compatible
+outlines."""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from vecblend import Contour, CorrespondenceError, parse_svg
+from vecblend.correspond import correspond
+from vecblend.correspond import _kernels as K
+from vecblend.correspond.compatible import make_compatible
+from vecblend.correspond.merge import align_offset, circle_positions, merge_order, resample
+from vecblend.correspond.work import DEFAULT_PARAMS, PURE_1992, WorkParams
+from vecblend.geometry.bezier import evaluate
+
+from . import naive
+from .conftest import SAMPLES
+
+RNG_SEEDS = range(6)
+
+
+def polygon(rng, k: int, noise: float = 0.35) -> np.ndarray:
+    """A random star-ish simple polygon."""
+    ang = np.sort(rng.uniform(0, 2 * np.pi, k))
+    r = 1 + noise * rng.uniform(-1, 1, k)
+    return np.column_stack([r * np.cos(ang), r * np.sin(ang)]) + rng.normal(0, 0.2, 2)
+
+
+def check_path(pairs: np.ndarray, m: int, n: int, closed: bool) -> None:
+    """A monotone path of unit steps covering every vertex of both."""
+    assert set(pairs[:, 0].tolist()) == set(range(m)) and set(pairs[:, 1].tolist()) == set(range(n))
+    if closed:
+        nxt = np.roll(pairs, -1, axis=0)
+        steps = np.column_stack([(nxt[:, 0] - pairs[:, 0]) % m, (nxt[:, 1] - pairs[:, 1]) % n])
+        assert steps.sum(axis=0).tolist() == [m, n]
+    else:
+        assert pairs[0].tolist() == [0, 0] and pairs[-1].tolist() == [m - 1, n - 1]
+        steps = np.diff(pairs, axis=0)
+    assert all(tuple(x) in ((1, 1), (1, 0), (0, 1)) for x in steps.tolist())
+
+
+def oracle_cost(c, a, b, closed: bool, params=DEFAULT_PARAMS) -> float:
+    """The brute-force model's work of the path the kernel found (paths may tie)."""
+    m, n = len(a), len(b)
+    nodes = [tuple(int(v) for v in c.pairs[0])]
+    for i, j in c.pairs[1:].tolist() + ([c.pairs[0].tolist()] if closed else []):
+        pi, pj = nodes[-1]
+        nodes.append((pi + (i - pi) % m, pj + (j - pj) % n))
+    return naive.path_cost(a, b, nodes, closed, params)
+
+
+# --- the bending term --------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_bend_work_matches_both_oracles(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    p = DEFAULT_PARAMS
+    for _ in range(40):
+        v = rng.normal(size=(4, 2))
+        zero = rng.integers(-1, 4)
+        if zero >= 0:
+            v[zero] = 0.0  # a collapsed edge in one shape
+        got = K.bend_work(*v.ravel(), p.vector())
+        want = naive.bend_exact(v[0], v[1], v[2], v[3], p)
+        assert got == pytest.approx(want, rel=1e-9, abs=1e-12)
+        dth, over, fold = naive.bend_sampled(v[0], v[1], v[2], v[3], p, samples=4001)
+        sampled = p.k_b * (dth + p.m_b * over) ** 2 + (p.p_b if fold else 0.0)
+        if abs(got - sampled) > 1e-3 * (1 + sampled):
+            # only borderline folds (tangent to the zero angle) may disagree
+            assert abs((got - sampled) % p.p_b) < 1e-2 or abs(abs(got - sampled) - p.p_b) < 1.0
+
+
+def test_bend_examples() -> None:
+    p = DEFAULT_PARAMS.vector()
+    # the same right angle in both shapes: no work
+    assert K.bend_work(1, 0, 0, 1, 1, 0, 0, 1, p) == 0.0
+    # a right angle opening to a straight line: (π/2)² and no fold
+    assert K.bend_work(1, 0, 0, 1, 1, 0, -1, 0, p) == pytest.approx((math.pi / 2) ** 2)
+    # turning one way round into the mirror image: the angle passes through zero: a fold
+    w = K.bend_work(1, 0, 0.2, 1, 1, 0, 0.2, -1, p)
+    assert w > 1000
+
+
+def test_stretch_work() -> None:
+    p = DEFAULT_PARAMS.vector()
+    assert K.stretch_work(1.0, 1.0, p) == 0.0
+    assert K.stretch_work(1.0, 3.0, p) == pytest.approx(4 / 2)  # |2|² / (0.5·1 + 0.5·3)
+    assert K.stretch_work(2.0, 0.0, p) == pytest.approx(4 / 1)  # a collapse: L0² / (c·L0)
+    assert K.stretch_work(0.0, 0.0, p) == 0.0
+
+
+# --- the least-work programme against brute force ---------------------------------------
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+def test_open_matches_brute_force(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    m, n = int(rng.integers(2, 6)), int(rng.integers(2, 6))
+    a, b = rng.normal(size=(m, 2)), rng.normal(size=(n, 2)) + 0.5
+    for params in (DEFAULT_PARAMS, PURE_1992):
+        kw = {f: getattr(params, f) for f in ("k_d", "perimeter")}
+        c = correspond(a, b, closed=False, **kw)
+        cost, nodes = naive.best_work(a, b, False, params)
+        assert c.cost == pytest.approx(cost, rel=1e-9)
+        assert oracle_cost(c, a, b, False, params) == pytest.approx(cost, rel=1e-9)
+        check_path(c.pairs, m, n, closed=False)
+
+
+def test_open_seven_by_seven() -> None:
+    rng = np.random.default_rng(42)
+    a, b = polygon(rng, 7)[:7], polygon(rng, 6)
+    c = correspond(a, b, closed=False)
+    cost, nodes = naive.best_work(a, b, False, DEFAULT_PARAMS)
+    assert c.cost == pytest.approx(cost, rel=1e-9) and oracle_cost(c, a, b, False) == pytest.approx(cost, rel=1e-9)
+
+
+@functools.lru_cache(maxsize=None)
+def closed_case(seed: int):
+    rng = np.random.default_rng(100 + seed)
+    m, n = int(rng.integers(3, 5)), int(rng.integers(3, 5))
+    a, b = polygon(rng, m), polygon(rng, n)
+    return a, b, naive.best_work(a, b, True, DEFAULT_PARAMS)
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+@pytest.mark.parametrize("start", ["exact", "fast"])
+def test_closed_matches_brute_force(seed: int, start: str) -> None:
+    a, b, (cost, nodes) = closed_case(seed)
+    m, n = len(a), len(b)
+    c = correspond(a, b, closed=True, start=start)
+    if start == "exact":
+        assert c.cost == pytest.approx(cost, rel=1e-9)
+    else:
+        assert c.cost >= cost * (1 - 1e-9)  # the fast search can only be worse, and here it is not
+        assert c.cost == pytest.approx(cost, rel=1e-9)
+    # the path the kernel found has that work in the brute-force model too
+    assert oracle_cost(c, a, b, True) == pytest.approx(cost, rel=1e-9)
+    check_path(c.pairs, m, n, closed=True)
+
+
+def test_pins_match_brute_force() -> None:
+    rng = np.random.default_rng(7)
+    a, b = rng.normal(size=(5, 2)), rng.normal(size=(5, 2))
+    pins = [(2, 3)]
+    c = correspond(a, b, closed=False, pins=pins)
+    cost, nodes = naive.best_work(a, b, False, DEFAULT_PARAMS, pins=pins)
+    assert c.cost == pytest.approx(cost, rel=1e-9) and oracle_cost(c, a, b, False) == pytest.approx(cost, rel=1e-9)
+    a, b = polygon(rng, 4), polygon(rng, 4)
+    pins = [(1, 3), (3, 1)]
+    c = correspond(a, b, closed=True, pins=pins)
+    cost, nodes = naive.best_work(a, b, True, DEFAULT_PARAMS, pins=pins)
+    assert c.cost == pytest.approx(cost, rel=1e-9) and oracle_cost(c, a, b, True) == pytest.approx(cost, rel=1e-9)
+
+
+def test_pins_are_honoured_on_large_inputs() -> None:
+    rng = np.random.default_rng(3)
+    a, b = polygon(rng, 60), polygon(rng, 45)
+    pins = [(5, 40), (30, 10)]
+    c = correspond(a, b, pins=pins)
+    for i, j in pins:
+        assert {int(y) for x, y in c.pairs if x == i} == {j}
+    # a point snaps to its nearest vertex
+    c2 = correspond(a, b, pins=[(a[5] + 1e-3, b[40])])
+    assert {int(y) for x, y in c2.pairs if x == 5} == {40}
+
+
+def test_pins_that_cross_are_refused() -> None:
+    rng = np.random.default_rng(4)
+    a, b = polygon(rng, 8), polygon(rng, 8)
+    with pytest.raises(CorrespondenceError, match="order"):
+        correspond(a, b, pins=[(1, 1), (3, 6), (5, 3)])
+    with pytest.raises(CorrespondenceError):
+        correspond(a, b, closed=False, pins=[(2, 5), (4, 1)])
+    with pytest.raises(CorrespondenceError, match="out of range"):
+        correspond(a, b, pins=[(20, 1)])
+
+
+# --- invariants ---------------------------------------------------------------------------
+
+
+def rotate(p: np.ndarray, ang: float) -> np.ndarray:
+    c, s = math.cos(ang), math.sin(ang)
+    return p @ np.array([[c, s], [-s, c]])
+
+
+@pytest.mark.parametrize("method", ["work", "merge"])
+@pytest.mark.parametrize("closed", [True, False])
+def test_rigid_motion_and_swap(method: str, closed: bool) -> None:
+    rng = np.random.default_rng(11)
+    a, b = polygon(rng, 23), polygon(rng, 17) * 1.3
+    base = correspond(a, b, method=method, closed=closed)
+    moved = correspond(rotate(a, 0.7) + [40, -3], rotate(b, 0.7) + [40, -3], method=method, closed=closed)
+    assert moved.cost == pytest.approx(base.cost, rel=1e-7)
+    assert {tuple(x) for x in moved.pairs.tolist()} == {tuple(x) for x in base.pairs.tolist()}
+    swapped = correspond(b, a, method=method, closed=closed)
+    assert swapped.cost == pytest.approx(base.cost, rel=1e-7)
+    if method == "work":
+        assert {tuple(x) for x in swapped.pairs[:, ::-1].tolist()} == {tuple(x) for x in base.pairs.tolist()}
+
+
+@pytest.mark.parametrize("method", ["work", "merge"])
+def test_self_correspondence_is_free_and_identity(method: str) -> None:
+    rng = np.random.default_rng(5)
+    a = polygon(rng, 30)
+    c = correspond(a, a, method=method)
+    assert c.cost == pytest.approx(0.0, abs=1e-12)
+    assert c.pairs.tolist() == [[i, i] for i in range(30)]
+
+
+@pytest.mark.parametrize("method", ["work", "merge"])
+def test_rolling_the_start_vertex(method: str) -> None:
+    rng = np.random.default_rng(6)
+    a, b = polygon(rng, 20), polygon(rng, 26)
+    base = correspond(a, b, method=method, start="exact") if method == "work" else correspond(a, b, method=method)
+    for k in (1, 7, 19):
+        rolled = (correspond(np.roll(a, k, axis=0), b, method=method, start="exact") if method == "work"
+                  else correspond(np.roll(a, k, axis=0), b, method=method))
+        if method == "work":
+            assert rolled.cost == pytest.approx(base.cost, rel=1e-9)
+            back = {((i - k) % 20, j) for i, j in rolled.pairs.tolist()}
+            assert back == {tuple(x) for x in base.pairs.tolist()}
+        else:
+            # the sampled alignment moves by whole samples: the cost agrees to sampling accuracy
+            assert rolled.cost == pytest.approx(base.cost, rel=0.05, abs=1e-3)
+
+
+def test_shared_part_stays_still() -> None:
+    """Sederberg & Greenwood's "the feet stay still": a part both shapes share maps onto
+    itself. A house whose roof changes keeps its walls and floor."""
+    walls = [(0, 0), (4, 0), (4, 3)]
+    a = np.array(walls + [(2, 5), (0, 3)], float)  # pointed roof
+    b = np.array(walls + [(3, 3.8), (1, 3.8), (0, 3)], float)  # flat-topped roof
+    c = correspond(a, b)
+    pairs = {tuple(x) for x in c.pairs.tolist()}
+    assert {(0, 0), (1, 1), (2, 2)} <= pairs
+    assert (4, 5) in pairs
+
+
+def test_travel_term_prevents_spinning() -> None:
+    """A square against itself rotated a quarter turn in place: the pure model is blind to
+    position and happily spins; the travel term keeps vertices near their partners."""
+    sq = np.array([(0, 0), (1, 0), (1, 1), (0, 1)], float)
+    moved = np.roll(sq, 1, axis=0)  # the same square, start vertex rolled
+    c = correspond(sq, moved)
+    assert {tuple(x) for x in c.pairs.tolist()} == {(0, 1), (1, 2), (2, 3), (3, 0)}
+
+
+def test_open_reverse() -> None:
+    a = np.array([(0, 0), (1, 0.2), (2, 0), (3, 0.3)], float)
+    b = a[::-1].copy() + [0, 0.1]
+    fwd = correspond(a, b, closed=False)
+    both = correspond(a, b, closed=False, allow_reverse=True)
+    assert both.reversed and both.cost < fwd.cost
+    assert both.pairs[0].tolist() == [0, 3] and both.pairs[-1].tolist() == [3, 0]
+
+
+def test_bad_arguments() -> None:
+    sq = np.zeros((4, 2))
+    with pytest.raises(ValueError, match="not a valid method"):
+        correspond(sq, sq, method="magic")
+    with pytest.raises(ValueError, match="shape"):
+        correspond(np.zeros(4), sq)
+    with pytest.raises(TypeError, match="unknown work parameter"):
+        correspond([(0, 0), (1, 0)], [(0, 0), (1, 1)], spring=3)
+    with pytest.raises(CorrespondenceError, match="zero length"):
+        correspond(sq, sq)
+    with pytest.raises(ValueError, match="c_s"):
+        WorkParams(c_s=0)
+
+
+# --- circle projection --------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", RNG_SEEDS)
+@pytest.mark.parametrize("closed", [True, False])
+def test_merge_matches_brute_force(seed: int, closed: bool) -> None:
+    rng = np.random.default_rng(200 + seed)
+    a, b = polygon(rng, int(rng.integers(3, 8))), polygon(rng, int(rng.integers(3, 8)))
+    k = 64
+    c = correspond(a, b, method="merge", closed=closed, samples=k)
+    u, v, cost = naive.merge_naive(a, b, closed, k)
+    assert c.cost == pytest.approx(cost, rel=1e-9, abs=1e-12)
+    np.testing.assert_allclose(c.positions[0], u, atol=1e-12)
+    np.testing.assert_allclose(c.positions[1], v, atol=1e-12)
+    # the merged path: every vertex of both, in order of circle position
+    check_path(c.pairs, len(a), len(b), closed)
+
+
+def test_merge_offset_is_the_brute_force_minimum() -> None:
+    rng = np.random.default_rng(9)
+    sa, sb = rng.normal(size=(50, 2)), rng.normal(size=(50, 2))
+    q, d = align_offset(sa, sb)
+    brute = [np.mean(np.sum((sa - np.roll(sb, -s, axis=0)) ** 2, axis=1)) for s in range(50)]
+    assert q == int(np.argmin(brute)) and d == pytest.approx(min(brute))
+
+
+def test_angle_mapping_and_star_shape_check() -> None:
+    sq = np.array([(0, 0), (2, 0), (2, 2), (0, 2)], float)
+    assert circle_positions(sq, True, "angle").tolist() == pytest.approx([0, 0.25, 0.5, 0.75])
+    c_shape = np.array([(0, 0), (3, 0), (3, 1), (1, 1), (1, 2), (3, 2), (3, 3), (0, 3)], float)
+    # a C has no point that sees all of it (its kernel is empty)
+    with pytest.raises(CorrespondenceError, match="not star-shaped"):
+        circle_positions(c_shape, True, "angle")
+    # an L is star-shaped from points near its corner, not from its far ends
+    ell = np.array([(0, 0), (3, 0), (3, 1), (1, 1), (1, 3), (0, 3)], float)
+    assert np.all(np.diff(circle_positions(ell, True, "angle", center=(0.5, 0.5))) > 0)
+    with pytest.raises(CorrespondenceError, match=r"\(2.8, 0.2\)"):
+        circle_positions(ell, True, "angle", center=(2.8, 0.2))
+
+
+def test_merge_order_is_monotone() -> None:
+    u = np.array([0.0, 0.3, 0.6])
+    v = np.array([0.1, 0.3, 0.9])
+    assert merge_order(u, v, False).tolist() == [[0, 0], [1, 1], [2, 1], [2, 2]]
+    # closed: A's vertex 0 meets the B vertex cyclically before it (at 0.9), 0.3 meets 0.3,
+    # and B's vertex at 0.9 also meets A's vertex at 0.6 before the path closes
+    assert merge_order(u, v, True).tolist() == [[0, 2], [0, 0], [1, 1], [2, 1], [2, 2]]
+    pts = np.array([(0, 0), (1, 0), (1, 1)], float)
+    assert resample(pts, circle_positions(pts, False), False, 3).tolist() == [[0, 0], [1, 0], [1, 1]]
+
+
+# --- compatible outlines --------------------------------------------------------------------
+
+
+def sample_points(c: Contour, k: int = 9) -> np.ndarray:
+    ts = np.linspace(0, 1, k)
+    return np.vstack([evaluate(s, ts) for s in c.segments])
+
+
+def distance_to(points: np.ndarray, c: Contour) -> float:
+    """Largest distance from the points to the curve (a dense polyline: error ~ sagitta)."""
+    dense = sample_points(c, 200)
+    p0, p1 = dense[:-1], dense[1:]
+    d = p1 - p0
+    L2 = np.maximum((d**2).sum(-1), 1e-300)
+    rel = points[:, None, :] - p0[None]
+    t = np.clip((rel * d[None]).sum(-1) / L2[None], 0, 1)
+    near = p0[None] + t[..., None] * d[None]
+    return float(np.sqrt(((points[:, None, :] - near) ** 2).sum(-1)).min(axis=1).max())
+
+
+def sample_contours() -> dict[str, Contour]:
+    out = {}
+    for name in ("heart", "star", "ring", "square-in-square"):
+        d = parse_svg((SAMPLES / f"{name}.svg").read_bytes())
+        out[name] = d.shapes[0].contours[0]
+    return out
+
+
+@pytest.mark.parametrize("method", ["work", "merge"])
+@pytest.mark.parametrize("pair", [("heart", "star"), ("ring", "star"), ("square-in-square", "heart"), ("star", "star")])
+def test_make_compatible_reproduces_inputs(method: str, pair: tuple[str, str]) -> None:
+    cs = sample_contours()
+    ca, cb = cs[pair[0]], cs[pair[1]]
+    a, b = make_compatible(ca, cb, method=method)
+    assert len(a) == len(b) and a.closed == b.closed
+    # the pieces trace the inputs exactly: every point of a piece lies on the input
+    size = max(np.ptp(ca.segments.reshape(-1, 2), axis=0).max(), np.ptp(cb.segments.reshape(-1, 2), axis=0).max())
+    assert distance_to(sample_points(a), ca) < 1e-3 * size
+    assert distance_to(sample_points(b), cb) < 1e-3 * size
+    # and cover them: every point of the input lies on the pieces
+    assert distance_to(sample_points(ca), a) < 1e-3 * size
+    assert distance_to(sample_points(cb), b) < 1e-3 * size
+    # curves stay curves, and unsplit segments are the input's own, bit for bit
+    if pair[0] == pair[1]:
+        assert np.array_equal(a.segments, ca.segments) and np.array_equal(b.segments, cb.segments)
+    # segment count stays near the inputs' total
+    assert len(a) <= len(ca) + len(cb) + 4
+    # consecutive pieces meet exactly
+    for c in (a, b):
+        assert np.array_equal(c.segments[1:, 0], c.segments[:-1, 3])
+
+
+def test_make_compatible_open_and_reversed() -> None:
+    a = Contour.polygon([(0, 0), (1, 1), (2, 0), (3, 1)], closed=False)
+    b = Contour(np.array([[[3, 0], [2, 2], [1, 2], [0, 0]]], float), closed=False)
+    ra, rb = make_compatible(a, b, allow_reverse=True)
+    assert len(ra) == len(rb) and not ra.closed
+    assert ra.segments[0, 0].tolist() == [0, 0] and ra.segments[-1, 3].tolist() == [3, 1]
+    # b was matched backwards: its pieces run from (0, 0) to (3, 0)
+    assert rb.segments[0, 0].tolist() == [0, 0] and rb.segments[-1, 3].tolist() == [3, 0]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(3, 12), st.integers(3, 12), st.integers(0, 10_000), st.sampled_from(["work", "merge"]))
+def test_make_compatible_property(m: int, n: int, seed: int, method: str) -> None:
+    rng = np.random.default_rng(seed)
+    ca = Contour.polygon(polygon(rng, m))
+    cb = Contour.polygon(polygon(rng, n) * 3 + 2)
+    a, b = make_compatible(ca, cb, method=method)
+    assert len(a) == len(b)
+    assert distance_to(sample_points(a, 5), ca) < 1e-9 * 10
+    assert distance_to(sample_points(ca, 5), a) < 1e-9 * 10
+    assert distance_to(sample_points(b, 5), cb) < 1e-9 * 50
+    assert distance_to(sample_points(cb, 5), b) < 1e-9 * 50
