@@ -107,36 +107,24 @@ def search_exhaustive(prep: Prepared) -> Path:
 
 
 def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) -> Path:
-    """Maes' divide and conquer to estimate every start, then exact rescoring of the best."""
+    """Maes' divide and conquer (in the kernel) to estimate every start, then exact
+    rescoring of the best few, each inside the band between its neighbours' paths."""
     n = prep.n
     lat = Lattice(prep, doubled=True)
-    rows = lat.rows
-    est = np.full(n, np.inf)
-    lo0, hi0 = lat.full_band(0)
-    p0 = lat.run(0, lo0, hi0, -1)
-    assert p0 is not None
-    est[0] = p0.cost
-    b0 = p0.row_bounds(rows)
-    bn = (b0[0] + n, b0[1] + n)  # the same path from start column n
-    stack = [(0, b0, n, bn)]
-    while stack:
-        jl, bl, jh, bh = stack.pop()
-        if jh - jl <= 1:
-            continue
-        mid = (jl + jh) // 2
-        lo = bl[0].copy()
-        hi = bh[1].copy()
-        path = lat.run(mid, lo, hi, -1)
-        if path is None:  # pragma: no cover - the band always holds a path
-            continue
-        est[mid] = path.cost
-        bm = path.row_bounds(rows)
-        stack.append((jl, bl, mid, bm))
-        stack.append((mid, bm, jh, bh))
-    order = np.argsort(est, kind="stable")[: max(1, candidates)]
+    est = np.empty(n + 1)
+    blo = np.empty((n + 1, lat.rows), dtype=np.int64)
+    bhi = np.empty((n + 1, lat.rows), dtype=np.int64)
+    p = prep
+    status = K.start_estimates(p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, lat.cost, lat.back, lat.path, est, blo, bhi)
+    if status != K.OK:  # pragma: no cover - the band always holds a path
+        raise CorrespondenceError(f"start_estimates failed with status {status}")
     best = None
-    for c0 in order:
-        path = lat.exact_closed(int(c0))
+    for c0 in np.argsort(est[:n], kind="stable")[: max(1, candidates)]:
+        c0 = int(c0)
+        if c0 == 0:
+            c0 = n  # start column n is B's vertex 0 too, and has neighbours on both sides
+        right = bhi[c0 + 1] if c0 + 1 <= n else np.minimum(bhi[1] + n, 2 * n)
+        path = lat.exact_closed(c0, blo[c0 - 1].copy(), np.ascontiguousarray(right))
         if path is not None and (best is None or path.cost < best.cost):
             best = path
     assert best is not None
