@@ -25,6 +25,10 @@ from .model import (
     RadialGradient,
     Shape,
 )
+from .correspond.compatible import make_compatible
+from .correspond.core import Correspondence, correspond
+from .interpolate.schedule import Schedule
+from .morph import Morph, morph
 from .render.raster import render_array, render_png
 from .svg.read import parse_svg, read_svg
 from .svg.write import to_svg, write_svg
@@ -34,19 +38,25 @@ __version__ = "0.1.0"
 __all__ = [
     "Color",
     "Contour",
+    "Correspondence",
     "CorrespondenceError",
     "Drawing",
     "GradientStop",
     "Group",
     "IncompatibleError",
     "LinearGradient",
+    "Morph",
     "OutputError",
     "Paint",
     "RadialGradient",
     "RenderError",
     "SVGError",
+    "Schedule",
     "Shape",
     "VecblendError",
+    "correspond",
+    "make_compatible",
+    "morph",
     "parse_svg",
     "read_svg",
     "render_array",

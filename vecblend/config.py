@@ -37,3 +37,16 @@ WORK_START_CANDIDATES = 4
 MERGE_SAMPLES = 512
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.
 SAMPLE_TOLERANCE = 0.004
+
+# --- Pairing ------------------------------------------------------------------------------
+#: Weight of |log(area ratio)| against centroid distance (in viewBox-normalised units).
+PAIR_SIZE_WEIGHT = 0.1
+#: Weight of the OKLab distance between fill colours when pairing shapes.
+PAIR_COLOUR_WEIGHT = 0.3
+#: Cost of leaving a shape or contour without a partner.
+PAIR_UNMATCHED = 0.5
+
+# --- Vertex paths -----------------------------------------------------------------------
+#: Floor of the closing weights of the intrinsic path, relative to the mean edge length,
+#: so that a pure rotation (no length changes) is not singular.
+INTRINSIC_WEIGHT_FLOOR = 0.05

@@ -1,0 +1,139 @@
+"""Pairing shapes of two drawings, and contours within paired shapes.
+
+Both are minimum-cost assignments (scipy's ``linear_sum_assignment``, the Hungarian
+method) over features measured in each drawing's own viewBox normalised to the unit
+square, so that two icons of different sizes still pair by where things are:
+
+* shapes: centroid distance, size (log of the area ratio), fill colour (OKLab distance);
+* contours: role first — an outline pairs with an outline, a hole with a hole, an open
+  path with an open path, never across — then centroid distance and size.
+
+Anything whose best partner costs more than leaving it alone (``config.PAIR_UNMATCHED``)
+stays unmatched: an unmatched contour grows from, or shrinks to, a point (see
+:mod:`vecblend.morph`), an unmatched shape fades.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .. import config
+from ..color import srgb_to_oklab
+from ..geometry.polygon import centroid, contour_roles, flatten, signed_area
+from ..model import Color, Drawing, Shape
+
+__all__ = ["ShapeInfo", "shape_info", "pair_shapes", "pair_contours", "assign"]
+
+BIG = 1e9
+
+
+@dataclass(frozen=True)
+class ShapeInfo:
+    roles: list[str]
+    centroids: NDArray[np.float64]  # per contour, normalised
+    areas: NDArray[np.float64]  # per contour, |area| normalised
+    centroid: NDArray[np.float64]
+    area: float
+    colour: NDArray[np.float64] | None
+
+
+def _normaliser(d: Drawing):
+    x, y, w, h = d.view_box  # type: ignore[misc]
+    s = 1.0 / max(w, h)
+    return lambda p: (np.asarray(p) - [x, y]) * s, s
+
+
+def _paint_colour(shape: Shape) -> NDArray[np.float64] | None:
+    src = shape.paint.fill if shape.paint.fill is not None else shape.paint.stroke
+    if isinstance(src, Color):
+        c = src
+    elif src is not None and hasattr(src, "stops"):
+        c = src.stops[len(src.stops) // 2].color
+    else:
+        return None
+    return srgb_to_oklab(np.array([c.r, c.g, c.b]))
+
+
+def shape_info(d: Drawing, shape: Shape) -> ShapeInfo:
+    norm, s = _normaliser(d)
+    roles = contour_roles(shape.contours, shape.paint.fill_rule) if shape.paint.fill is not None else [
+        "open" if not c.closed else "outer" for c in shape.contours
+    ]
+    pts = [norm(flatten(c)) for c in shape.contours]
+    cents = np.array([centroid(p) for p in pts])
+    areas = np.array([abs(signed_area(p)) if c.closed else float(np.ptp(p, axis=0).max()) ** 2 * 1e-3
+                      for p, c in zip(pts, shape.contours)])
+    sign = np.array([-1.0 if r == "hole" else 1.0 for r in roles])
+    total = float(np.sum(sign * areas))
+    weights = np.where(sign > 0, areas, 0.0)
+    cen = (cents * weights[:, None]).sum(0) / weights.sum() if weights.sum() > 0 else cents.mean(0)
+    return ShapeInfo(roles, cents, areas, cen, max(total, float(areas.max()) * 1e-3), _paint_colour(shape))
+
+
+def assign(cost: NDArray[np.float64], unmatched: float) -> list[tuple[int, int]]:
+    """Pairs (i, j) of a minimum-cost assignment where leaving a row or column alone costs
+    ``unmatched``; entries at or above BIG are never paired."""
+    from scipy.optimize import linear_sum_assignment
+
+    m, n = cost.shape
+    if m == 0 or n == 0:
+        return []
+    big = np.full((m + n, n + m), 0.0)
+    big[:m, :n] = np.minimum(cost, BIG)
+    big[:m, n:] = np.where(np.eye(m, dtype=bool), unmatched, BIG)
+    big[m:, :n] = np.where(np.eye(n, dtype=bool), unmatched, BIG)
+    rows, cols = linear_sum_assignment(big)
+    return [(int(i), int(j)) for i, j in zip(rows, cols) if i < m and j < n and cost[i, j] < BIG]
+
+
+def pair_shapes(
+    shapes_a: list[Shape], shapes_b: list[Shape], infos_a: list[ShapeInfo], infos_b: list[ShapeInfo]
+) -> list[tuple[int, int]]:
+    """Pairs of shape indices (A, B)."""
+    m, n = len(infos_a), len(infos_b)
+    cost = np.zeros((m, n))
+    for i, ia in enumerate(infos_a):
+        for j, ib in enumerate(infos_b):
+            sa, sb = shapes_a[i], shapes_b[j]
+            filled_a, filled_b = sa.paint.fill is not None, sb.paint.fill is not None
+            if filled_a != filled_b and not (sa.paint.stroke is not None and sb.paint.stroke is not None):
+                cost[i, j] = BIG
+                continue
+            c = float(np.hypot(*(ia.centroid - ib.centroid)))
+            c += config.PAIR_SIZE_WEIGHT * abs(np.log(ia.area / ib.area))
+            if ia.colour is not None and ib.colour is not None:
+                c += config.PAIR_COLOUR_WEIGHT * float(np.linalg.norm(ia.colour - ib.colour))
+            cost[i, j] = c
+    if m == 1 and n == 1 and cost[0, 0] < BIG:
+        return [(0, 0)]
+    return assign(cost, config.PAIR_UNMATCHED)
+
+
+def pair_contours(ia: ShapeInfo, ib: ShapeInfo) -> list[tuple[int, int]]:
+    """Pairs of contour indices within two paired shapes; roles never mix."""
+    m, n = len(ia.roles), len(ib.roles)
+    cost = np.full((m, n), BIG)
+    for i in range(m):
+        for j in range(n):
+            if ia.roles[i] != ib.roles[j]:
+                continue
+            c = float(np.hypot(*(ia.centroids[i] - ib.centroids[j])))
+            c += config.PAIR_SIZE_WEIGHT * abs(np.log(max(ia.areas[i], 1e-12) / max(ib.areas[j], 1e-12)))
+            cost[i, j] = c
+    # one outline each: always pair them, however far apart
+    outers_a = [i for i, r in enumerate(ia.roles) if r == "outer"]
+    outers_b = [j for j, r in enumerate(ib.roles) if r == "outer"]
+    pairs = assign(cost, config.PAIR_UNMATCHED)
+    if not any(ia.roles[i] == "outer" for i, _ in pairs) and outers_a and outers_b:
+        i = max(outers_a, key=lambda k: ia.areas[k])
+        j = max(outers_b, key=lambda k: ib.areas[k])
+        pairs = [(i, j)] + [(p, q) for p, q in assign(np.delete(np.delete(cost, i, 0), j, 1), config.PAIR_UNMATCHED)]
+        # indices of the reduced problem back to the full one
+        fixed = [(i, j)]
+        for p, q in pairs[1:]:
+            fixed.append((p + (p >= i), q + (q >= j)))
+        pairs = fixed
+    return pairs

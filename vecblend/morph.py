@@ -1,0 +1,318 @@
+"""Morphing whole drawings: pair, align, make compatible, then blend on a schedule.
+
+The pipeline of the course notes (Gomes, Darsa, Costa & Velho): a morph is a geometric
+alignment followed by a blend of shape and attributes, each on its own timing.
+
+1. Shapes of A pair with shapes of B, and contours within paired shapes with each other
+   (:mod:`vecblend.correspond.pairing`). Contours are oriented first — outlines one way,
+   holes the other, as their fill rule makes them — so an outline never pairs with a hole
+   and nothing turns inside out.
+2. Each contour pair is matched (``method``: least work or circle projection) and rebuilt
+   as compatible outlines (:func:`vecblend.correspond.compatible.make_compatible`).
+3. Unmatched contours grow from or shrink to a point: the point where the shape's matched
+   contours carry the contour's centroid (the least-squares affine map between the
+   matched outlines), so a vanishing hole stays inside its moving outline; a contour with
+   no matched sibling uses its own centroid. Unmatched shapes shrink to their centroid
+   and fade out (or grow and fade in).
+4. ``Morph.at(t)`` interpolates the outlines (``path``: linear or intrinsic) with the
+   schedule's shape progress and the paint (OKLab colours, opacities, widths, dashes,
+   gradients) with its paint progress.
+
+Group opacity is folded into each shape's opacity, and clip groups are not carried
+(both noted in :meth:`Morph.report`): exact for the flat drawings icon sets use.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal, Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .correspond.compatible import make_compatible
+from .correspond.core import METHODS, _choice
+from .correspond.pairing import ShapeInfo, pair_contours, pair_shapes, shape_info
+from .geometry.polygon import centroid, fit_affine, flatten, signed_area
+from .interpolate.paint import blend_paint, fade
+from .interpolate.paths import PATHS, intrinsic, linear
+from .interpolate.schedule import Schedule
+from .model import Contour, Drawing, Paint, Shape, apply_affine
+
+__all__ = ["Morph", "morph"]
+
+
+@dataclass
+class _ContourTrack:
+    a: NDArray[np.float64]  # (k, 4, 2) compatible segments
+    b: NDArray[np.float64]
+    closed: bool
+    kind: str  # "matched", "shrinks", "grows"
+    cost: float = 0.0
+
+
+@dataclass
+class _ShapeTrack:
+    a_index: int | None
+    b_index: int | None
+    paint_a: Paint
+    paint_b: Paint
+    transform_a: tuple
+    transform_b: tuple
+    contours: list[_ContourTrack] = field(default_factory=list)
+    fade: str | None = None  # "out" (only in A) or "in" (only in B)
+    id: str | None = None
+
+
+def _flat_opacity(d: Drawing, s: Shape) -> Paint:
+    """The shape's paint with its groups' opacity folded in."""
+    op = 1.0
+    for g in s.groups:
+        op *= d.groups[g].opacity
+    if op == 1.0:
+        return s.paint
+    from dataclasses import replace
+
+    return replace(s.paint, opacity=s.paint.opacity * op)
+
+
+def _oriented(c: Contour, role: str) -> Contour:
+    """Outlines positive (clockwise on screen), holes negative."""
+    if not c.closed or role == "open":
+        return c
+    a = signed_area(flatten(c))
+    if (role == "outer" and a < 0) or (role == "hole" and a > 0):
+        return c.reversed()
+    return c
+
+
+def _point_contour(c: Contour, p: NDArray[np.float64]) -> NDArray[np.float64]:
+    return np.broadcast_to(p, c.segments.shape).copy()
+
+
+def _ordered(pairs: list[tuple[int | None, int | None]], nb: int) -> list[tuple[int | None, int | None]]:
+    """Painting order: A's order, with B-only shapes after the shape that precedes them in B."""
+    a_side = sorted([p for p in pairs if p[0] is not None], key=lambda p: p[0])  # type: ignore[arg-type, return-value]
+    b_only = sorted([p for p in pairs if p[0] is None], key=lambda p: p[1])  # type: ignore[arg-type, return-value]
+    out = list(a_side)
+    for p in b_only:
+        j = p[1]
+        # after the last entry whose B index is below j
+        pos = 0
+        for k, q in enumerate(out):
+            if q[1] is not None and q[1] < j:  # type: ignore[operator]
+                pos = k + 1
+        out.insert(pos, p)
+    return out
+
+
+class Morph:
+    """A morph between two drawings; sample it at any t in [0, 1] with :meth:`at`."""
+
+    def __init__(self, a: Drawing, b: Drawing, tracks: list[_ShapeTrack], path: str, schedule: Schedule, notes: list[str]):
+        self.a = a
+        self.b = b
+        self.tracks = tracks
+        self.path = path
+        self.schedule = schedule
+        self.notes = notes
+
+    def at(self, t: float) -> Drawing:
+        """The in-between drawing at time t (0 gives A, 1 gives B)."""
+        t = float(t)
+        if not 0.0 <= t <= 1.0:
+            raise ValueError(f"t must be in [0, 1], got {t!r}")
+        ts = self.schedule.shape_t(t)
+        tp = self.schedule.paint_t(t)
+        shapes = []
+        for tr in self.tracks:
+            contours = []
+            for c in tr.contours:
+                if self.path == "intrinsic":
+                    seg = intrinsic(c.a, c.b, ts, c.closed)
+                else:
+                    seg = linear(c.a, c.b, ts)
+                if np.all(seg == seg[0, 0]):
+                    continue  # collapsed to a point: nothing to draw
+                contours.append(Contour(seg, c.closed))
+            if not contours:
+                continue
+            paint = blend_paint(tr.paint_a, tr.paint_b, tp)
+            if tr.fade == "out":
+                paint = fade(paint, 1.0 - tp)
+            elif tr.fade == "in":
+                paint = fade(paint, tp)
+            if not paint.visible:
+                continue
+            transform = tuple((1 - ts) * u + ts * v for u, v in zip(tr.transform_a, tr.transform_b)) if 0 < ts < 1 else (
+                tr.transform_a if ts <= 0 else tr.transform_b)
+            shapes.append(Shape(tuple(contours), paint, transform, (), tr.id))  # type: ignore[arg-type]
+        lerp = lambda u, v: u if t == 0 else v if t == 1 else (1 - t) * u + t * v  # noqa: E731
+        vb = tuple(lerp(u, v) for u, v in zip(self.a.view_box, self.b.view_box))  # type: ignore[arg-type]
+        return Drawing(
+            tuple(shapes),
+            width=lerp(self.a.width, self.b.width),
+            height=lerp(self.a.height, self.b.height),
+            view_box=vb,  # type: ignore[arg-type]
+            preserve_aspect_ratio=self.a.preserve_aspect_ratio if t < 0.5 else self.b.preserve_aspect_ratio,
+        )
+
+    def frames(self, n: int) -> list[Drawing]:
+        """``n`` drawings at evenly spaced t from 0 to 1 inclusive."""
+        if n < 2:
+            raise ValueError(f"a morph needs at least 2 frames, got {n}")
+        return [self.at(k / (n - 1)) for k in range(n)]
+
+    def report(self) -> dict[str, Any]:
+        """What was paired with what, at what cost, and what grew or vanished."""
+        shapes = []
+        for tr in self.tracks:
+            shapes.append(
+                {
+                    "a": tr.a_index,
+                    "b": tr.b_index,
+                    "fade": tr.fade,
+                    "contours": [{"kind": c.kind, "segments": len(c.a), "cost": c.cost} for c in tr.contours],
+                }
+            )
+        return {"path": self.path, "shapes": shapes, "notes": list(self.notes)}
+
+
+def _affine_between(tracks: list[_ContourTrack]) -> tuple | None:
+    src = [c.a[:, 0] for c in tracks if c.kind == "matched"]
+    dst = [c.b[:, 0] for c in tracks if c.kind == "matched"]
+    if not src:
+        return None
+    return fit_affine(np.vstack(src), np.vstack(dst))
+
+
+def morph(
+    a: Drawing,
+    b: Drawing,
+    *,
+    method: Literal["work", "merge"] = "work",
+    path: Literal["linear", "intrinsic"] = "linear",
+    schedule: Schedule | None = None,
+    pairing: Sequence[tuple[int | None, int | None]] | None = None,
+    **params: Any,
+) -> Morph:
+    """Prepare a morph from drawing ``a`` to drawing ``b``.
+
+    Parameters
+    ----------
+    method : correspondence method, ``"work"`` or ``"merge"``.
+    path : vertex paths, ``"linear"`` or ``"intrinsic"``.
+    schedule : :class:`~vecblend.interpolate.schedule.Schedule` (shape and paint easing).
+    pairing : explicit shape pairs ``(i, j)``; ``(i, None)`` makes shape i of A vanish and
+        ``(None, j)`` makes shape j of B appear. Shapes not named are paired automatically.
+    **params : passed to :func:`vecblend.correspond.correspond` (work constants, tolerance).
+
+    Examples
+    --------
+    >>> from vecblend import parse_svg
+    >>> sq = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><rect width="8" height="8"/></svg>')
+    >>> ci = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><circle cx="5" cy="5" r="4"/></svg>')
+    >>> m = morph(sq, ci)
+    >>> len(m.at(0.5).shapes)
+    1
+    """
+    _choice("method", method, METHODS)
+    _choice("vertex path", path, PATHS)
+    if not isinstance(a, Drawing) or not isinstance(b, Drawing):
+        raise TypeError("morph takes two Drawings (see vecblend.read_svg)")
+    schedule = schedule or Schedule()
+    notes: list[str] = []
+    if any(s.groups for s in a.shapes) or any(s.groups for s in b.shapes):
+        notes.append("group opacity folded into each shape's opacity; clip groups dropped")
+    infos_a = [shape_info(a, s) for s in a.shapes]
+    infos_b = [shape_info(b, s) for s in b.shapes]
+    pairs = _shape_pairs(a, b, infos_a, infos_b, pairing)
+    tracks = []
+    for i, j in _ordered(pairs, len(b.shapes)):
+        sa = a.shapes[i] if i is not None else None
+        sb = b.shapes[j] if j is not None else None
+        if sa is not None and sb is not None:
+            tracks.append(_pair_track(a, b, i, j, infos_a[i], infos_b[j], method, params))  # type: ignore[index]
+        else:
+            tracks.append(_lone_track(a if sa is not None else b, i if sa is not None else j, sa is not None))  # type: ignore[arg-type]
+    return Morph(a, b, tracks, path, schedule, notes)
+
+
+def _shape_pairs(a, b, infos_a, infos_b, pairing) -> list[tuple[int | None, int | None]]:
+    """The caller's pairs, then automatic pairs among the shapes they leave out."""
+    m, n = len(a.shapes), len(b.shapes)
+    fixed: list[tuple[int | None, int | None]] = []
+    used_a: set[int] = set()
+    used_b: set[int] = set()
+    for p in pairing or ():
+        i, j = p
+        if (i is not None and not 0 <= i < m) or (j is not None and not 0 <= j < n):
+            raise ValueError(f"pairing {p!r} names a shape that does not exist (A has {m}, B has {n})")
+        if i in used_a or j in used_b:
+            raise ValueError(f"pairing {p!r} uses a shape twice")
+        fixed.append((i, j))
+        if i is not None:
+            used_a.add(i)
+        if j is not None:
+            used_b.add(j)
+    rest_a = [i for i in range(m) if i not in used_a]
+    rest_b = [j for j in range(n) if j not in used_b]
+    sub = pair_shapes([a.shapes[i] for i in rest_a], [b.shapes[j] for j in rest_b],
+                      [infos_a[i] for i in rest_a], [infos_b[j] for j in rest_b])
+    auto = [(rest_a[i], rest_b[j]) for i, j in sub]
+    paired_a = {i for i, _ in auto} | used_a
+    paired_b = {j for _, j in auto} | used_b
+    out = fixed + auto
+    out += [(i, None) for i in range(m) if i not in paired_a]
+    out += [(None, j) for j in range(n) if j not in paired_b]
+    return out
+
+
+def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str, params) -> _ShapeTrack:
+    sa, sb = a.shapes[i], b.shapes[j]
+    ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
+    cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
+    cpairs = pair_contours(ia, ib)
+    tracks: list[_ContourTrack] = []
+    for p, q in cpairs:
+        kw = dict(params)
+        if not ca[p].closed:
+            kw.setdefault("allow_reverse", True)
+        xa, xb = make_compatible(ca[p], cb[q], method=method, **kw)
+        tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched"))
+    fwd = _affine_between(tracks)
+    back = None
+    if fwd is not None:
+        src = np.vstack([c.b[:, 0] for c in tracks])
+        dst = np.vstack([c.a[:, 0] for c in tracks])
+        back = fit_affine(src, dst)
+    done_a = {p for p, _ in cpairs}
+    done_b = {q for _, q in cpairs}
+    for p, c in enumerate(ca):
+        if p in done_a:
+            continue
+        cen = centroid(flatten(c))
+        target = apply_affine(fwd, cen) if fwd is not None else cen
+        tracks.append(_ContourTrack(c.segments.copy(), _point_contour(c, target), c.closed, "shrinks"))
+    for q, c in enumerate(cb):
+        if q in done_b:
+            continue
+        cen = centroid(flatten(c))
+        source = apply_affine(back, cen) if back is not None else cen
+        tracks.append(_ContourTrack(_point_contour(c, source), c.segments.copy(), c.closed, "grows"))
+    return _ShapeTrack(i, j, _flat_opacity(a, sa), _flat_opacity(b, sb), sa.transform, sb.transform, tracks, None, sa.id or sb.id)
+
+
+def _lone_track(d: Drawing, k: int, in_a: bool) -> _ShapeTrack:
+    s = d.shapes[k]
+    tracks = []
+    for c in s.contours:
+        cen = centroid(flatten(c))
+        pt = _point_contour(c, cen)
+        seg = c.segments.copy()
+        tracks.append(_ContourTrack(seg if in_a else pt, pt if in_a else seg, c.closed, "shrinks" if in_a else "grows"))
+    p = _flat_opacity(d, s)
+    return _ShapeTrack(
+        k if in_a else None, None if in_a else k, p, p, s.transform, s.transform, tracks, "out" if in_a else "in", s.id
+    )
+
