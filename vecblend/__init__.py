@@ -25,15 +25,37 @@ from .model import (
     RadialGradient,
     Shape,
 )
-from .correspond.compatible import make_compatible
-from .correspond.core import Correspondence, correspond
-from .interpolate.schedule import Schedule
-from .morph import Morph, morph
 from .render.raster import render_array, render_png
 from .svg.read import parse_svg, read_svg
 from .svg.write import to_svg, write_svg
 
 __version__ = "0.1.0"
+
+# Correspondence and morphing need numba; they load on first use, so that reading and
+# rendering (``vecblend render``) never pay for it.
+_LAZY = {
+    "correspond": ("vecblend.correspond.core", "correspond"),
+    "Correspondence": ("vecblend.correspond.core", "Correspondence"),
+    "make_compatible": ("vecblend.correspond.compatible", "make_compatible"),
+    "morph": ("vecblend.morph", "morph"),
+    "Morph": ("vecblend.morph", "Morph"),
+    "Schedule": ("vecblend.interpolate.schedule", "Schedule"),
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        module, attr = _LAZY[name]
+        value = getattr(importlib.import_module(module), attr)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'vecblend' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
 
 __all__ = [
     "Color",

@@ -10,7 +10,7 @@ from .render.raster import render_png
 from .svg.read import read_svg
 from .svg.write import fmt
 
-__all__ = ["render_file", "describe", "read_svg"]
+__all__ = ["render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size"]
 
 
 def render_file(
@@ -66,3 +66,56 @@ def describe(d: Drawing) -> str:
             f"bounds {_bounds(s.bounds())}, {paint}"
         )
     return "\n".join(lines)
+
+
+def parse_size(text: str | None) -> tuple[int | None, int | None] | None:
+    """``"512"`` (width; height keeps the aspect ratio) or ``"640x480"``."""
+    if text is None:
+        return None
+    parts = text.lower().split("x")
+    try:
+        vals = [int(p) for p in parts]
+    except ValueError:
+        raise ValueError(f"size must be W or WxH in pixels, got {text!r}") from None
+    if len(vals) not in (1, 2) or any(v <= 0 for v in vals):
+        raise ValueError(f"size must be W or WxH in positive pixels, got {text!r}")
+    return (vals[0], vals[1] if len(vals) == 2 else None)
+
+
+def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease: str | None, features=None):
+    from .interpolate.schedule import TEMPLATE, Schedule
+    from .morph import morph
+
+    if paint_ease == "template":
+        schedule = Schedule(shape=ease or TEMPLATE.shape, paint=TEMPLATE.paint)
+    else:
+        schedule = Schedule(shape=ease or "linear", paint=paint_ease or ease or "linear")
+    kw = {}
+    if features is not None:
+        kw["features"] = features
+    return morph(read_svg(a_path), read_svg(b_path), method=method, path=path, schedule=schedule, **kw)  # type: ignore[arg-type]
+
+
+def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", ease=None, paint_ease=None, **kw) -> None:
+    """Write the in-between at t as SVG (or PNG, by the output's extension)."""
+    from .svg.write import to_svg
+
+    m = _morph(a_path, b_path, method, path, ease, paint_ease, kw.get("features"))
+    d = m.at(t)
+    if os.fspath(out).lower().endswith(".png"):
+        size = kw.get("size") or (None, None)
+        atomic_write(out, render_png(d, *size, background=kw.get("background")))
+    else:
+        atomic_write(out, to_svg(d).encode())
+
+
+def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None, paint_ease=None, frames=30,
+                size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
+                progress=False, features=None) -> str:
+    """Morph two SVG files and write the animation; returns the kind of output written."""
+    from .render.animation import output_kind, write_animation
+
+    output_kind(os.fspath(out))  # refuse an unknown extension before any work
+    m = _morph(a_path, b_path, method, path, ease, paint_ease, features)
+    return write_animation(m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop, pingpong=pingpong,
+                           background=background, frame_format=frame_format, progress=progress)

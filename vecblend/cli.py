@@ -9,6 +9,11 @@ from .errors import VecblendError
 
 EPILOG = """\
 examples:
+  vecblend morph heart.svg star.svg -o morph.gif --frames 40 --size 256
+  vecblend morph a.svg b.svg -o frames/ --format png --size 512x512
+  vecblend morph a.svg b.svg -o morph.svg --pingpong          (animated SVG, plays in browsers)
+  vecblend morph a.svg b.svg -o morph.html                    (a page with a t slider)
+  vecblend frame a.svg b.svg --t 0.5 -o middle.svg
   vecblend render icon.svg -o icon.png --width 512
   vecblend render logo.svg -o logo.png --width 800 --height 600 --background white
   vecblend info drawing.svg
@@ -38,6 +43,43 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--width", type=int, metavar="W", help="canvas width in pixels")
     r.add_argument("--height", type=int, metavar="H", help="canvas height in pixels")
     r.add_argument("--background", metavar="COLOUR", help="any CSS colour (default: transparent)")
+    def blend_options(q: argparse.ArgumentParser) -> None:
+        q.add_argument("a", metavar="A.svg")
+        q.add_argument("b", metavar="B.svg")
+        q.add_argument("--method", choices=["work", "merge"], default="work",
+                       help="correspondence: least work (Sederberg-Greenwood, default) or circle projection")
+        q.add_argument("--path", choices=["linear", "intrinsic"], default="linear",
+                       help="vertex paths: straight lines (default) or intrinsic (keeps edge lengths and angles)")
+        q.add_argument("--ease", metavar="EASING", help="shape timing: linear, ease-in-out, cubic-bezier(x1,y1,x2,y2), steps(n), ...")
+        q.add_argument("--paint-ease", metavar="EASING",
+                       help="paint timing (default: as --ease); 'template' keeps colour still at both ends")
+
+    f = sub.add_parser(
+        "frame",
+        help="write one in-between of two SVG files",
+        description="Write the in-between of A.svg and B.svg at time t (0 is A, 1 is B) as SVG, or PNG by extension.",
+    )
+    blend_options(f)
+    f.add_argument("--t", type=float, default=0.5, help="time in [0, 1] (default 0.5)")
+    f.add_argument("-o", "--output", metavar="OUT.svg", required=True)
+    f.add_argument("--size", metavar="W[xH]", help="pixel size for PNG output")
+    f.add_argument("--background", metavar="COLOUR", help="background for PNG output")
+    mo = sub.add_parser(
+        "morph",
+        help="morph two SVG files into an animation or frames",
+        description="Morph A.svg into B.svg. OUT picks the form: a folder (numbered SVG frames, or PNG with "
+        "--format png), .gif, .png (APNG), .webp, .mp4/.webm (needs vecblend[video]), .svg (one animated SVG, "
+        "SMIL) or .html (a page with the animation and a t slider).",
+    )
+    blend_options(mo)
+    mo.add_argument("-o", "--output", metavar="OUT", required=True)
+    mo.add_argument("--frames", type=int, default=30, metavar="N", help="frames from A to B inclusive (default 30)")
+    mo.add_argument("--size", metavar="W[xH]", help="pixel size of raster output (default: the drawing's size)")
+    mo.add_argument("--fps", type=float, default=30.0, help="frames per second (default 30)")
+    mo.add_argument("--loop", action=argparse.BooleanOptionalAction, default=True, help="loop forever (default) or play once")
+    mo.add_argument("--pingpong", action="store_true", help="play forwards then backwards")
+    mo.add_argument("--format", choices=["svg", "png"], default="svg", help="frame files in a folder (default svg)")
+    mo.add_argument("--background", metavar="COLOUR", help="background colour (GIF and video default to white)")
     i = sub.add_parser(
         "info",
         help="describe an SVG file: shapes, contours, segments, bounds, paints",
@@ -57,6 +99,17 @@ def main(argv: list[str] | None = None) -> int:
             api.render_file(args.input, args.output, width=args.width, height=args.height, background=args.background)
         elif args.command == "info":
             print(api.describe(api.read_svg(args.input)))
+        elif args.command == "frame":
+            api.frame_file(args.a, args.b, args.t, args.output, method=args.method, path=args.path, ease=args.ease,
+                           paint_ease=args.paint_ease, size=api.parse_size(args.size), background=args.background)
+        elif args.command == "morph":
+            kind = api.morph_files(
+                args.a, args.b, args.output, method=args.method, path=args.path, ease=args.ease,
+                paint_ease=args.paint_ease, frames=args.frames, size=api.parse_size(args.size), fps=args.fps,
+                loop=args.loop, pingpong=args.pingpong, background=args.background, frame_format=args.format,
+                progress=sys.stderr.isatty(),
+            )
+            print(f"wrote {args.output} ({kind})", file=sys.stderr)
     except VecblendError as e:
         print(f"vecblend: error: {e}", file=sys.stderr)
         return 1

@@ -76,6 +76,28 @@ def _flat_opacity(d: Drawing, s: Shape) -> Paint:
     return replace(s.paint, opacity=s.paint.opacity * op)
 
 
+def _closed_for_fill(s: Shape) -> Shape:
+    """A filled, unstroked shape with open subpaths: fill closes them implicitly, so the
+    morph treats them as closed contours (a closing line where the ends differ)."""
+    if s.paint.fill is None or s.paint.stroke is not None or all(c.closed for c in s.contours):
+        return s
+    out = []
+    for c in s.contours:
+        if c.closed:
+            out.append(c)
+            continue
+        seg = c.segments
+        start, end = seg[0, 0], seg[-1, 3]
+        if np.array_equal(start, end):
+            out.append(Contour(seg, True))
+        else:
+            line = np.array([[end, end + (start - end) / 3, start - (start - end) / 3, start]])
+            out.append(Contour(np.concatenate([seg, line]), True))
+    from dataclasses import replace
+
+    return replace(s, contours=tuple(out))
+
+
 def _oriented(c: Contour, role: str) -> Contour:
     """Outlines positive (clockwise on screen), holes negative."""
     if not c.closed or role == "open":
@@ -122,40 +144,50 @@ class Morph:
         t = float(t)
         if not 0.0 <= t <= 1.0:
             raise ValueError(f"t must be in [0, 1], got {t!r}")
-        ts = self.schedule.shape_t(t)
-        tp = self.schedule.paint_t(t)
+        # the key drawings themselves at the ends: the compatible outlines trace them
+        # exactly, but the originals keep their own segments, groups and clips
+        if t == 0.0:
+            return self.a
+        if t == 1.0:
+            return self.b
         shapes = []
         for tr in self.tracks:
-            contours = []
-            for c in tr.contours:
-                if self.path == "intrinsic":
-                    seg = intrinsic(c.a, c.b, ts, c.closed)
-                else:
-                    seg = linear(c.a, c.b, ts)
-                if np.all(seg == seg[0, 0]):
-                    continue  # collapsed to a point: nothing to draw
-                contours.append(Contour(seg, c.closed))
-            if not contours:
-                continue
-            paint = blend_paint(tr.paint_a, tr.paint_b, tp)
-            if tr.fade == "out":
-                paint = fade(paint, 1.0 - tp)
-            elif tr.fade == "in":
-                paint = fade(paint, tp)
-            if not paint.visible:
-                continue
-            transform = tuple((1 - ts) * u + ts * v for u, v in zip(tr.transform_a, tr.transform_b)) if 0 < ts < 1 else (
-                tr.transform_a if ts <= 0 else tr.transform_b)
-            shapes.append(Shape(tuple(contours), paint, transform, (), tr.id))  # type: ignore[arg-type]
+            contours, paint, transform = self.track_at(tr, t)
+            contours = [c for c in contours if not np.all(c.segments == c.segments[0, 0])]  # collapsed
+            if contours and paint.visible:
+                shapes.append(Shape(tuple(contours), paint, transform, (), tr.id))
+        return Drawing(tuple(shapes), **self.frame_at(t))
+
+    def frame_at(self, t: float) -> dict[str, Any]:
+        """The drawing's size, viewBox and aspect rule at time t."""
         lerp = lambda u, v: u if t == 0 else v if t == 1 else (1 - t) * u + t * v  # noqa: E731
-        vb = tuple(lerp(u, v) for u, v in zip(self.a.view_box, self.b.view_box))  # type: ignore[arg-type]
-        return Drawing(
-            tuple(shapes),
+        return dict(
             width=lerp(self.a.width, self.b.width),
             height=lerp(self.a.height, self.b.height),
-            view_box=vb,  # type: ignore[arg-type]
+            view_box=tuple(lerp(u, v) for u, v in zip(self.a.view_box, self.b.view_box)),  # type: ignore[arg-type]
             preserve_aspect_ratio=self.a.preserve_aspect_ratio if t < 0.5 else self.b.preserve_aspect_ratio,
         )
+
+    def track_at(self, tr: _ShapeTrack, t: float) -> tuple[list[Contour], Paint, tuple]:
+        """One shape at time t: all its contours (collapsed ones too), paint, stroke space."""
+        ts = self.schedule.shape_t(t)
+        tp = self.schedule.paint_t(t)
+        step = intrinsic if self.path == "intrinsic" else None
+        contours = [
+            Contour(step(c.a, c.b, ts, c.closed) if step else linear(c.a, c.b, ts), c.closed) for c in tr.contours
+        ]
+        paint = blend_paint(tr.paint_a, tr.paint_b, tp)
+        if tr.fade == "out":
+            paint = fade(paint, 1.0 - tp)
+        elif tr.fade == "in":
+            paint = fade(paint, tp)
+        if ts <= 0:
+            transform = tr.transform_a
+        elif ts >= 1:
+            transform = tr.transform_b
+        else:
+            transform = tuple((1 - ts) * u + ts * v for u, v in zip(tr.transform_a, tr.transform_b))
+        return contours, paint, transform
 
     def frames(self, n: int) -> list[Drawing]:
         """``n`` drawings at evenly spaced t from 0 to 1 inclusive."""
@@ -224,6 +256,9 @@ def morph(
     notes: list[str] = []
     if any(s.groups for s in a.shapes) or any(s.groups for s in b.shapes):
         notes.append("group opacity folded into each shape's opacity; clip groups dropped")
+    a0, b0 = a, b
+    a = a.replace(shapes=tuple(_closed_for_fill(s) for s in a.shapes))
+    b = b.replace(shapes=tuple(_closed_for_fill(s) for s in b.shapes))
     infos_a = [shape_info(a, s) for s in a.shapes]
     infos_b = [shape_info(b, s) for s in b.shapes]
     pairs = _shape_pairs(a, b, infos_a, infos_b, pairing)
@@ -235,7 +270,7 @@ def morph(
             tracks.append(_pair_track(a, b, i, j, infos_a[i], infos_b[j], method, params))  # type: ignore[index]
         else:
             tracks.append(_lone_track(a if sa is not None else b, i if sa is not None else j, sa is not None))  # type: ignore[arg-type]
-    return Morph(a, b, tracks, path, schedule, notes)
+    return Morph(a0, b0, tracks, path, schedule, notes)
 
 
 def _shape_pairs(a, b, infos_a, infos_b, pairing) -> list[tuple[int | None, int | None]]:

@@ -78,16 +78,24 @@ def matched_locations(corr: Correspondence, nseg_a: int, nseg_b: int) -> list[tu
 
     if corr.method == "merge" and corr.positions is not None:
         u, v = corr.positions
-        events: list[tuple[float, int, Loc, Loc]] = []
+        # ties (zero-length edges put two vertices at one position) keep each contour's
+        # own order, counted from its first vertex after A's start
+        nb = len(sb)
+        if closed:
+            rel_v = np.mod(v - u[0], 1.0)
+            jfirst = int(np.argmin(rel_v))
+        else:
+            jfirst = 0
+        events: list[tuple[float, int, int, Loc, Loc]] = []
         for i in range(len(sa)):
-            events.append((float(u[i]), 0, at(sa, i, nseg_a), _locate(sb, nseg_b, v, float(u[i]))))
-        for j in range(len(sb)):
-            events.append((float(v[j]), 1, _locate(sa, nseg_a, u, float(v[j])), at(sb, j, nseg_b)))
+            events.append((float(u[i]), 0, i, at(sa, i, nseg_a), _locate(sb, nseg_b, v, float(u[i]))))
+        for j in range(nb):
+            events.append((float(v[j]), 1, (j - jfirst) % nb, _locate(sa, nseg_a, u, float(v[j])), at(sb, j, nseg_b)))
         if closed:
             events = [(float(np.mod(e[0] - u[0], 1.0)), *e[1:]) for e in events]
-        events.sort(key=lambda e: (e[0], e[1]))
+        events.sort(key=lambda e: (e[0], e[1], e[2]))
         out: list[tuple[Loc, Loc]] = []
-        for _pos, _side, la, lb in events:
+        for _pos, _side, _rank, la, lb in events:
             if not out or out[-1] != (la, lb):
                 out.append((la, lb))
         return out

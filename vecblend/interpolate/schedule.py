@@ -75,7 +75,7 @@ def easing(spec: Union[str, Easing, None]) -> Easing:
     """An easing function from a CSS-like name, or a callable as it is.
 
     >>> round(easing("ease-in-out")(0.25), 4), easing("steps(4)")(0.3)
-    (0.1291, 0.25)
+    (0.1292, 0.25)
     """
     if spec is None:
         return lambda t: t

@@ -68,17 +68,17 @@ def _matrix(m: Affine) -> Any:
 def _path(contours: tuple[Contour, ...] | list[Contour], fill_rule: str = "nonzero", m: Affine | None = None) -> Any:
     skia = _skia()
     p = skia.Path()
+    move, cubic, close = p.moveTo, p.cubicTo, p.close
+    # every segment as a cubic: a straight one (handles at thirds) is drawn, stroked and
+    # joined as the line it is, and one call per segment is what keeps this fast
     for c in contours:
         seg = c.segments if m is None else apply_affine(m, c.segments)
-        lines = c.is_line
-        p.moveTo(float(seg[0, 0, 0]), float(seg[0, 0, 1]))
-        for s, is_line in zip(seg.tolist(), lines.tolist()):
-            if is_line:
-                p.lineTo(s[3][0], s[3][1])
-            else:
-                p.cubicTo(s[1][0], s[1][1], s[2][0], s[2][1], s[3][0], s[3][1])
+        rows = seg.reshape(len(seg), 8).tolist()
+        move(rows[0][0], rows[0][1])
+        for r in rows:
+            cubic(r[2], r[3], r[4], r[5], r[6], r[7])
         if c.closed:
-            p.close()
+            close()
     p.setFillType(skia.PathFillType.kEvenOdd if fill_rule == "evenodd" else skia.PathFillType.kWinding)
     return p
 
@@ -211,10 +211,15 @@ def draw_drawing(canvas: Any, drawing: Drawing, width: int, height: int) -> None
     canvas.restore()
 
 
-def _surface(drawing: Drawing, width: int | None, height: int | None, background: str | Color | None):
+def _surface(drawing: Drawing, width: int | None, height: int | None, background: str | Color | None, pixels=None):
+    """Draw onto a new raster surface (onto ``pixels``, a premultiplied RGBA array of the
+    right size, when given)."""
     skia = _skia()
     w, h = canvas_size(drawing, width, height)
-    surface = skia.Surface(w, h)
+    if pixels is None:
+        surface = skia.Surface(w, h)
+    else:
+        surface = skia.Surface(pixels, colorType=skia.ColorType.kRGBA_8888_ColorType, alphaType=skia.AlphaType.kPremul_AlphaType)
     canvas = surface.getCanvas()
     if background is not None:
         bg = parse_color(background) if isinstance(background, str) else background
@@ -228,9 +233,14 @@ def _surface(drawing: Drawing, width: int | None, height: int | None, background
 
 
 def render_array(
-    drawing: Drawing, width: int | None = None, height: int | None = None, background: str | Color | None = None
+    drawing: Drawing,
+    width: int | None = None,
+    height: int | None = None,
+    background: str | Color | None = None,
+    premultiplied: bool = False,
 ) -> NDArray[np.uint8]:
-    """Render to an ``(h, w, 4)`` uint8 RGBA array (straight alpha).
+    """Render to an ``(h, w, 4)`` uint8 RGBA array: straight alpha, or skia's own
+    premultiplied pixels with ``premultiplied=True`` (no conversion: faster).
 
     >>> from vecblend import parse_svg
     >>> d = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 2 2">'
@@ -238,9 +248,20 @@ def render_array(
     >>> render_array(d, 4, 4)[0, :, 0].tolist()
     [255, 255, 0, 0]
     """
-    skia = _skia()
-    img = _surface(drawing, width, height, background).makeImageSnapshot()
-    return img.toarray(colorType=skia.ColorType.kRGBA_8888_ColorType, alphaType=skia.AlphaType.kUnpremul_AlphaType)
+    w, h = canvas_size(drawing, width, height)
+    px = np.zeros((h, w, 4), dtype=np.uint8)
+    surface = _surface(drawing, w, h, background, px)
+    del surface
+    if premultiplied:
+        return px
+    # skia draws premultiplied; only partly covered pixels need dividing by their alpha
+    flat = px.reshape(-1, 4)
+    edge = np.flatnonzero((flat[:, 3] - np.uint8(1)) < np.uint8(254))  # 1 <= alpha <= 254
+    if len(edge):
+        rgba = flat[edge].astype(np.uint32)
+        al = rgba[:, 3:4]
+        flat[edge, :3] = np.minimum(255, (rgba[:, :3] * 255 + al // 2) // al).astype(np.uint8)
+    return px
 
 
 def render_png(

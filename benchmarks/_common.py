@@ -1,0 +1,39 @@
+"""Helpers shared by the benchmark scripts: where the shared corpus is, and writing tables."""
+
+from __future__ import annotations
+
+import datetime
+import os
+import platform
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SHARED = Path(os.environ.get("VECBLEND_SHARED", ROOT.parent / "shared"))
+RESULTS = ROOT / "benchmarks" / "results"
+
+
+def need_shared(*parts: str) -> Path:
+    p = SHARED.joinpath(*parts)
+    if not p.exists():
+        sys.exit(f"{p} is not present: the shared corpus sits beside the checkout (set VECBLEND_SHARED)")
+    return p
+
+
+def write_table(name: str, title: str, header: list[str], rows: list[list[object]], notes: list[str] = ()) -> Path:
+    """Write a Markdown results table to benchmarks/results/NAME.md and print it."""
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    lines = [f"# {title}", "", f"Measured {datetime.date.today()} on {platform.machine()}, "
+             f"{os.cpu_count()} cores, Python {platform.python_version()}.", ""]
+    lines.append("| " + " | ".join(header) + " |")
+    lines.append("|" + "---|" * len(header))
+    for r in rows:
+        lines.append("| " + " | ".join(str(v) for v in r) + " |")
+    if notes:
+        lines.append("")
+        lines.extend(notes)
+    text = "\n".join(lines) + "\n"
+    path = RESULTS / f"{name}.md"
+    path.write_text(text)
+    print(text)
+    return path

@@ -1,0 +1,340 @@
+"""Writing a morph out: frame folders, GIF, APNG, WebP, MP4/WebM, animated SVG, HTML.
+
+Raster animations are encoded by Pillow (GIF, APNG, WebP) and by imageio-ffmpeg's bundled
+ffmpeg (MP4, WebM; optional, ``pip install vecblend[video]``). Every output is written to
+a temporary name beside the target and renamed at the end, so a failed run leaves no
+half-written file; a frame folder is filled in a temporary folder and renamed likewise.
+
+The animated SVG uses SMIL: per shape one ``<path>`` whose ``d`` is animated through the
+sampled compatible outlines (same commands in every frame, as SMIL requires), and whose
+fill, stroke, widths and opacity are animated alongside. It plays in any browser.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import shutil
+import sys
+import tempfile
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from ..errors import OutputError
+from ..io import atomic_write
+from ..model import Color, Contour, Drawing
+from ..svg.write import _Defs, fmt, to_svg
+from .raster import render_array
+
+__all__ = ["FORMATS", "output_kind", "write_animation", "animated_svg", "html_page"]
+
+FORMATS = {
+    ".gif": "gif",
+    ".png": "apng",
+    ".apng": "apng",
+    ".webp": "webp",
+    ".mp4": "video",
+    ".webm": "video",
+    ".svg": "svg",
+    ".html": "html",
+    ".htm": "html",
+}
+
+
+def output_kind(path: str) -> str:
+    """What to write for an output path: a folder (no known extension) or a file format."""
+    ext = os.path.splitext(path)[1].lower()
+    if ext in FORMATS:
+        return FORMATS[ext]
+    if ext:
+        raise OutputError(f"unknown output type {ext!r}; use a folder or one of {', '.join(sorted(FORMATS))}", path)
+    return "folder"
+
+
+def _progress(total: int, label: str, enabled: bool):
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=label, unit="frame", file=sys.stderr, leave=False)
+
+
+def _rasters(frames: Sequence[Drawing], size, background, progress: bool) -> list[np.ndarray]:
+    bar = _progress(len(frames), "rendering", progress)
+    out = []
+    for d in frames:
+        out.append(render_array(d, *size, background=background) if size else render_array(d, background=background))
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    return out
+
+
+def _sequence(frames: list, pingpong: bool) -> list:
+    return frames + frames[-2:0:-1] if pingpong and len(frames) > 2 else frames
+
+
+def write_animation(
+    morph,
+    path: str,
+    *,
+    frames: int = 30,
+    size: tuple[int | None, int | None] | None = None,
+    fps: float = 30.0,
+    loop: bool = True,
+    pingpong: bool = False,
+    background: str | None = None,
+    frame_format: str = "svg",
+    progress: bool = False,
+) -> str:
+    """Write a morph to ``path``; the output type comes from its extension (no extension:
+    a folder of numbered frames, SVG or PNG). Returns the kind written."""
+    if frames < 2:
+        raise ValueError(f"frames must be at least 2, got {frames}")
+    if fps <= 0:
+        raise ValueError(f"fps must be positive, got {fps}")
+    kind = output_kind(path)
+    if kind == "svg":
+        atomic_write(path, animated_svg(morph, frames=frames, fps=fps, loop=loop, pingpong=pingpong).encode())
+        return kind
+    if kind == "html":
+        atomic_write(path, html_page(morph, frames=frames, fps=fps, pingpong=pingpong).encode())
+        return kind
+    drawings = _sequence(morph.frames(frames), pingpong)
+    if kind == "folder":
+        _write_folder(path, drawings, frame_format, size, background, progress)
+        return kind
+    bg = background
+    if kind in ("gif", "video") and bg is None:
+        bg = "white"  # no alpha in these formats
+    images = _rasters(drawings, size, bg, progress)
+    if kind == "video":
+        atomic_write(path, _video(images, fps, os.path.splitext(path)[1].lower(), path))
+        return kind
+    from PIL import Image
+
+    pil = [Image.fromarray(a, "RGBA") for a in images]
+    buf = io.BytesIO()
+    duration = max(1, round(1000 / fps))
+    if kind == "gif":
+        rgb = [im.convert("RGB").quantize(colors=255, method=Image.Quantize.MEDIANCUT) for im in pil]
+        rgb[0].save(buf, format="GIF", save_all=True, append_images=rgb[1:], duration=duration, loop=0 if loop else 1,
+                    disposal=2, optimize=False)
+    elif kind == "apng":
+        pil[0].save(buf, format="PNG", save_all=True, append_images=pil[1:], duration=duration, loop=0 if loop else 1,
+                    disposal=1)
+    else:
+        pil[0].save(buf, format="WEBP", save_all=True, append_images=pil[1:], duration=duration, loop=0 if loop else 1,
+                    lossless=True)
+    atomic_write(path, buf.getvalue())
+    return kind
+
+
+def _write_folder(path: str, drawings: list[Drawing], frame_format: str, size, background, progress: bool) -> None:
+    if frame_format not in ("svg", "png"):
+        raise ValueError(f"{frame_format!r} is not a valid frame format, must be one of 'svg', 'png'")
+    path = os.path.abspath(path)
+    parent = os.path.dirname(path)
+    if not os.path.isdir(parent):
+        raise OutputError(f"folder {parent} does not exist", path)
+    if os.path.exists(path) and not os.path.isdir(path):
+        raise OutputError("exists and is not a folder", path)
+    try:
+        tmp = tempfile.mkdtemp(prefix=".vecblend-", dir=parent)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o777 & ~mask)
+    except OSError as e:
+        raise OutputError(f"cannot write: {e.strerror or e}", path) from None
+    try:
+        digits = max(3, len(str(len(drawings) - 1)))
+        bar = _progress(len(drawings), "writing", progress)
+        for k, d in enumerate(drawings):
+            name = os.path.join(tmp, f"frame_{k:0{digits}d}.{frame_format}")
+            if frame_format == "svg":
+                data = to_svg(d).encode()
+            else:
+                from .raster import render_png
+
+                data = render_png(d, *size, background=background) if size else render_png(d, background=background)
+            with open(name, "wb") as f:
+                f.write(data)
+            if bar is not None:
+                bar.update(1)
+        if bar is not None:
+            bar.close()
+        if os.path.isdir(path):
+            # replace old frames only once the new set is complete
+            old = path + ".old-vecblend"
+            os.replace(path, old)
+            os.replace(tmp, path)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, path)
+    except OSError as e:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise OutputError(f"cannot write: {e.strerror or e}", path) from None
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _video(images: list[np.ndarray], fps: float, ext: str, path: str) -> bytes:
+    try:
+        import imageio_ffmpeg
+    except ImportError:
+        raise OutputError("video output needs imageio-ffmpeg (pip install 'vecblend[video]')", path) from None
+    h, w = images[0].shape[:2]
+    # yuv420p needs even sides
+    W, H = w + (w % 2), h + (h % 2)
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "out" + ext)
+        codec = "libx264" if ext == ".mp4" else "libvpx-vp9"
+        writer = imageio_ffmpeg.write_frames(out, (W, H), fps=fps, codec=codec, pix_fmt_out="yuv420p", macro_block_size=1)
+        writer.send(None)
+        for a in images:
+            rgb = np.full((H, W, 3), 255, dtype=np.uint8)
+            al = a[..., 3:4].astype(np.float32) / 255
+            rgb[:h, :w] = (a[..., :3] * al + 255 * (1 - al)).astype(np.uint8)
+            writer.send(rgb.tobytes())
+        writer.close()
+        with open(out, "rb") as f:
+            return f.read()
+
+
+# --- animated SVG and HTML -------------------------------------------------------------------
+
+
+def _d_all_cubic(contours: Iterable[Contour]) -> str:
+    """Path data with the same commands in every frame: M, then C for every segment, Z."""
+    out = []
+    for c in contours:
+        s = c.segments
+        out.append(f"M{fmt(s[0, 0, 0])} {fmt(s[0, 0, 1])}")
+        out.append("C" + " ".join(fmt(round(v, 4)) for v in s[:, 1:].reshape(-1)))
+        if c.closed:
+            out.append("Z")
+    return "".join(out)
+
+
+def _colour(src) -> str | None:
+    if src is None:
+        return "none"
+    if isinstance(src, Color):
+        return src.to_hex()
+    return None  # a gradient
+
+
+def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = True, pingpong: bool = False) -> str:
+    """One self-contained SVG that plays the morph with SMIL ``<animate>``."""
+    ts = [k / (frames - 1) for k in range(frames)]
+    seq = _sequence(ts, pingpong)
+    dur = len(seq) / fps
+    key_times = ";".join(fmt(round(k / (len(seq) - 1), 6)) for k in range(len(seq)))
+    rep = 'repeatCount="indefinite"' if loop else 'fill="freeze"'
+    first = morph.frame_at(0.0)
+    vbs = [morph.frame_at(t)["view_box"] for t in seq]
+    defs = _Defs()
+    body = []
+    for tr in morph.tracks:
+        states = [morph.track_at(tr, t) for t in seq]
+        ds = [_d_all_cubic(c) for c, _p, _m in states]
+        paints = [p for _c, p, _m in states]
+        anims = [f'<animate attributeName="d" values="{";".join(ds)}" keyTimes="{key_times}" dur="{fmt(dur)}s" {rep}/>']
+
+        def animate(attr: str, values: list[str], discrete: bool = False) -> None:
+            if len(set(values)) > 1:
+                mode = ' calcMode="discrete"' if discrete else ""
+                anims.append(
+                    f'<animate attributeName="{attr}" values="{";".join(values)}" keyTimes="{key_times}"'
+                    f' dur="{fmt(dur)}s"{mode} {rep}/>'
+                )
+
+        for name, get, op in (("fill", lambda p: p.fill, lambda p: p.fill_opacity), ("stroke", lambda p: p.stroke, lambda p: p.stroke_opacity)):
+            cols = [_colour(get(p)) for p in paints]
+            if all(c is not None for c in cols):
+                animate(name, cols)  # type: ignore[arg-type]
+            else:  # gradients: shown as they are at each end, switching half way
+                refs = [defs.ref(get(p)) if _colour(get(p)) is None else _colour(get(p)) for p in paints]
+                animate(name, refs, discrete=True)  # type: ignore[arg-type]
+            animate(f"{name}-opacity", [fmt(round(op(p), 4)) for p in paints])
+        animate("stroke-width", [fmt(round(p.stroke_width, 4)) for p in paints])
+        animate("opacity", [fmt(round(p.opacity, 4)) for p in paints])
+        animate("fill-rule", [p.fill_rule for p in paints], discrete=True)
+        p0 = paints[0]
+        f0 = _colour(p0.fill) or defs.ref(p0.fill)
+        s0 = _colour(p0.stroke) or defs.ref(p0.stroke)
+        attrs = (
+            f'd="{ds[0]}" fill="{f0}" fill-opacity="{fmt(round(p0.fill_opacity, 4))}" stroke="{s0}"'
+            f' stroke-opacity="{fmt(round(p0.stroke_opacity, 4))}" stroke-width="{fmt(round(p0.stroke_width, 4))}"'
+            f' stroke-linejoin="{p0.stroke_linejoin}" stroke-linecap="{p0.stroke_linecap}"'
+            f' opacity="{fmt(round(p0.opacity, 4))}" fill-rule="{p0.fill_rule}"'
+        )
+        body.append(f"<path {attrs}>{''.join(anims)}</path>")
+    vb0 = " ".join(fmt(v) for v in first["view_box"])
+    vb_anim = ""
+    if len({tuple(v) for v in vbs}) > 1:
+        vals = ";".join(" ".join(fmt(round(x, 4)) for x in v) for v in vbs)
+        vb_anim = f'<animate attributeName="viewBox" values="{vals}" keyTimes="{key_times}" dur="{fmt(dur)}s" {rep}/>'
+    head = (
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{fmt(first["width"])}" height="{fmt(first["height"])}"'
+        f' viewBox="{vb0}">'
+    )
+    defs_text = f"<defs>{''.join(defs.items)}</defs>" if defs.items else ""
+    return head + vb_anim + defs_text + "\n" + "\n".join(body) + "\n</svg>\n"
+
+
+_HTML = """<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>vecblend morph</title>
+<style>
+body {{ font-family: system-ui, sans-serif; margin: 2em; }}
+#stage svg {{ width: {w}px; height: {h}px; border: 1px solid #ddd; }}
+.controls {{ margin-top: 1em; display: flex; gap: 1em; align-items: center; }}
+input[type=range] {{ width: {w}px; }}
+</style></head>
+<body>
+<div id="stage"></div>
+<div class="controls">
+  <button id="play">Pause</button>
+  <label>t <input id="t" type="range" min="0" max="{last}" value="0" step="1"></label>
+  <output id="tv">0.00</output>
+</div>
+<script>
+const frames = {frames};
+const stage = document.getElementById("stage");
+const slider = document.getElementById("t");
+const out = document.getElementById("tv");
+const button = document.getElementById("play");
+const order = {order};
+let playing = true, k = 0, last = 0;
+function show(i) {{
+  stage.innerHTML = frames[i];
+  slider.value = i;
+  out.textContent = (i / {last}).toFixed(2);
+}}
+slider.addEventListener("input", () => {{ playing = false; button.textContent = "Play"; show(+slider.value); }});
+button.addEventListener("click", () => {{ playing = !playing; button.textContent = playing ? "Pause" : "Play"; }});
+function tick(now) {{
+  if (playing && now - last > {ms}) {{ k = (k + 1) % order.length; show(order[k]); last = now; }}
+  requestAnimationFrame(tick);
+}}
+show(0);
+requestAnimationFrame(tick);
+</script>
+</body></html>
+"""
+
+
+def html_page(morph, *, frames: int = 30, fps: float = 30.0, pingpong: bool = True, size: int = 400) -> str:
+    """A page that plays the morph and has a t slider (one SVG per frame, no dependencies)."""
+    drawings = morph.frames(frames)
+    svgs = [to_svg(d) for d in drawings]
+    order = list(range(frames)) + (list(range(frames - 2, 0, -1)) if pingpong else [])
+    a = drawings[0]
+    w = size
+    h = max(1, round(size * a.height / a.width))
+    return _HTML.format(w=w, h=h, last=frames - 1, frames=json.dumps(svgs), order=json.dumps(order), ms=round(1000 / fps))
+
