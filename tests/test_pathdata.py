@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -172,7 +173,9 @@ def test_matches_svgpathtools(subpaths) -> None:
         if not np.all(s == s[0])
         for t in ts
     ]
-    theirs = [seg.point(t) for seg in ref if seg.length() > 0 for t in ts]
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # svgpathtools' length() warns on degenerate curves
+        theirs = [seg.point(t) for seg in ref if seg.length() > 0 for t in ts]
     # svgpathtools drops zero-length closing lines; compare the sets of points in order
     theirs_xy = np.array([[p.real, p.imag] for p in theirs])
     mine_xy = np.array(mine)

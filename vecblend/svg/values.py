@@ -31,8 +31,8 @@ def parse_length(
     """A length in user units; percentages are of ``reference``. ``default`` when absent
     or invalid.
 
-    >>> parse_length("10mm"), parse_length("50%", reference=300), parse_length("2em", font_size=10)
-    (37.79527559055118, 150.0, 20.0)
+    >>> round(parse_length("10mm"), 6), parse_length("50%", reference=300), parse_length("2em", font_size=10)
+    (37.795276, 150.0, 20.0)
     """
     if text is None:
         return default
