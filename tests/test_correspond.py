@@ -3,6 +3,7 @@ outlines."""
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 
@@ -72,13 +73,13 @@ def test_bend_work_matches_both_oracles(seed: int) -> None:
         assert got == pytest.approx(want, rel=1e-9, abs=1e-12)
         dth, over, fold = naive.bend_sampled(v[0], v[1], v[2], v[3], p, samples=4001)
         sampled = p.k_b * (dth + p.m_b * over) ** 2 + (p.p_b if fold else 0.0)
-        if abs(got - sampled) > 1e-3 * (1 + sampled):
+        if abs(got - sampled) > 1e-2 * (1 + sampled):  # sampling resolves angles to ~1e-3
             # only borderline folds (tangent to the zero angle) may disagree
             assert abs((got - sampled) % p.p_b) < 1e-2 or abs(abs(got - sampled) - p.p_b) < 1.0
 
 
 def test_bend_examples() -> None:
-    p = DEFAULT_PARAMS.vector()
+    p = PURE_1992.vector()  # k_b = 1, the paper's constants
     # the same right angle in both shapes: no work
     assert K.bend_work(1, 0, 0, 1, 1, 0, 0, 1, p) == 0.0
     # a right angle opening to a straight line: (π/2)² and no fold
@@ -105,7 +106,7 @@ def test_open_matches_brute_force(seed: int) -> None:
     m, n = int(rng.integers(2, 6)), int(rng.integers(2, 6))
     a, b = rng.normal(size=(m, 2)), rng.normal(size=(n, 2)) + 0.5
     for params in (DEFAULT_PARAMS, PURE_1992):
-        kw = {f: getattr(params, f) for f in ("k_d", "perimeter")}
+        kw = dataclasses.asdict(params)
         c = correspond(a, b, closed=False, **kw)
         cost, nodes = naive.best_work(a, b, False, params)
         assert c.cost == pytest.approx(cost, rel=1e-9)

@@ -29,8 +29,12 @@ DEFAULT_RENDER_SIZE = 512
 #: Mean perimeter both contours are scaled to before the work model is evaluated; sets
 #: the balance of stretching (grows with scale) against bending (does not).
 WORK_PERIMETER = 100.0
-#: Weight of the travel term (k_d); 0 is the pure Sederberg–Greenwood 1992 model.
-WORK_TRAVEL = 1.0
+#: Weight of the travel term (k_d); 0 is the pure Sederberg–Greenwood 1992 model. Set by
+#: blend quality on icon pairs (benchmarks/blend_quality.py): knotted frames fall as travel
+#: grows up to about 1e3–1e4 times stretching, then level off.
+WORK_TRAVEL = 1.0e4
+#: Bending stiffness k_b (the paper's constant is 1); 10 measured slightly better with travel.
+WORK_BENDING = 10.0
 #: Start columns rescored exactly after the divide-and-conquer start search.
 WORK_START_CANDIDATES = 4
 #: Samples per contour for the circle-projection alignment.

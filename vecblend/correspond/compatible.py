@@ -49,21 +49,17 @@ def _between(samples: Samples, nseg: int, k: int, f: float) -> Loc:
     return _norm((s0, t0 + f * (t1 - t0)), nseg, samples.closed)
 
 
-def _locate(samples: Samples, nseg: int, pos: NDArray[np.float64], q: float) -> Loc:
-    """The place on a contour at circle position q, from its samples' positions."""
-    n = len(samples)
-    if samples.closed:
-        rel = np.mod(pos - pos[0], 1.0)
-        qq = np.mod(q - pos[0], 1.0)
-        k = int(np.searchsorted(rel, qq, side="right") - 1)
-        end = rel[k + 1] if k + 1 < n else 1.0
-        f = 0.0 if end <= rel[k] else (qq - rel[k]) / (end - rel[k])
-        return _between(samples, nseg, k, min(max(f, 0.0), 1.0))
+def _locate_sorted(samples: Samples, nseg: int, order: NDArray[np.int64], pos: NDArray[np.float64], q: float) -> Loc:
+    """The place at position q on a contour whose samples, taken in ``order``, sit at the
+    non-decreasing positions ``pos``; the closed contour's last edge ends at pos[0] + 1."""
+    n = len(order)
     k = int(np.clip(np.searchsorted(pos, q, side="right") - 1, 0, n - 1))
-    if k == n - 1:
-        return _norm((int(samples.segment[k]), float(samples.t[k])), nseg, False)
-    f = 0.0 if pos[k + 1] <= pos[k] else (q - pos[k]) / (pos[k + 1] - pos[k])
-    return _between(samples, nseg, k, min(max(f, 0.0), 1.0))
+    if not samples.closed and k == n - 1:
+        j = int(order[k])
+        return _norm((int(samples.segment[j]), float(samples.t[j])), nseg, False)
+    end = pos[k + 1] if k + 1 < n else pos[0] + 1.0
+    f = 0.0 if end <= pos[k] else (q - pos[k]) / (end - pos[k])
+    return _between(samples, nseg, int(order[k]), min(max(f, 0.0), 1.0))
 
 
 def matched_locations(corr: Correspondence, nseg_a: int, nseg_b: int) -> list[tuple[Loc, Loc]]:
@@ -78,21 +74,28 @@ def matched_locations(corr: Correspondence, nseg_a: int, nseg_b: int) -> list[tu
 
     if corr.method == "merge" and corr.positions is not None:
         u, v = corr.positions
-        # ties (zero-length edges put two vertices at one position) keep each contour's
-        # own order, counted from its first vertex after A's start
-        nb = len(sb)
+        na_, nb_ = len(sa), len(sb)
+        # A in its own order from position 0; B from its cyclically first vertex after A's
+        # start, so that both position lists are non-decreasing (ties: zero-length edges)
+        ua = np.maximum.accumulate(np.asarray(u, dtype=np.float64))
+        order_a = np.arange(na_)
         if closed:
-            rel_v = np.mod(v - u[0], 1.0)
-            jfirst = int(np.argmin(rel_v))
+            rel = np.mod(np.asarray(v, dtype=np.float64) - ua[0], 1.0)
+            low = np.flatnonzero(rel == rel.min())
+            jfirst = int(next((j for j in low if (j - 1) % nb_ not in set(low.tolist())), low[0]))
+            order_b = (np.arange(nb_) + jfirst) % nb_
+            wb = np.maximum.accumulate(rel[order_b]) + ua[0]
         else:
-            jfirst = 0
+            order_b = np.arange(nb_)
+            wb = np.maximum.accumulate(np.asarray(v, dtype=np.float64))
         events: list[tuple[float, int, int, Loc, Loc]] = []
-        for i in range(len(sa)):
-            events.append((float(u[i]), 0, i, at(sa, i, nseg_a), _locate(sb, nseg_b, v, float(u[i]))))
-        for j in range(nb):
-            events.append((float(v[j]), 1, (j - jfirst) % nb, _locate(sa, nseg_a, u, float(v[j])), at(sb, j, nseg_b)))
-        if closed:
-            events = [(float(np.mod(e[0] - u[0], 1.0)), *e[1:]) for e in events]
+        for i in range(na_):
+            q = float(ua[i])
+            qb = q if not closed or q >= wb[0] else q + 1.0
+            events.append((q, 0, i, at(sa, i, nseg_a), _locate_sorted(sb, nseg_b, order_b, wb, qb)))
+        for k in range(nb_):
+            q = float(wb[k])  # in [ua[0], ua[0] + 1): already in A's frame, in B's order
+            events.append((q, 1, k, _locate_sorted(sa, nseg_a, order_a, ua, q), at(sb, int(order_b[k]), nseg_b)))
         events.sort(key=lambda e: (e[0], e[1], e[2]))
         out: list[tuple[Loc, Loc]] = []
         for _pos, _side, _rank, la, lb in events:

@@ -39,7 +39,7 @@ class WorkParams:
     k_s: float = 1.0  #: stretching stiffness
     c_s: float = 0.5  #: collapse resistance: 0 makes collapsing an edge very expensive
     e_s: float = 2.0  #: stretching exponent
-    k_b: float = 1.0  #: bending stiffness
+    k_b: float = config.WORK_BENDING  #: bending stiffness
     e_b: float = 2.0  #: bending exponent
     m_b: float = 10.0  #: weight of angle overshoot
     p_b: float = 1000.0  #: penalty for a vertex passing through zero angle (a fold)
@@ -73,7 +73,7 @@ class WorkParams:
 
 
 DEFAULT_PARAMS = WorkParams()
-PURE_1992 = WorkParams(k_d=0.0, perimeter=1.0)
+PURE_1992 = WorkParams(k_b=1.0, k_d=0.0, perimeter=1.0)
 
 
 def _perimeter(p: NDArray[np.float64], closed: bool) -> float:
