@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import warnings
 
 import numpy as np
 import pytest
@@ -173,9 +172,8 @@ def test_matches_svgpathtools(subpaths) -> None:
         if not np.all(s == s[0])
         for t in ts
     ]
-    with np.errstate(all="ignore"), warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # svgpathtools' length() warns on degenerate curves
-        theirs = [seg.point(t) for seg in ref if seg.length() > 0 for t in ts]
+    # svgpathtools drops zero-length closing lines; we drop the same (all points equal)
+    theirs = [seg.point(t) for seg in ref if len(set(seg.bpoints())) > 1 for t in ts]
     # svgpathtools drops zero-length closing lines; compare the sets of points in order
     theirs_xy = np.array([[p.real, p.imag] for p in theirs])
     mine_xy = np.array(mine)

@@ -30,7 +30,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 # parameter vector layout (see work.WorkParams.vector)
 K_S, C_S, E_S, K_B, E_B, M_B, P_B, K_D = range(8)
@@ -291,7 +291,6 @@ def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, p):
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], boolean, float64[::1], float64[:, :, ::1])",
     cache=True,
     nogil=True,
-    parallel=True,
 )
 def bend_tables(ax, ay, bx, by, closed, p, out):
     """Fill ``out[k, i, j]`` with the bending work of vertex pair (i, j) for the direction
@@ -333,7 +332,7 @@ def bend_tables(ax, ay, bx, by, closed, p, out):
     for j in range(n):
         jp = (j - 1) % n
         pbb[j] = _wrap(pfb[jp] + math.pi)
-    for i in prange(m):
+    for i in range(m):
         pa = closed or i > 0
         na = closed or i < m - 1
         ip = (i - 1) % m

@@ -81,6 +81,8 @@ def assign(cost: NDArray[np.float64], unmatched: float) -> list[tuple[int, int]]
     m, n = cost.shape
     if m == 0 or n == 0:
         return []
+    if m == 1 and n == 1:  # the common case needs no solver (nor scipy's import time)
+        return [(0, 0)] if cost[0, 0] < min(BIG, 2 * unmatched) else []
     big = np.full((m + n, n + m), 0.0)
     big[:m, :n] = np.minimum(cost, BIG)
     big[:m, n:] = np.where(np.eye(m, dtype=bool), unmatched, BIG)
