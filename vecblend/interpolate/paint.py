@@ -74,10 +74,12 @@ def _blend_source(a, b, t: float):
         return b
     if a is None and b is None:
         return None
+    # a missing side takes the other's colour; its opacity (lerped to 0 by blend_paint)
+    # does the fading, once
     if a is None:
-        a = _mean_color(b).with_alpha(0.0)
+        a = _mean_color(b)
     if b is None:
-        b = _mean_color(a).with_alpha(0.0)
+        b = _mean_color(a)
     if isinstance(a, Color) and isinstance(b, Color):
         return blend_color(a, b, t)
     if isinstance(a, Color):

@@ -220,6 +220,18 @@ def _d_all_cubic(contours: Iterable[Contour]) -> str:
     return "".join(out)
 
 
+def _fill_gaps(values: list) -> list:
+    """``None`` entries replaced by the nearest earlier value (or, at the start, later one)."""
+    out = list(values)
+    for k in range(1, len(out)):
+        if out[k] is None:
+            out[k] = out[k - 1]
+    for k in range(len(out) - 2, -1, -1):
+        if out[k] is None:
+            out[k] = out[k + 1]
+    return out
+
+
 def _colour(src) -> str | None:
     if src is None:
         return "none"
@@ -254,22 +266,30 @@ def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = Tru
                 )
 
         for name, get, op in (("fill", lambda p: p.fill, lambda p: p.fill_opacity), ("stroke", lambda p: p.stroke, lambda p: p.stroke_opacity)):
-            cols = [_colour(get(p)) for p in paints]
+            sources = [get(p) for p in paints]
+            if all(src is None for src in sources):
+                continue
+            # where a side paints nothing, show the nearest colour at zero opacity, as the
+            # blend does, so that the colour can be interpolated
+            filled = _fill_gaps(sources)
+            cols = [_colour(src) for src in filled]
             if all(c is not None for c in cols):
                 animate(name, cols)  # type: ignore[arg-type]
             else:  # gradients: shown as they are at each end, switching half way
-                refs = [defs.ref(get(p)) if _colour(get(p)) is None else _colour(get(p)) for p in paints]
+                refs = [defs.ref(src) if _colour(src) is None else _colour(src) for src in filled]
                 animate(name, refs, discrete=True)  # type: ignore[arg-type]
-            animate(f"{name}-opacity", [fmt(round(op(p), 4)) for p in paints])
+            animate(f"{name}-opacity", [fmt(round(op(p) if get(p) is not None else 0.0, 4)) for p in paints])
         animate("stroke-width", [fmt(round(p.stroke_width, 4)) for p in paints])
         animate("opacity", [fmt(round(p.opacity, 4)) for p in paints])
         animate("fill-rule", [p.fill_rule for p in paints], discrete=True)
         p0 = paints[0]
         f0 = _colour(p0.fill) or defs.ref(p0.fill)
         s0 = _colour(p0.stroke) or defs.ref(p0.stroke)
+        fo0 = p0.fill_opacity if p0.fill is not None else 0.0
+        so0 = p0.stroke_opacity if p0.stroke is not None else 0.0
         attrs = (
-            f'd="{ds[0]}" fill="{f0}" fill-opacity="{fmt(round(p0.fill_opacity, 4))}" stroke="{s0}"'
-            f' stroke-opacity="{fmt(round(p0.stroke_opacity, 4))}" stroke-width="{fmt(round(p0.stroke_width, 4))}"'
+            f'd="{ds[0]}" fill="{f0}" fill-opacity="{fmt(round(fo0, 4))}" stroke="{s0}"'
+            f' stroke-opacity="{fmt(round(so0, 4))}" stroke-width="{fmt(round(p0.stroke_width, 4))}"'
             f' stroke-linejoin="{p0.stroke_linejoin}" stroke-linecap="{p0.stroke_linecap}"'
             f' opacity="{fmt(round(p0.opacity, 4))}" fill-rule="{p0.fill_rule}"'
         )
