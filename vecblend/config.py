@@ -40,7 +40,7 @@ WORK_START_CANDIDATES = 4
 #: Samples per contour for the circle-projection alignment.
 MERGE_SAMPLES = 512
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.
-SAMPLE_TOLERANCE = 0.004
+SAMPLE_TOLERANCE = 0.01
 
 # --- Pairing ------------------------------------------------------------------------------
 #: Weight of |log(area ratio)| against centroid distance (in viewBox-normalised units).

@@ -49,6 +49,7 @@ class _ContourTrack:
     closed: bool
     kind: str  # "matched", "shrinks", "grows"
     cost: float = 0.0
+    fast: bool = False  # vanishes by half time (or appears from it): see _contour_progress
 
 
 @dataclass
@@ -173,9 +174,10 @@ class Morph:
         ts = self.schedule.shape_t(t)
         tp = self.schedule.paint_t(t)
         step = intrinsic if self.path == "intrinsic" else None
-        contours = [
-            Contour(step(c.a, c.b, ts, c.closed) if step else linear(c.a, c.b, ts), c.closed) for c in tr.contours
-        ]
+        contours = []
+        for c in tr.contours:
+            tc = _contour_progress(c.kind, ts) if c.fast else ts
+            contours.append(Contour(step(c.a, c.b, tc, c.closed) if step else linear(c.a, c.b, tc), c.closed))
         paint = blend_paint(tr.paint_a, tr.paint_b, tp)
         if tr.fade == "out":
             paint = fade(paint, 1.0 - tp)
@@ -208,6 +210,19 @@ class Morph:
                 }
             )
         return {"path": self.path, "shapes": shapes, "notes": list(self.notes)}
+
+
+def _leaves_early(role: str, fill_rule: str) -> bool:
+    """Unmatched holes (and, under evenodd, any unmatched contour) cross their moving
+    siblings if they take the whole morph to vanish; they go in the first half instead."""
+    return role == "hole" or fill_rule == "evenodd"
+
+
+def _contour_progress(kind: str, t: float) -> float:
+    """Progress of a contour that vanishes by half time, or appears from it."""
+    if kind == "shrinks":
+        return min(1.0, 2.0 * t)
+    return max(0.0, 2.0 * t - 1.0)
 
 
 def _affine_between(tracks: list[_ContourTrack]) -> tuple | None:
@@ -328,13 +343,15 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             continue
         cen = centroid(flatten(c))
         target = apply_affine(fwd, cen) if fwd is not None else cen
-        tracks.append(_ContourTrack(c.segments.copy(), _point_contour(c, target), c.closed, "shrinks"))
+        tracks.append(_ContourTrack(c.segments.copy(), _point_contour(c, target), c.closed, "shrinks",
+                                    fast=_leaves_early(ia.roles[p], sa.paint.fill_rule)))
     for q, c in enumerate(cb):
         if q in done_b:
             continue
         cen = centroid(flatten(c))
         source = apply_affine(back, cen) if back is not None else cen
-        tracks.append(_ContourTrack(_point_contour(c, source), c.segments.copy(), c.closed, "grows"))
+        tracks.append(_ContourTrack(_point_contour(c, source), c.segments.copy(), c.closed, "grows",
+                                    fast=_leaves_early(ib.roles[q], sb.paint.fill_rule)))
     return _ShapeTrack(i, j, _flat_opacity(a, sa), _flat_opacity(b, sb), sa.transform, sb.transform, tracks, None, sa.id or sb.id)
 
 
