@@ -395,5 +395,22 @@ class Drawing:
         b = np.array(bs)
         return (float(b[:, 0].min()), float(b[:, 1].min()), float(b[:, 2].max()), float(b[:, 3].max()))
 
+    def layers(self) -> Iterator[tuple[int, tuple[int, ...], Shape | None]]:
+        """Walk the shapes in painting order as layer changes: for each shape,
+        ``(groups to close, groups to open, shape)``; a last ``(n, (), None)`` closes the rest.
+        Renderers and writers open and close compositing groups from this."""
+        open_groups: list[int] = []
+        for shape in self.shapes:
+            chain = shape.groups
+            k = 0
+            while k < len(open_groups) and k < len(chain) and open_groups[k] == chain[k]:
+                k += 1
+            close = len(open_groups) - k
+            del open_groups[k:]
+            opened = tuple(chain[k:])
+            open_groups.extend(opened)
+            yield close, opened, shape
+        yield len(open_groups), (), None
+
     def replace(self, **changes: object) -> Drawing:
         return replace(self, **changes)  # type: ignore[arg-type]

@@ -97,26 +97,20 @@ def merge_order(u: NDArray[np.float64], v: NDArray[np.float64], closed: bool) ->
         vrel[vrel > 1.0 - eps] = 0.0
         order_b = (np.arange(n) + j0) % n
         bpos = np.append(vrel[order_b][1:], 1.0) + (vv[j0] if vv[j0] <= eps else vv[j0] - 1.0)
-        apos = np.append(u[1:], 1.0)
-        i = j = 0
-        nodes = [(0, j0)]
-        while i < m or j < n:
-            na = apos[i] if i < m else np.inf
-            nb = bpos[j] if j < n else np.inf
-            if abs(na - nb) <= eps:
-                i, j = i + 1, j + 1
-            elif na < nb:
-                i += 1
-            else:
-                j += 1
-            nodes.append((i, j0 + j))
-        arr = np.array(nodes[:-1], dtype=np.int64)
-        return np.column_stack([arr[:, 0] % m, arr[:, 1] % n])
+        arr = _walk(np.append(u[1:], 1.0), bpos, eps)[:-1]
+        return np.column_stack([arr[:, 0] % m, (arr[:, 1] + j0) % n])
+    return _walk(u[1:], v[1:], eps)
+
+
+def _walk(apos: NDArray[np.float64], bpos: NDArray[np.float64], eps: float) -> NDArray[np.int64]:
+    """Nodes of the path that advances A or B, whichever's next vertex comes first (both
+    when they coincide), from (0, 0) until both lists are used up."""
+    m, n = len(apos), len(bpos)
     i = j = 0
     nodes = [(0, 0)]
-    while i < m - 1 or j < n - 1:
-        na = u[i + 1] if i < m - 1 else np.inf
-        nb = v[j + 1] if j < n - 1 else np.inf
+    while i < m or j < n:
+        na = apos[i] if i < m else np.inf
+        nb = bpos[j] if j < n else np.inf
         if abs(na - nb) <= eps:
             i, j = i + 1, j + 1
         elif na < nb:

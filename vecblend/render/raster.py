@@ -185,18 +185,11 @@ def draw_drawing(canvas: Any, drawing: Drawing, width: int, height: int) -> None
     assert vb is not None
     canvas.save()
     canvas.concat(_matrix(viewbox_transform(vb, 0, 0, width, height, drawing.preserve_aspect_ratio)))
-    # clip to the viewBox only where it is not the whole canvas (slice)
-    open_groups: list[int] = []
     saves: list[int] = []
-    for shape in drawing.shapes:
-        chain = list(shape.groups)
-        k = 0
-        while k < len(open_groups) and k < len(chain) and open_groups[k] == chain[k]:
-            k += 1
-        while len(open_groups) > k:
-            open_groups.pop()
+    for close, opened, shape in drawing.layers():
+        for _ in range(close):
             canvas.restoreToCount(saves.pop())
-        for gid in chain[k:]:
+        for gid in opened:
             g = drawing.groups[gid]
             saves.append(canvas.getSaveCount())
             canvas.save()
@@ -204,10 +197,8 @@ def draw_drawing(canvas: Any, drawing: Drawing, width: int, height: int) -> None
                 canvas.clipPath(_path(g.clip), skia.ClipOp.kIntersect, True)
             if g.opacity < 1.0:
                 canvas.saveLayerAlpha(None, round(g.opacity * 255))
-            open_groups.append(gid)
-        _draw_shape(canvas, shape)
-    while saves:
-        canvas.restoreToCount(saves.pop())
+        if shape is not None:
+            _draw_shape(canvas, shape)
     canvas.restore()
 
 

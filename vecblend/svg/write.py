@@ -168,17 +168,10 @@ def to_svg(drawing: Drawing) -> str:
     """
     defs = _Defs()
     body: list[str] = []
-    open_groups: list[int] = []
     clip_defs: list[str] = []
-    for shape in drawing.shapes:
-        chain = list(shape.groups)
-        k = 0
-        while k < len(open_groups) and k < len(chain) and open_groups[k] == chain[k]:
-            k += 1
-        while len(open_groups) > k:
-            open_groups.pop()
-            body.append("</g>")
-        for gid in chain[k:]:
+    for close, opened, shape in drawing.layers():
+        body.extend("</g>" for _ in range(close))
+        for gid in opened:
             g = drawing.groups[gid]
             attrs = []
             if g.opacity != 1:
@@ -188,9 +181,8 @@ def to_svg(drawing: Drawing) -> str:
                 clip_defs.append(f'<clipPath id="{cid}"><path d="{path_data(g.clip)}"/></clipPath>')
                 attrs.append(f'clip-path="url(#{cid})"')
             body.append(f"<g {' '.join(attrs)}>" if attrs else "<g>")
-            open_groups.append(gid)
-        body.append(shape_element(shape, defs))
-    body.extend("</g>" for _ in open_groups)
+        if shape is not None:
+            body.append(shape_element(shape, defs))
     vb = drawing.view_box
     assert vb is not None
     head = (
