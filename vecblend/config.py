@@ -15,9 +15,10 @@ MAX_ENTITY_EXPANSION = 1_000_000
 MAX_SEGMENTS = 5_000_000
 
 # --- Geometry ---------------------------------------------------------------------------
-#: Largest sweep of one cubic approximating an elliptical arc (radians). A quarter turn
-#: keeps the radial error of the standard approximation below 2.7e-4 of the radius.
-ARC_MAX_SWEEP = 0.5 * 3.141592653589793
+#: Largest sweep of one cubic approximating an elliptical path arc (radians). A twelfth of
+#: a turn (as svgelements and most renderers use) keeps the radial error of the standard
+#: approximation near 4e-6 of the radius; a quarter turn would allow 2.7e-4.
+ARC_MAX_SWEEP = 3.141592653589793 / 6
 
 # --- Rendering --------------------------------------------------------------------------
 #: Largest canvas side rendered, in pixels.
