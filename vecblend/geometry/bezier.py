@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 from .. import config
 from ..model import Contour
 
-__all__ = ["evaluate", "split", "subcurve", "flatness", "Samples", "sample_contour", "arc_lengths"]
+__all__ = ["evaluate", "split", "subcurve", "flatness", "subdivisions", "Samples", "sample_contour", "arc_lengths"]
 
 
 def evaluate(seg: NDArray[np.float64], t: NDArray[np.float64] | float) -> NDArray[np.float64]:
@@ -81,26 +81,20 @@ class Samples:
         return len(self.points)
 
 
-def _sample_segment(seg: NDArray[np.float64], tol: float, max_depth: int) -> list[float]:
-    """Interior parameters where the segment is split until each piece is flat."""
-    out: list[float] = []
-
-    def rec(piece: NDArray[np.float64], t0: float, t1: float, depth: int) -> None:
-        if depth >= max_depth or flatness(piece) <= tol:
-            return
-        left, right = split(piece, 0.5)
-        tm = 0.5 * (t0 + t1)
-        rec(left, t0, tm, depth + 1)
-        out.append(tm)
-        rec(right, tm, t1, depth + 1)
-
-    rec(seg, 0.0, 1.0, 0)
-    return out
+def subdivisions(segments: NDArray[np.float64], tol: float, most: int = 64) -> NDArray[np.int64]:
+    """Per segment, how many equal parameter steps keep every chord within ``tol`` of the
+    curve (Wang's formula: n = sqrt(3/4 · max |second difference| / tol)); lines need 1."""
+    d2 = np.maximum(
+        np.hypot(*(segments[:, 0] - 2 * segments[:, 1] + segments[:, 2]).T),
+        np.hypot(*(segments[:, 1] - 2 * segments[:, 2] + segments[:, 3]).T),
+    )
+    n = np.ceil(np.sqrt(0.75 * d2 / tol))
+    return np.clip(n, 1, most).astype(np.int64)
 
 
-def sample_contour(c: Contour, tolerance: float | None = None, max_depth: int = 6) -> Samples:
-    """Sample a contour for matching: every node, plus adaptive samples on curved segments
-    until each piece is within ``tolerance`` × the contour's size of its chord.
+def sample_contour(c: Contour, tolerance: float | None = None) -> Samples:
+    """Sample a contour for matching: every node, plus equal parameter steps on curved
+    segments until each chord is within ``tolerance`` × the contour's size of the curve.
 
     >>> s = sample_contour(Contour.polygon([(0, 0), (1, 0), (1, 1)]))
     >>> s.segment.tolist(), s.t.tolist()
@@ -112,31 +106,23 @@ def sample_contour(c: Contour, tolerance: float | None = None, max_depth: int = 
     x0, y0, x1, y1 = c.bounds()
     size = max(x1 - x0, y1 - y0)
     tol = tol_rel * size if size > 0 else 1.0
-    lines = c.is_line
-    pts, segs, ts, nodes = [], [], [], []
-    for k, seg in enumerate(c.segments):
-        pts.append(seg[0])
-        segs.append(k)
-        ts.append(0.0)
-        nodes.append(True)
-        if not lines[k]:
-            for t in _sample_segment(seg, tol, max_depth):
-                pts.append(evaluate(seg, t))
-                segs.append(k)
-                ts.append(t)
-                nodes.append(False)
+    seg = c.segments
+    n = np.where(c.is_line, 1, subdivisions(seg, tol))
+    segs = np.repeat(np.arange(len(seg)), n)
+    starts = np.repeat(np.cumsum(n) - n, n)
+    ts = (np.arange(len(segs)) - starts) / np.repeat(n, n)
     if not c.closed:
-        pts.append(c.segments[-1, 3])
-        segs.append(len(c) - 1)
-        ts.append(1.0)
-        nodes.append(True)
-    return Samples(
-        np.array(pts, dtype=np.float64).reshape(-1, 2),
-        np.array(segs, dtype=np.int64),
-        np.array(ts, dtype=np.float64),
-        np.array(nodes, dtype=bool),
-        c.closed,
-    )
+        segs = np.append(segs, len(seg) - 1)
+        ts = np.append(ts, 1.0)
+    pts = _evaluate_many(seg[segs], ts)
+    return Samples(pts, segs.astype(np.int64), ts.astype(np.float64), ts == 0.0 if c.closed else (ts == 0.0) | (ts == 1.0), c.closed)
+
+
+def _evaluate_many(segs: NDArray[np.float64], t: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Point k of cubic ``segs[k]`` at ``t[k]``."""
+    t = t[:, None]
+    u = 1.0 - t
+    return u**3 * segs[:, 0] + 3 * u * u * t * segs[:, 1] + 3 * u * t * t * segs[:, 2] + t**3 * segs[:, 3]
 
 
 def arc_lengths(points: NDArray[np.float64], closed: bool) -> NDArray[np.float64]:

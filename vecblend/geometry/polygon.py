@@ -8,20 +8,21 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..model import Contour
-from .bezier import evaluate
 
 __all__ = ["flatten", "signed_area", "centroid", "winding_number", "contour_roles", "fit_affine"]
 
 
 def flatten(c: Contour, per_segment: int = 8) -> NDArray[np.float64]:
     """Points along a contour: segment starts, and ``per_segment - 1`` more on each curve."""
-    ts = np.linspace(0.0, 1.0, per_segment + 1)[:-1]
-    out = []
-    for seg, line in zip(c.segments, c.is_line):
-        out.append(seg[:1] if line else evaluate(seg, ts))
-    if not c.closed:
-        out.append(c.segments[-1:, 3])
-    return np.vstack(out)
+    seg = c.segments
+    n = np.where(c.is_line, 1, per_segment)
+    idx = np.repeat(np.arange(len(seg)), n)
+    t = (np.arange(len(idx)) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+    t = t[:, None]
+    u = 1.0 - t
+    s = seg[idx]
+    pts = u**3 * s[:, 0] + 3 * u * u * t * s[:, 1] + 3 * u * t * t * s[:, 2] + t**3 * s[:, 3]
+    return pts if c.closed else np.vstack([pts, seg[-1:, 3]])
 
 
 def signed_area(p: NDArray[np.float64]) -> float:
