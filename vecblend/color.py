@@ -7,6 +7,7 @@ Björn Ottosson's published matrices (the same that CSS Color 4 §9 uses).
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -14,7 +15,7 @@ import tinycss2.color4 as _c4
 
 from .model import Color
 
-__all__ = ["parse_color", "srgb_to_oklab", "oklab_to_srgb"]
+__all__ = ["parse_color", "srgb_to_oklab", "oklab_to_srgb", "color_to_oklab", "oklab_to_color"]
 
 CURRENT_COLOR = "currentcolor"
 
@@ -90,3 +91,37 @@ def oklab_to_srgb(lab: np.ndarray) -> np.ndarray:
     """OKLab ([..., 3]) to gamma-encoded sRGB ([..., 3]), not clipped."""
     lms = (np.asarray(lab, dtype=np.float64) @ _M2_INV.T) ** 3
     return _to_gamma(lms @ _M1_INV.T)
+
+
+# --- one colour at a time (blending frames): plain floats, no array overhead ----------------
+
+
+def _lin(c: float) -> float:
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+def _gam(c: float) -> float:
+    a = abs(c)
+    v = 12.92 * a if a <= 0.0031308 else 1.055 * a ** (1 / 2.4) - 0.055
+    return v if c >= 0 else -v
+
+
+_M1L = _M1.tolist()
+_M2L = _M2.tolist()
+_M1IL = _M1_INV.tolist()
+_M2IL = _M2_INV.tolist()
+
+
+@functools.lru_cache(maxsize=4096)
+def color_to_oklab(c: Color) -> tuple[float, float, float]:
+    """OKLab of one colour (cached: a morph blends the same few colours every frame)."""
+    r, g, b = _lin(c.r), _lin(c.g), _lin(c.b)
+    lms = [math.copysign(abs(m[0] * r + m[1] * g + m[2] * b) ** (1 / 3), m[0] * r + m[1] * g + m[2] * b) for m in _M1L]
+    return tuple(m[0] * lms[0] + m[1] * lms[1] + m[2] * lms[2] for m in _M2L)  # type: ignore[return-value]
+
+
+def oklab_to_color(lab: tuple[float, float, float], alpha: float = 1.0) -> Color:
+    """The sRGB colour of an OKLab triple, clipped into gamut."""
+    lms = [(m[0] * lab[0] + m[1] * lab[1] + m[2] * lab[2]) ** 3 for m in _M2IL]
+    rgb = [_clamp01(_gam(m[0] * lms[0] + m[1] * lms[1] + m[2] * lms[2])) for m in _M1IL]
+    return Color(rgb[0], rgb[1], rgb[2], alpha)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..color import oklab_to_srgb, srgb_to_oklab
+from ..color import color_to_oklab, oklab_to_color, oklab_to_srgb, srgb_to_oklab
 from ..model import Color, GradientStop, LinearGradient, Paint, RadialGradient
 
 __all__ = ["blend_color", "blend_paint", "fade"]
@@ -29,10 +29,8 @@ def blend_color(a: Color, b: Color, t: float) -> Color:
         return a
     if t == 1.0:
         return b
-    la = srgb_to_oklab(np.array([a.r, a.g, a.b]))
-    lb = srgb_to_oklab(np.array([b.r, b.g, b.b]))
-    r, g, bb = np.clip(oklab_to_srgb((1 - t) * la + t * lb), 0.0, 1.0)
-    return Color(float(r), float(g), float(bb), _lerp(a.a, b.a, t))
+    la, lb = color_to_oklab(a.with_alpha(1.0)), color_to_oklab(b.with_alpha(1.0))
+    return oklab_to_color(tuple((1 - t) * x + t * y for x, y in zip(la, lb)), _lerp(a.a, b.a, t))  # type: ignore[arg-type]
 
 
 def _mean_color(src) -> Color:

@@ -143,24 +143,31 @@ _JOIN = {"miter": "kMiter_Join", "miter-clip": "kMiter_Join", "arcs": "kMiter_Jo
 _CAP = {"butt": "kButt_Cap", "round": "kRound_Cap", "square": "kSquare_Cap"}
 
 
-def _draw_shape(canvas: Any, shape: Shape) -> None:
+def shape_ops(shape: Shape) -> tuple[float | None, list[tuple[Any, Any, Any]]]:
+    """The skia draws one shape makes: ``(layer alpha or None, [(matrix or None, path,
+    paint)])``. Solid fills draw in drawing space; strokes and gradient fills in the
+    shape's own space (``Shape.transform``), where SVG defines them."""
     skia = _skia()
     paint: Paint = shape.paint
     fill = paint.fill is not None and paint.fill_opacity > 0
     stroke = paint.stroke is not None and paint.stroke_opacity > 0 and paint.stroke_width > 0
     layer = paint.opacity < 1.0 and fill and stroke
     alpha = 1.0 if layer else paint.opacity
-    if layer:
-        canvas.saveLayerAlpha(None, round(paint.opacity * 255))
+    ops: list[tuple[Any, Any, Any]] = []
     inv = invert(shape.transform)
     local_path = None
     if (stroke or (fill and not isinstance(paint.fill, Color))) and inv is not None:
         local_path = _path(shape.contours, paint.fill_rule, inv)
     bbox = local_path.computeTightBounds() if local_path is not None else None
+    local = _matrix(shape.transform) if local_path is not None else None
+    unit = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
     if fill:
         p = skia.Paint(AntiAlias=True)
-        if _set_source(p, paint.fill, paint.fill_opacity * alpha, bbox, shape.transform):
-            canvas.drawPath(_path(shape.contours, paint.fill_rule), p)
+        if isinstance(paint.fill, Color):
+            _set_source(p, paint.fill, paint.fill_opacity * alpha, None, unit)
+            ops.append((None, _path(shape.contours, paint.fill_rule), p))
+        elif local_path is not None and _set_source(p, paint.fill, paint.fill_opacity * alpha, bbox, unit):
+            ops.append((local, local_path, p))
     if stroke and local_path is not None:
         p = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style)
         p.setStrokeWidth(paint.stroke_width)
@@ -169,12 +176,24 @@ def _draw_shape(canvas: Any, shape: Shape) -> None:
         p.setStrokeMiter(paint.stroke_miterlimit)
         if paint.stroke_dasharray:
             p.setPathEffect(skia.DashPathEffect.Make(list(paint.stroke_dasharray), paint.stroke_dashoffset))
-        if _set_source(p, paint.stroke, paint.stroke_opacity * alpha, bbox, (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)):
+        if _set_source(p, paint.stroke, paint.stroke_opacity * alpha, bbox, unit):
+            ops.append((local, local_path, p))
+    return (paint.opacity if layer else None), ops
+
+
+def replay(canvas: Any, layer: float | None, ops: list[tuple[Any, Any, Any]]) -> None:
+    """Draw what :func:`shape_ops` made."""
+    if layer is not None:
+        canvas.saveLayerAlpha(None, round(layer * 255))
+    for m, path, p in ops:
+        if m is None:
+            canvas.drawPath(path, p)
+        else:
             canvas.save()
-            canvas.concat(_matrix(shape.transform))
-            canvas.drawPath(local_path, p)
+            canvas.concat(m)
+            canvas.drawPath(path, p)
             canvas.restore()
-    if layer:
+    if layer is not None:
         canvas.restore()
 
 
@@ -198,7 +217,7 @@ def draw_drawing(canvas: Any, drawing: Drawing, width: int, height: int) -> None
             if g.opacity < 1.0:
                 canvas.saveLayerAlpha(None, round(g.opacity * 255))
         if shape is not None:
-            _draw_shape(canvas, shape)
+            replay(canvas, *shape_ops(shape))
     canvas.restore()
 
 
