@@ -272,3 +272,13 @@ def test_cli_errors(tmp_path, capsys) -> None:
     assert "t must be in" in capsys.readouterr().err
     assert main(["morph", str(SAMPLES / "heart.svg"), str(SAMPLES / "star.svg"), "-o", str(out), "--ease", "wobble"]) == 1
     assert "not a valid easing" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("ext", [".mp4", ".webm"])
+def test_cli_video(tmp_path, ext: str) -> None:
+    ffmpeg = pytest.importorskip("imageio_ffmpeg", reason="video output needs imageio-ffmpeg (pip install '.[video]')")
+    out = tmp_path / f"m{ext}"
+    assert main(["morph", str(SAMPLES / "heart.svg"), str(SAMPLES / "star.svg"), "-o", str(out), "--frames", "12",
+                 "--size", "63", "--fps", "12"]) == 0
+    frames, seconds = ffmpeg.count_frames_and_secs(str(out))
+    assert frames == 12 and abs(seconds - 1.0) < 0.2

@@ -193,7 +193,8 @@ def _video(images: list[np.ndarray], fps: float, ext: str, path: str) -> bytes:
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "out" + ext)
         codec = "libx264" if ext == ".mp4" else "libvpx-vp9"
-        writer = imageio_ffmpeg.write_frames(out, (W, H), fps=fps, codec=codec, pix_fmt_out="yuv420p", macro_block_size=1)
+        writer = imageio_ffmpeg.write_frames(out, (W, H), fps=fps, codec=codec, pix_fmt_out="yuv420p",
+                                             macro_block_size=1, ffmpeg_log_level="error")
         writer.send(None)
         for a in images:
             rgb = np.full((H, W, 3), 255, dtype=np.uint8)
