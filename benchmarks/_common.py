@@ -37,3 +37,33 @@ def write_table(name: str, title: str, header: list[str], rows: list[list[object
     path.write_text(text)
     print(text)
     return path
+
+
+def prebuild(drawings, size: int = 512) -> list:
+    """Each drawing's skia draws (paths, paints, layers) built ahead of time, for a raw
+    skia baseline that pays only for drawing."""
+    from vecblend.render import raster
+
+    out = []
+    for d in drawings:
+        m = raster._matrix(raster.viewbox_transform(d.view_box, 0, 0, size, size, d.preserve_aspect_ratio))
+        out.append((m, [raster.shape_ops(s) for s in d.shapes]))
+    return out
+
+
+def raw_skia_pass(prebuilt: list, size: int = 512) -> None:
+    """The fastest plain skia: replay prebuilt draws onto fresh numpy-backed surfaces."""
+    import numpy as np
+    import skia
+
+    from vecblend.render.raster import replay
+
+    for m, shapes in prebuilt:
+        px = np.zeros((size, size, 4), dtype=np.uint8)
+        surf = skia.Surface(px, colorType=skia.ColorType.kRGBA_8888_ColorType, alphaType=skia.AlphaType.kPremul_AlphaType)
+        canvas = surf.getCanvas()
+        canvas.clear(skia.ColorTRANSPARENT)
+        canvas.concat(m)
+        for layer, ops in shapes:
+            replay(canvas, layer, ops)
+        del surf

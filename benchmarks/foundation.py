@@ -5,7 +5,7 @@ usage: python benchmarks/foundation.py [--icons N]
 * parse time of the simple-icons corpus (3,470 files) with ``vecblend.read_svg``, beside
   svgelements' parser on the same files in the same run (the baseline);
 * render throughput at 512 px: ``vecblend.render_array`` against raw skia drawing the same
-  paths (built once, drawn onto a fresh surface and read back, as a render does);
+  paths and paints, built once and replayed onto a fresh surface;
 * cold start: wall time of ``vecblend render`` in a fresh process, and whether it imports
   numba (it must not).
 Writes benchmarks/results/foundation.md.
@@ -19,7 +19,7 @@ import sys
 import time
 from pathlib import Path
 
-from _common import ROOT, need_shared, write_table
+from _common import ROOT, need_shared, prebuild, raw_skia_pass, write_table
 
 
 def timed(fn, *args) -> float:
@@ -29,11 +29,7 @@ def timed(fn, *args) -> float:
 
 
 def main() -> None:
-    import numpy as np
-    import skia
-
     import vecblend
-    from vecblend.render import raster
 
     icons = sorted(need_shared("corpus", "simple-icons", "icons").glob("*.svg"))
     if "--icons" in sys.argv:
@@ -51,29 +47,10 @@ def main() -> None:
     rows.append(["parse per icon (ms)", f"{1e3 * t_ours / len(icons):.2f}", f"{1e3 * t_se / len(icons):.2f}", ""])
     # --- rendering at 512 px
     drawings = [vecblend.read_svg(p) for p in icons[:300]] + [vecblend.read_svg(p) for p in sorted((ROOT / "svg_samples").glob("*.svg"))]
-    prebuilt = []
-    for d in drawings:
-        m = raster._matrix(raster.viewbox_transform(d.view_box, 0, 0, 512, 512, d.preserve_aspect_ratio))
-        paths = []
-        for s in d.shapes:
-            p = skia.Paint(AntiAlias=True)
-            c = s.paint.fill if isinstance(s.paint.fill, vecblend.Color) else vecblend.Color(0, 0, 0)
-            p.setColor4f(skia.Color4f(c.r, c.g, c.b, 1.0))
-            paths.append((raster._path(s.contours, s.paint.fill_rule), p))
-        prebuilt.append((m, paths))
+    prebuilt = prebuild(drawings)
 
     def raw_once() -> None:
-        # the fastest plain skia: paths built once, drawn into a numpy-backed surface
-        for m, paths in prebuilt:
-            px = np.zeros((512, 512, 4), dtype=np.uint8)
-            surf = skia.Surface(px, colorType=skia.ColorType.kRGBA_8888_ColorType,
-                                alphaType=skia.AlphaType.kPremul_AlphaType)
-            canvas = surf.getCanvas()
-            canvas.clear(skia.ColorTRANSPARENT)
-            canvas.concat(m)
-            for path, paint in paths:
-                canvas.drawPath(path, paint)
-            del surf
+        raw_skia_pass(prebuilt)
 
     def ours_once(premultiplied: bool) -> None:
         for d in drawings:

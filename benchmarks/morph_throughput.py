@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from _common import ROOT, write_table
+from _common import ROOT, prebuild, raw_skia_pass, write_table
 
 
 def grid(names: list[str], k: int):
@@ -34,10 +34,7 @@ def grid(names: list[str], k: int):
 
 
 def main() -> None:
-    import skia
-
     import vecblend
-    from vecblend.render import raster
 
     a = grid(["heart", "star", "ring"], 12)
     b = grid(["star", "ring", "heart"], 12)
@@ -52,22 +49,11 @@ def main() -> None:
         for t in ts:
             vecblend.render_array(m.at(float(t)), 512, 512, premultiplied=True)
 
-    frames = [m.at(float(t)) for t in ts]
-    mat = raster._matrix(raster.viewbox_transform(a.view_box, 0, 0, 512, 512, a.preserve_aspect_ratio))
     # the same skia paths and paints (fills, strokes, gradients) built ahead of time
-    pre = [[raster.shape_ops(s) for s in f.shapes] for f in frames]
+    pre = prebuild([m.at(float(t)) for t in ts])
 
     def raw() -> None:
-        for paths in pre:
-            px = np.zeros((512, 512, 4), dtype=np.uint8)
-            surf = skia.Surface(px, colorType=skia.ColorType.kRGBA_8888_ColorType,
-                                alphaType=skia.AlphaType.kPremul_AlphaType)
-            canvas = surf.getCanvas()
-            canvas.clear(skia.ColorTRANSPARENT)
-            canvas.concat(mat)
-            for layer, ops in paths:
-                raster.replay(canvas, layer, ops)
-            del surf
+        raw_skia_pass(pre)
 
     def at_only() -> None:
         for t in ts:

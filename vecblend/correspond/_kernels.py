@@ -211,6 +211,14 @@ def _wrap(a):
     return a
 
 
+@njit("Tuple((float64, int64))(float64, float64, float64)", cache=True, nogil=True, inline="always")
+def _argmin3(v0, v1, v2):
+    """The least of three values and which it was (the first on ties)."""
+    if v1 < v0:
+        return (v1, 1) if v1 <= v2 else (v2, 2)
+    return (v0, 0) if v0 <= v2 else (v2, 2)
+
+
 @njit("boolean(float64, float64)", cache=True, nogil=True, inline="always")
 def _passes_zero(lo, hi):
     """Whether a multiple of 2π lies strictly between lo and hi."""
@@ -516,14 +524,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
                     v0 = cost[r - 1, c - 1, 0] + bend[0, pi, pj]
                     v1 = cost[r - 1, c - 1, 1] + bend[3, pi, pj]
                     v2 = cost[r - 1, c - 1, 2] + bend[4, pi, pj]
-                    best = v0
-                    arg = 0
-                    if v1 < best:
-                        best = v1
-                        arg = 1
-                    if v2 < best:
-                        best = v2
-                        arg = 2
+                    best, arg = _argmin3(v0, v1, v2)
                 best += step
             cost[r, c, 0] = best
             back[r, c, 0] = arg
@@ -543,14 +544,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
                     v0 = cost[r - 1, c, 0] + bend[1, pi, j]
                     v1 = cost[r - 1, c, 1]
                     v2 = cost[r - 1, c, 2]
-                    best = v0
-                    arg = 0
-                    if v1 < best:
-                        best = v1
-                        arg = 1
-                    if v2 < best:
-                        best = v2
-                        arg = 2
+                    best, arg = _argmin3(v0, v1, v2)
                 best += step
             cost[r, c, 1] = best
             back[r, c, 1] = arg
@@ -570,14 +564,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
                     v0 = cost[r, c - 1, 0] + bend[2, i, pj]
                     v1 = cost[r, c - 1, 1]
                     v2 = cost[r, c - 1, 2]
-                    best = v0
-                    arg = 0
-                    if v1 < best:
-                        best = v1
-                        arg = 1
-                    if v2 < best:
-                        best = v2
-                        arg = 2
+                    best, arg = _argmin3(v0, v1, v2)
                 best += step
             cost[r, c, 2] = best
             back[r, c, 2] = arg
