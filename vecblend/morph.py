@@ -318,6 +318,23 @@ def _shape_pairs(a, b, infos_a, infos_b, pairing) -> list[tuple[int | None, int 
     return out
 
 
+def _point_compatible(c: Contour, d: Contour) -> bool:
+    """Whether two contours already correspond point for point, as font masters do: the same
+    segment count, wound the same way, and the start point where its partner's is (no other
+    cyclic shift of the nodes matches clearly better). Their blend is then a plain
+    interpolation of the points, exactly what font tools compute."""
+    if len(c) != len(d) or c.closed != d.closed:
+        return False
+    if not c.closed:
+        return True
+    pa = c.segments[:, 0] - c.segments[:, 0].mean(axis=0)
+    pb = d.segments[:, 0] - d.segments[:, 0].mean(axis=0)
+    if len(pa) >= 3 and signed_area(pa) * signed_area(pb) < 0:
+        return False
+    cost = np.array([np.sum((pa - np.roll(pb, -k, axis=0)) ** 2) for k in range(len(pb))])
+    return bool(cost[0] <= 1.1 * cost.min() + 1e-12 * max(1.0, float(np.abs(pa).max()) ** 2))
+
+
 def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str, params) -> _ShapeTrack:
     sa, sb = a.shapes[i], b.shapes[j]
     ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
@@ -328,7 +345,10 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         kw = dict(params)
         if not ca[p].closed:
             kw.setdefault("allow_reverse", True)
-        xa, xb = make_compatible(ca[p], cb[q], method=method, **kw)
+        if _point_compatible(ca[p], cb[q]):
+            xa, xb = ca[p], cb[q]  # compatible masters: the points already correspond
+        else:
+            xa, xb = make_compatible(ca[p], cb[q], method=method, **kw)
         tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched"))
     fwd = _affine_between(tracks)
     back = None

@@ -35,6 +35,7 @@ class ShapeInfo:
     roles: list[str]
     centroids: NDArray[np.float64]  # per contour, normalised
     areas: NDArray[np.float64]  # per contour, |area| normalised
+    extents: NDArray[np.float64]  # per contour, (width, height) normalised
     centroid: NDArray[np.float64]
     area: float
     colour: NDArray[np.float64] | None
@@ -66,11 +67,12 @@ def shape_info(d: Drawing, shape: Shape) -> ShapeInfo:
     cents = np.array([centroid(p) for p in pts])
     areas = np.array([abs(signed_area(p)) if c.closed else float(np.ptp(p, axis=0).max()) ** 2 * 1e-3
                       for p, c in zip(pts, shape.contours)])
+    extents = np.array([np.ptp(p, axis=0) for p in pts])
     sign = np.array([-1.0 if r == "hole" else 1.0 for r in roles])
     total = float(np.sum(sign * areas))
     weights = np.where(sign > 0, areas, 0.0)
     cen = (cents * weights[:, None]).sum(0) / weights.sum() if weights.sum() > 0 else cents.mean(0)
-    return ShapeInfo(roles, cents, areas, cen, max(total, float(areas.max()) * 1e-3), _paint_colour(shape))
+    return ShapeInfo(roles, cents, areas, extents, cen, max(total, float(areas.max()) * 1e-3), _paint_colour(shape))
 
 
 def assign(cost: NDArray[np.float64], unmatched: float) -> list[tuple[int, int]]:
@@ -124,6 +126,11 @@ def pair_contours(ia: ShapeInfo, ib: ShapeInfo) -> list[tuple[int, int]]:
                 continue
             c = float(np.hypot(*(ia.centroids[i] - ib.centroids[j])))
             c += config.PAIR_SIZE_WEIGHT * abs(np.log(max(ia.areas[i], 1e-12) / max(ib.areas[j], 1e-12)))
+            # the shape of the box too: a horizontal bar is not a vertical one (the two
+            # strokes of a "+" share a centroid and an area)
+            wa, ha = np.maximum(ia.extents[i], 1e-9)
+            wb, hb = np.maximum(ib.extents[j], 1e-9)
+            c += config.PAIR_SIZE_WEIGHT * abs(np.log((wa / ha) / (wb / hb)))
             cost[i, j] = c
     # one outline each: always pair them, however far apart
     outers_a = [i for i, r in enumerate(ia.roles) if r == "outer"]
