@@ -339,14 +339,18 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     sa, sb = a.shapes[i], b.shapes[j]
     ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
     cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
-    cpairs = pair_contours(ia, ib)
+    cpairs = sorted(pair_contours(ia, ib))  # A's contour order
     tracks: list[_ContourTrack] = []
     for p, q in cpairs:
         kw = dict(params)
         if not ca[p].closed:
             kw.setdefault("allow_reverse", True)
-        if _point_compatible(ca[p], cb[q]):
-            xa, xb = ca[p], cb[q]  # compatible masters: the points already correspond
+        if _point_compatible(sa.contours[p], sb.contours[q]):
+            # compatible masters: the points already correspond, as drawn (direction and
+            # start kept, so the in-between has the masters' structure)
+            xa, xb = sa.contours[p], sb.contours[q]
+        elif _point_compatible(ca[p], cb[q]):
+            xa, xb = ca[p], cb[q]
         else:
             xa, xb = make_compatible(ca[p], cb[q], method=method, **kw)
         tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched"))
