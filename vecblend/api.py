@@ -10,7 +10,7 @@ from .render.raster import render_png
 from .svg.read import read_svg
 from .svg.write import fmt
 
-__all__ = ["render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size"]
+__all__ = ["render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size", "write_picture"]
 
 
 def render_file(
@@ -96,6 +96,28 @@ def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease:
     return morph(read_svg(a_path), read_svg(b_path), method=method, path=path, schedule=schedule, **kw)  # type: ignore[arg-type]
 
 
+PICTURE_FORMATS = (".svg", ".png", ".pdf")
+
+
+def write_picture(d: Drawing, out, *, size=None, background: str | None = None) -> None:
+    """Write a drawing as SVG, PNG (skia raster) or PDF (skia vectors), by the output's
+    extension, atomically. ``size`` is ``(width, height)`` in pixels, either may be None."""
+    from .errors import OutputError
+    from .render.raster import render_pdf
+    from .svg.write import to_svg
+
+    ext = os.path.splitext(os.fspath(out))[1].lower()
+    if ext not in PICTURE_FORMATS:
+        raise OutputError(f"unknown picture format {ext or '(none)'!r}: use {', '.join(PICTURE_FORMATS)}", os.fspath(out))
+    w, h = size or (None, None)
+    if ext == ".png":
+        atomic_write(out, render_png(d, w, h, background=background))
+    elif ext == ".pdf":
+        atomic_write(out, render_pdf(d, w, h))
+    else:
+        atomic_write(out, to_svg(d).encode())
+
+
 def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", ease=None, paint_ease=None, **kw) -> None:
     """Write the in-between at t as SVG (or PNG, by the output's extension)."""
     from .svg.write import to_svg
@@ -103,8 +125,7 @@ def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", e
     m = _morph(a_path, b_path, method, path, ease, paint_ease, kw.get("features"))
     d = m.at(t)
     if os.fspath(out).lower().endswith(".png"):
-        size = kw.get("size") or (None, None)
-        atomic_write(out, render_png(d, *size, background=kw.get("background")))
+        write_picture(d, out, size=kw.get("size"), background=kw.get("background"))
     else:
         atomic_write(out, to_svg(d).encode())
 

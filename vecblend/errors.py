@@ -15,6 +15,7 @@ __all__ = [
     "OutputError",
     "CorrespondenceError",
     "IncompatibleError",
+    "FontError",
 ]
 
 
@@ -48,3 +49,7 @@ class CorrespondenceError(VecblendError):
 
 class IncompatibleError(VecblendError):
     """Two outlines cannot be made compatible as asked."""
+
+
+class FontError(VecblendError):
+    """A font cannot be read, or has no such glyph."""

@@ -50,6 +50,7 @@ class _ContourTrack:
     kind: str  # "matched", "shrinks", "grows"
     cost: float = 0.0
     fast: bool = False  # vanishes by half time (or appears from it): see _contour_progress
+    pair: tuple[int | None, int | None] = (None, None)  # contour indices in the two shapes
 
 
 @dataclass
@@ -190,6 +191,18 @@ class Morph:
         else:
             transform = tuple((1 - ts) * u + ts * v for u, v in zip(tr.transform_a, tr.transform_b))
         return contours, paint, transform
+
+    def compatible_shapes(self) -> tuple[tuple[Shape, ...], tuple[Shape, ...]]:
+        """Both drawings' shapes rebuilt with one structure: the same shapes, contours and
+        segment counts on both sides (a contour or shape without a partner is a contour
+        collapsed to the point it grows from or shrinks to), so that interpolating their
+        points is the morph's linear blend. Paint is each side's own."""
+        sides: tuple[list[Shape], list[Shape]] = ([], [])
+        for tr in self.tracks:
+            for side, paint, transform in ((0, tr.paint_a, tr.transform_a), (1, tr.paint_b, tr.transform_b)):
+                cs = tuple(Contour(c.b if side else c.a, c.closed) for c in tr.contours)
+                sides[side].append(Shape(cs, paint, transform, (), tr.id))
+        return tuple(sides[0]), tuple(sides[1])
 
     def frames(self, n: int) -> list[Drawing]:
         """``n`` drawings at evenly spaced t from 0 to 1 inclusive."""
@@ -353,7 +366,7 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             xa, xb = ca[p], cb[q]
         else:
             xa, xb = make_compatible(ca[p], cb[q], method=method, **kw)
-        tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched"))
+        tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched", pair=(p, q)))
     fwd = _affine_between(tracks)
     back = None
     if fwd is not None:
@@ -368,14 +381,14 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         cen = centroid(flatten(c))
         target = apply_affine(fwd, cen) if fwd is not None else cen
         tracks.append(_ContourTrack(c.segments.copy(), _point_contour(c, target), c.closed, "shrinks",
-                                    fast=_leaves_early(ia.roles[p], sa.paint.fill_rule)))
+                                    fast=_leaves_early(ia.roles[p], sa.paint.fill_rule), pair=(p, None)))
     for q, c in enumerate(cb):
         if q in done_b:
             continue
         cen = centroid(flatten(c))
         source = apply_affine(back, cen) if back is not None else cen
         tracks.append(_ContourTrack(_point_contour(c, source), c.segments.copy(), c.closed, "grows",
-                                    fast=_leaves_early(ib.roles[q], sb.paint.fill_rule)))
+                                    fast=_leaves_early(ib.roles[q], sb.paint.fill_rule), pair=(None, q)))
     return _ShapeTrack(i, j, _flat_opacity(a, sa), _flat_opacity(b, sb), sa.transform, sb.transform, tracks, None, sa.id or sb.id)
 
 

@@ -285,3 +285,21 @@ def render_png(
     if data is None:
         raise RenderError("skia could not encode the PNG")
     return bytes(data)
+
+
+def render_pdf(drawing: Drawing, width: int | None = None, height: int | None = None) -> bytes:
+    """One PDF page of the drawing, in vectors (skia's PDF backend); ``width``/``height``
+    in PDF points, as for :func:`canvas_size`."""
+    skia = _skia()
+    w, h = canvas_size(drawing, width, height)
+    stream = skia.DynamicMemoryWStream()
+    document = skia.PDF.MakeDocument(stream)
+    canvas = document.beginPage(w, h)
+    draw_drawing(canvas, drawing, w, h)
+    document.endPage()
+    document.close()
+    data = stream.detachAsData()
+    out = bytes(data) if data is not None else b""
+    if not out.startswith(b"%PDF"):
+        raise RenderError("skia could not write the PDF")
+    return out
