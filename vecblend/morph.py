@@ -30,8 +30,9 @@ from typing import Any, Literal, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .correspond.compatible import make_compatible
+from .correspond.compatible import compatible_pieces, cut
 from .correspond.core import METHODS, _choice
+from .errors import IncompatibleError
 from .correspond.pairing import ShapeInfo, pair_contours, pair_shapes, shape_info
 from .geometry.polygon import centroid, fit_affine, flatten, signed_area
 from .interpolate.paint import blend_paint, fade
@@ -51,6 +52,10 @@ class _ContourTrack:
     cost: float = 0.0
     fast: bool = False  # vanishes by half time (or appears from it): see _contour_progress
     pair: tuple[int | None, int | None] = (None, None)  # contour indices in the two shapes
+    # how each side was made from its shape's contour: (index, reversed, pieces or None),
+    # or ("point", xy) for a contour collapsed to a point; see Morph.transfer
+    recipe_a: tuple = ()
+    recipe_b: tuple = ()
 
 
 @dataclass
@@ -203,6 +208,42 @@ class Morph:
                 cs = tuple(Contour(c.b if side else c.a, c.closed) for c in tr.contours)
                 sides[side].append(Shape(cs, paint, transform, (), tr.id))
         return tuple(sides[0]), tuple(sides[1])
+
+    def transfer(self, x: Drawing, side: int = 0) -> tuple[Shape, ...]:
+        """Rebuild ``x`` — a drawing with the same structure as A (``side=0``) or B
+        (``side=1``): the same shapes with the same contour and segment counts, such as
+        another master of the same glyph — exactly as that side was rebuilt for
+        :meth:`compatible_shapes`: the same contours reversed, the same pieces cut, the
+        same collapsed contours (placed by the affine map that best takes the side's
+        nodes to ``x``'s). Masters transferred this way stay compatible with each other."""
+        ref = self.a if side == 0 else self.b
+        ref = ref.replace(shapes=tuple(_closed_for_fill(s) for s in ref.shapes))
+        x = x.replace(shapes=tuple(_closed_for_fill(s) for s in x.shapes))
+        if [[len(c) for c in s.contours] for s in ref.shapes] != [[len(c) for c in s.contours] for s in x.shapes]:
+            raise IncompatibleError("transfer needs a drawing with the same structure as the morph's "
+                                    + ("first" if side == 0 else "second") + " drawing")
+        nodes_r = [c.segments[:, 0] for s in ref.shapes for c in s.contours]
+        nodes_x = [c.segments[:, 0] for s in x.shapes for c in s.contours]
+        m = fit_affine(np.vstack(nodes_r), np.vstack(nodes_x)) if nodes_r else None
+        out = []
+        for tr in self.tracks:
+            k = tr.a_index if side == 0 else tr.b_index
+            paint = tr.paint_a if side == 0 else tr.paint_b
+            shape = x.shapes[k] if k is not None else None
+            cs = []
+            for c in tr.contours:
+                recipe = c.recipe_a if side == 0 else c.recipe_b
+                if recipe[0] == "point":
+                    pt = apply_affine(m, np.asarray(recipe[1])) if m is not None else np.asarray(recipe[1])
+                    cs.append(Contour(np.broadcast_to(pt, c.a.shape).copy(), c.closed))
+                    continue
+                assert shape is not None
+                idx, flip, pieces = recipe
+                src = shape.contours[idx].reversed() if flip else shape.contours[idx]
+                cs.append(cut(src, pieces) if pieces is not None else src)
+            transform = shape.transform if shape is not None else (tr.transform_a if side == 0 else tr.transform_b)
+            out.append(Shape(tuple(cs), shape.paint if shape is not None else paint, transform, (), tr.id))
+        return tuple(out)
 
     def frames(self, n: int) -> list[Drawing]:
         """``n`` drawings at evenly spaced t from 0 to 1 inclusive."""
@@ -358,15 +399,21 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         kw = dict(params)
         if not ca[p].closed:
             kw.setdefault("allow_reverse", True)
+        flip_a, flip_b = ca[p] is not sa.contours[p], cb[q] is not sb.contours[q]
         if _point_compatible(sa.contours[p], sb.contours[q]):
             # compatible masters: the points already correspond, as drawn (direction and
             # start kept, so the in-between has the masters' structure)
             xa, xb = sa.contours[p], sb.contours[q]
+            ra, rb = (p, False, None), (q, False, None)
         elif _point_compatible(ca[p], cb[q]):
             xa, xb = ca[p], cb[q]
+            ra, rb = (p, flip_a, None), (q, flip_b, None)
         else:
-            xa, xb = make_compatible(ca[p], cb[q], method=method, **kw)
-        tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched", pair=(p, q)))
+            pa, pb, rev = compatible_pieces(ca[p], cb[q], method=method, **kw)
+            xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
+            ra, rb = (p, flip_a, pa), (q, flip_b != rev, pb)
+        tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched", pair=(p, q),
+                                    recipe_a=ra, recipe_b=rb))
     fwd = _affine_between(tracks)
     back = None
     if fwd is not None:
@@ -381,25 +428,29 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         cen = centroid(flatten(c))
         target = apply_affine(fwd, cen) if fwd is not None else cen
         tracks.append(_ContourTrack(c.segments.copy(), _point_contour(c, target), c.closed, "shrinks",
-                                    fast=_leaves_early(ia.roles[p], sa.paint.fill_rule), pair=(p, None)))
+                                    fast=_leaves_early(ia.roles[p], sa.paint.fill_rule), pair=(p, None),
+                                    recipe_a=(p, c is not sa.contours[p], None), recipe_b=("point", target)))
     for q, c in enumerate(cb):
         if q in done_b:
             continue
         cen = centroid(flatten(c))
         source = apply_affine(back, cen) if back is not None else cen
         tracks.append(_ContourTrack(_point_contour(c, source), c.segments.copy(), c.closed, "grows",
-                                    fast=_leaves_early(ib.roles[q], sb.paint.fill_rule), pair=(None, q)))
+                                    fast=_leaves_early(ib.roles[q], sb.paint.fill_rule), pair=(None, q),
+                                    recipe_a=("point", source), recipe_b=(q, c is not sb.contours[q], None)))
     return _ShapeTrack(i, j, _flat_opacity(a, sa), _flat_opacity(b, sb), sa.transform, sb.transform, tracks, None, sa.id or sb.id)
 
 
 def _lone_track(d: Drawing, k: int, in_a: bool) -> _ShapeTrack:
     s = d.shapes[k]
     tracks = []
-    for c in s.contours:
+    for k2, c in enumerate(s.contours):
         cen = centroid(flatten(c))
         pt = _point_contour(c, cen)
         seg = c.segments.copy()
-        tracks.append(_ContourTrack(seg if in_a else pt, pt if in_a else seg, c.closed, "shrinks" if in_a else "grows"))
+        own, point = (k2, False, None), ("point", cen)
+        tracks.append(_ContourTrack(seg if in_a else pt, pt if in_a else seg, c.closed, "shrinks" if in_a else "grows",
+                                    recipe_a=own if in_a else point, recipe_b=point if in_a else own))
     p = _flat_opacity(d, s)
     return _ShapeTrack(
         k if in_a else None, None if in_a else k, p, p, s.transform, s.transform, tracks, "out" if in_a else "in", s.id

@@ -22,7 +22,7 @@ from ..geometry.bezier import Samples, subcurve
 from ..model import Contour
 from .core import Correspondence, correspond
 
-__all__ = ["make_compatible", "matched_locations"]
+__all__ = ["compatible_pieces", "cut", "make_compatible", "matched_locations"]
 
 Loc = tuple[int, float]
 
@@ -132,18 +132,16 @@ def _piece_labels(l0: Loc, l1: Loc, nseg: int, closed: bool) -> list[tuple[int, 
     raise IncompatibleError(f"the correspondence skips a node between {l0} and {l1}")
 
 
-def make_compatible(
-    ca: Contour, cb: Contour, corr: Correspondence | None = None, *, simplify: bool = True, **kw: object
-) -> tuple[Contour, Contour]:
-    """Rebuild two contours with the same number of cubic segments, following ``corr``
-    (computed with ``correspond(ca, cb, **kw)`` when not given).
+Piece = tuple[int, float, float]  # (segment, t0, t1): a piece cut from one input segment
 
-    >>> sq = Contour.polygon([(0, 0), (2, 0), (2, 2), (0, 2)])
-    >>> tri = Contour.polygon([(0, 0), (2, 0), (1, 2)])
-    >>> a, b = make_compatible(sq, tri)
-    >>> len(a) == len(b)
-    True
-    """
+
+def compatible_pieces(
+    ca: Contour, cb: Contour, corr: Correspondence | None = None, *, simplify: bool = True, **kw: object
+) -> tuple[list[Piece], list[Piece], bool]:
+    """The recipe behind :func:`make_compatible`: for each output segment, the piece of
+    A and the piece of B it is cut from, and whether B is traversed backwards (the pieces
+    of B then refer to ``cb.reversed()``). :func:`cut` applies a recipe, to these contours
+    or to any contour with the same segment count (another master of the same glyph)."""
     if not isinstance(ca, Contour) or not isinstance(cb, Contour):
         raise TypeError("make_compatible takes two Contours")
     if ca.closed != cb.closed:
@@ -151,8 +149,7 @@ def make_compatible(
     if corr is None:
         corr = correspond(ca, cb, **kw)  # type: ignore[arg-type]
     closed = ca.closed
-    b_eff = cb.reversed() if corr.reversed else cb
-    na, nb = len(ca), len(b_eff)
+    na, nb = len(ca), len(cb)
     locs = matched_locations(corr, na, nb)
     if closed:
         spans = [(locs[k], locs[(k + 1) % len(locs)]) for k in range(len(locs))]
@@ -165,20 +162,41 @@ def make_compatible(
         (_piece_labels(a0, a1, na, closed), _piece_labels(b0, b1, nb, closed)) for (a0, b0), (a1, b1) in spans
     ]
     groups = _group(labelled, closed) if simplify else [[k] for k in range(len(labelled))]
-    seg_a, seg_b = [], []
+    pieces: tuple[list[Piece], list[Piece]] = ([], [])
     for g in groups:
-        for side, src, out in ((0, ca, seg_a), (1, b_eff, seg_b)):
+        for side in (0, 1):
             options = [set(o[0] for o in labelled[k][side]) for k in g]
             common = set.intersection(*options)
             s = min(common, key=lambda x: (x != labelled[g[0]][side][0][0], x))
             first = next(o for o in labelled[g[0]][side] if o[0] == s)
             last = next(o for o in labelled[g[-1]][side] if o[0] == s)
-            out.append(subcurve(src.segments[s], first[1], last[2]))
-    if not seg_a:
+            pieces[side].append((int(s), float(first[1]), float(last[2])))
+    if not pieces[0]:
         raise IncompatibleError("the correspondence is empty")
-    ra = Contour(np.array(seg_a), closed)
-    rb = Contour(np.array(seg_b), closed)
-    return _snap(ra), _snap(rb)
+    return pieces[0], pieces[1], bool(corr.reversed)
+
+
+def cut(c: Contour, pieces: list[Piece]) -> Contour:
+    """The contour rebuilt from ``pieces`` of its segments (see :func:`compatible_pieces`)."""
+    if any(not 0 <= s < len(c) for s, _, _ in pieces):
+        raise IncompatibleError(f"the recipe names a segment the contour does not have ({len(c)} segments)")
+    return _snap(Contour(np.array([subcurve(c.segments[s], t0, t1) for s, t0, t1 in pieces]), c.closed))
+
+
+def make_compatible(
+    ca: Contour, cb: Contour, corr: Correspondence | None = None, *, simplify: bool = True, **kw: object
+) -> tuple[Contour, Contour]:
+    """Rebuild two contours with the same number of cubic segments, following ``corr``
+    (computed with ``correspond(ca, cb, **kw)`` when not given).
+
+    >>> sq = Contour.polygon([(0, 0), (2, 0), (2, 2), (0, 2)])
+    >>> tri = Contour.polygon([(0, 0), (2, 0), (1, 2)])
+    >>> a, b = make_compatible(sq, tri)
+    >>> len(a) == len(b)
+    True
+    """
+    pa, pb, rev = compatible_pieces(ca, cb, corr, simplify=simplify, **kw)
+    return cut(ca, pa), cut(cb.reversed() if rev else cb, pb)
 
 
 def _group(labelled: list, closed: bool) -> list[list[int]]:

@@ -14,9 +14,9 @@ import numpy as np
 
 from ..errors import IncompatibleError
 from ..model import Contour, Drawing, Shape
-from .pens import _contours, _is_line, _require_compatible
+from .pens import _contours, _is_line, _require_compatible, point_compatible
 
-__all__ = ["CompatibleGlyphs", "blend_masters", "compatible_glyphs"]
+__all__ = ["CompatibleGlyphs", "blend_masters", "compatible_glyphs", "compatible_masters"]
 
 
 def blend_masters(
@@ -118,3 +118,42 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
     return CompatibleGlyphs(a.replace(shapes=sa), b.replace(shapes=sb), _problems(a, b, m))
+
+
+def _already_compatible(a: Drawing, b: Drawing) -> bool:
+    """Same structure, and each contour's points already correspond to its partner's."""
+    from ..morph import _point_compatible
+
+    return point_compatible([a, b]) and all(_point_compatible(x, y) for x, y in zip(_contours(a), _contours(b)))
+
+
+def compatible_masters(masters: Sequence[Drawing], **params: Any) -> list[Drawing]:
+    """Rebuild any number of masters of one glyph so that all are point-compatible (for
+    :func:`blend_masters`).
+
+    Masters that are already compatible with each other (same structure, start points
+    and contour order) form a class; each class is carried as one: the first class is
+    made compatible with the next through its first master (:func:`compatible_glyphs`'s
+    morph), and every other member of both classes is rebuilt by the same recipe
+    (:meth:`vecblend.morph.Morph.transfer`). DejaVu Sans and Sans Condensed, say, stay
+    point for point what they were relative to each other while both meet Bold."""
+    from ..morph import morph
+
+    if not masters:
+        raise ValueError("compatible_masters needs at least one master")
+    classes: list[list[int]] = []
+    for i, d in enumerate(masters):
+        for cl in classes:
+            if _already_compatible(masters[cl[0]], d):
+                cl.append(i)
+                break
+        else:
+            classes.append([i])
+    done: dict[int, Drawing] = {i: masters[i] for i in classes[0]}
+    for cl in classes[1:]:
+        ref = done[classes[0][0]]
+        m = morph(ref, masters[cl[0]], **params)
+        rebuilt = {i: d.replace(shapes=m.transfer(d, 0)) for i, d in done.items()}
+        rebuilt.update({i: masters[i].replace(shapes=m.transfer(masters[i], 1)) for i in cl})
+        done = rebuilt
+    return [done[i] for i in range(len(masters))]
