@@ -3,16 +3,14 @@ vertex paths, timing, golden frames and every output form of the CLI."""
 
 from __future__ import annotations
 
-import io
 import json
-import math
 import os
 
 import numpy as np
 import pytest
 from PIL import Image
 
-from vecblend import Color, LinearGradient, Schedule, morph, parse_svg, read_svg, render_array, to_svg
+from vecblend import Color, LinearGradient, Schedule, morph, parse_svg, read_svg, render_array
 from vecblend.cli import main
 from vecblend.interpolate.paint import blend_color
 from vecblend.interpolate.schedule import easing

@@ -10,7 +10,6 @@ from __future__ import annotations
 import io
 
 import numpy as np
-import pytest
 from PIL import Image
 
 from vecblend import VecblendError, read_svg, render_png

@@ -145,7 +145,6 @@ def compatible_fonts(
     (default: their OS/2 weight classes). ``progress`` wraps the glyph list (e.g. ``tqdm``).
     ``params`` go to the morph. Returns a :class:`BuildReport`."""
     from fontTools.designspaceLib import AxisDescriptor, DesignSpaceDocument, SourceDescriptor
-    from fontTools.ttLib import TTFont
     from fontTools.varLib import build as varlib_build
     from fontTools.varLib import interpolatable
 
@@ -157,7 +156,7 @@ def compatible_fonts(
         if "glyf" not in ft:
             raise FontError("compatible_fonts writes TrueType masters; this font has no glyf table", src)
         paths.append(src)
-        fonts.append(_subset(TTFont(src), chars))
+        fonts.append(_subset(ft, chars))
     fa, fb = fonts
     order = fa.getGlyphOrder()
     missing = [g for g in order if g not in fb.getGlyphOrder()]
@@ -168,7 +167,7 @@ def compatible_fonts(
     report_changed: dict[str, list[str]] = {}
     kept = 0
     glyf_a, glyf_b = fa["glyf"], fb["glyf"]
-    originals = (TTFont(paths[0]), TTFont(paths[1]))  # unsubset: drawing needs every component
+    originals = (load_font(paths[0]), load_font(paths[1]))  # unsubset: drawing needs every component
     for name in progress(order) if progress else order:
         ga, gb = glyf_a[name], glyf_b[name]
         try:
@@ -220,7 +219,7 @@ def compatible_fonts(
         varlib_log.removeHandler(warnings)
     vf_path = out / f"{stems[0]}-{stems[1]}-VF.ttf"
     atomic_write(vf_path, _font_bytes(vf))
-    sets = [TTFont(str(p)).getGlyphSet() for p in master_paths]
+    sets = [load_font(p).getGlyphSet() for p in master_paths]
     found = interpolatable.test(sets, glyphs=order, names=[p.name for p in master_paths])
     interp = {g: sorted({p["type"] for p in ps}) for g, ps in found.items() if ps}
     return BuildReport(master_paths, ds_path, vf_path, report_changed, kept, interp, warnings.messages)

@@ -17,6 +17,7 @@ viewBox spans the font's descender to ascender and the glyph's advance. Drawing 
 from __future__ import annotations
 
 import os
+from struct import error as struct_error
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -103,22 +104,37 @@ class DrawingPen(BasePen):
 
 
 def load_font(font: Any) -> Any:
-    """A ``TTFont`` from a path (TTF, OTF, variable) or an already open ``TTFont``."""
+    """A ``TTFont`` from a path (TTF, OTF, variable) or an already open ``TTFont``. The
+    file is read whole (at most ``config.MAX_FONT_BYTES``) and closed at once."""
+    import io
+
     from fontTools.ttLib import TTFont, TTLibError
+
+    from ..config import MAX_FONT_BYTES
 
     if isinstance(font, TTFont):
         return font
     path = os.fspath(font)
     try:
-        return TTFont(path, lazy=True)
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_FONT_BYTES + 1)
     except FileNotFoundError:
         raise FontError("no such file", path) from None
-    except (TTLibError, OSError, AssertionError, KeyError, ValueError) as e:  # fontTools' own failures
+    except OSError as e:
+        raise FontError(f"cannot read: {e.strerror or e}", path) from None
+    if len(data) > MAX_FONT_BYTES:
+        raise FontError(f"larger than {MAX_FONT_BYTES // (1024 * 1024)} MB", path)
+    try:
+        ft = TTFont(io.BytesIO(data))
+        ft.getGlyphOrder()  # reads maxp/post: a broken font fails here, not later
+    except (TTLibError, OSError, AssertionError, KeyError, ValueError, struct_error, TypeError, IndexError) as e:
         raise FontError(f"not a font fontTools can read ({e})", path) from None
+    ft.vecblend_source = path
+    return ft
 
 
 def _source(font: Any) -> str:
-    return str(getattr(font, "reader", None) and getattr(font.reader, "file", None) and font.reader.file.name or "<font>")
+    return str(getattr(font, "vecblend_source", None) or "<font>")
 
 
 def glyph_name(font: Any, glyph: str) -> str:

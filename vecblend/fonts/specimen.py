@@ -1,5 +1,6 @@
 """Specimens: text set at blends of master fonts — a weight ramp of two masters, or a
-grid over two axes of several masters (weight × width from four, say).
+grid over two axes of several masters (weight × width from four, say). Labels are set in
+the first master, and left out when it lacks the digits.
 
 Every glyph is a blend of its masters: two masters go through :func:`vecblend.morph`
 (exact point interpolation where they are compatible, the correspondence machinery where
@@ -35,6 +36,10 @@ class _Fonts:
         if ch not in self._names:
             self._names[ch] = tuple(glyph_name(f, ch) for f in self.fonts)
         return self._names[ch]
+
+    def can_set(self, text: str) -> bool:
+        """Whether every master has a glyph for every character of ``text``."""
+        return all(ord(ch) in f.getBestCmap() for f in self.fonts for ch in set(text))
 
     def masters(self, ch: str) -> list[Drawing]:
         return [glyph_drawing(f, n) for f, n in zip(self.fonts, self.names(ch))]
@@ -128,6 +133,7 @@ def ramp(
     if steps < 2:
         raise ValueError(f"a ramp needs at least 2 steps, got {steps}")
     bl = Blender(font_a, font_b, **params)
+    labels = labels and bl.can_set("0123456789.")  # labels are set in the masters themselves
     scale = size / float(bl.fonts[0]["head"].unitsPerEm)
     row, margin = 1.3 * size, 0.4 * size
     label_w = 2.2 * size if labels else 0.0
@@ -163,6 +169,7 @@ def grid(
     if not rows or not columns:
         raise ValueError("a grid needs at least one row and one column")
     ms = MasterSet(fonts, locations, **params)
+    labels = labels and ms.can_set("0123456789.+-" + "".join(k for loc in [*rows, *columns] for k in loc))
     scale = size / float(ms.fonts[0]["head"].unitsPerEm)
     row_h, margin, gap = 1.4 * size, 0.4 * size, 0.5 * size
     label_w = 2.6 * size if labels else 0.0

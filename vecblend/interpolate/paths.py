@@ -48,7 +48,6 @@ def intrinsic(sa: NDArray[np.float64], sb: NDArray[np.float64], t: float, closed
         return sa.copy()
     if t == 1.0:
         return sb.copy()
-    k = len(sa)
     na = np.vstack([sa[:, 0], sa[-1:, 3]]) if not closed else sa[:, 0]
     nb = np.vstack([sb[:, 0], sb[-1:, 3]]) if not closed else sb[:, 0]
     ea = sa[:, 3] - sa[:, 0]

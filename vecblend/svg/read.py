@@ -18,7 +18,6 @@ markers.
 
 from __future__ import annotations
 
-import io
 import math
 import os
 import re
