@@ -36,3 +36,16 @@ def test_missing_input_one_line(tmp_path, capsys) -> None:
     assert main(["info", str(tmp_path / "none.svg")]) == 1
     err = capsys.readouterr().err
     assert err.strip().endswith("none.svg: no such file") and err.count("\n") == 1
+
+
+def test_importing_submodules_keeps_the_functions() -> None:
+    """``import vecblend.morph`` (the module) must not hide ``vecblend.morph`` (the function)."""
+    import subprocess
+    import sys
+
+    code = ("import vecblend.morph, vecblend.correspond.core, vecblend\n"
+            "assert callable(vecblend.morph) and callable(vecblend.correspond), (vecblend.morph, vecblend.correspond)\n"
+            "from vecblend.morph import Morph\n"
+            "assert vecblend.Morph is Morph\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr

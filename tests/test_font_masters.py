@@ -12,7 +12,7 @@ from fontTools.pens.svgPathPen import SVGPathPen
 from fontTools.ttLib import TTFont
 from fontTools.varLib import instancer
 
-from vecblend import morph, parse_svg
+from vecblend import morph, parse_svg, render_array
 from vecblend.geometry.polygon import flatten
 
 from .conftest import DATA
@@ -53,7 +53,12 @@ def frame_rings(d) -> list[np.ndarray]:
     return [flatten(c) for s in d.shapes for c in s.contours]
 
 
-@pytest.mark.parametrize("char", list(':"+AgQ8o@&'))
+def ink(d) -> int:
+    """Pixels the glyph covers as rendered (nonzero fill: a hole wound the wrong way fills)."""
+    return int((render_array(d, 400, 400)[..., 3] > 127).sum())
+
+
+@pytest.mark.parametrize("char", list(':"+AgQ8o@&D'))
 def test_incompatible_masters_blend_cleanly(char: str) -> None:
     fa, fb = TTFont(FONTS / "DejaVuSans-subset.ttf"), TTFont(FONTS / "DejaVuSans-Bold-subset.ttf")
     na, nb = fa.getBestCmap()[ord(char)], fb.getBestCmap()[ord(char)]
@@ -61,9 +66,9 @@ def test_incompatible_masters_blend_cleanly(char: str) -> None:
     b = parse_svg(glyph_svg(fb.getGlyphSet(), nb))
     m = morph(a, b)
     assert m.at(0) is a and m.at(1) is b
-    area = lambda d: shapely.unary_union([shapely.Polygon(r) for r in frame_rings(d)]).area  # noqa: E731
     for t in (0.25, 0.5, 0.75):
         f = m.at(t)
         for r in frame_rings(f):
             assert shapely.LinearRing(r).is_simple, f"{char!r} at t={t}: a contour crosses itself"
-        assert area(f) >= 0.75 * ((1 - t) * area(a) + t * area(b)), f"{char!r} at t={t}: underweight"
+        lerp = (1 - t) * ink(a) + t * ink(b)
+        assert 0.75 * lerp <= ink(f) <= 1.25 * lerp, f"{char!r} at t={t}: weight off (holes filled?)"

@@ -18,7 +18,7 @@ from fontTools.pens.ttGlyphPen import TTGlyphPen
 from fontTools.ttLib import TTFont
 from fontTools.varLib import instancer, interpolatable
 
-from vecblend import Contour, Drawing, IncompatibleError, Shape, morph, parse_svg
+from vecblend import Contour, Drawing, IncompatibleError, Shape, morph, parse_svg, render_array
 from vecblend.errors import FontError
 from vecblend.fonts import (
     blend_masters,
@@ -38,7 +38,7 @@ from .conftest import DATA, ROOT
 FONTS = DATA / "fonts"
 SANS, BOLD = FONTS / "DejaVuSans-subset.ttf", FONTS / "DejaVuSans-Bold-subset.ttf"
 INTER = FONTS / "Inter-roman-subset.var.ttf"
-SUBSET_CHARS = ':"+AgQ8o@&'
+SUBSET_CHARS = ':"+AgQ8o@&D'
 
 
 def rings(d: Drawing) -> list[np.ndarray]:
@@ -264,8 +264,16 @@ def test_variable_font_instances_match_our_blend(built, t: float) -> None:
     inst = instancer.instantiateVariableFont(TTFont(built.variable), {"wght": 400 + t * 300})
     for char in SUBSET_CHARS:
         want = morph(glyph_drawing(fa, char), glyph_drawing(fb, char)).at(t)
+        got = glyph_drawing(inst, char)
         # quadratic conversion within 1 unit, coordinates rounded to whole units
-        assert hausdorff(glyph_drawing(inst, char), want) <= 1.5, char
+        assert hausdorff(got, want) <= 1.5, char
+        # and the same fill: contours wound as ours (a hole turned the wrong way fills in)
+        cover = lambda d: render_array(d.replace(view_box=want.view_box), 300, 300)[..., 3] > 127  # noqa: E731
+        cg, cw = cover(got), cover(want)
+        assert (cg ^ cw).sum() <= 0.02 * cw.sum(), char
+        # both against the masters themselves: the instance's weight lies between theirs
+        lerp = (1 - t) * cover(glyph_drawing(fa, char)).sum() + t * cover(glyph_drawing(fb, char)).sum()
+        assert 0.9 * lerp <= cg.sum() <= 1.1 * lerp, char
 
 
 def test_compatible_fonts_refuse_cff(tmp_path) -> None:

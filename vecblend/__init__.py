@@ -6,6 +6,9 @@ The public surface. Stages live in their own modules (see README): SVG in and ou
 
 from __future__ import annotations
 
+import sys
+import types
+
 from .errors import (
     CorrespondenceError,
     IncompatibleError,
@@ -56,6 +59,20 @@ def __getattr__(name: str):
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(_LAZY))
+
+
+class _Surface(types.ModuleType):
+    """Importing the submodule ``vecblend.morph`` (or the package ``vecblend.correspond``)
+    makes Python set the package attribute of that name to the module, hiding the function
+    ``vecblend.morph``; this package keeps its functions instead."""
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name in _LAZY and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Surface
 
 __all__ = [
     "Color",

@@ -395,12 +395,16 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
     cpairs = sorted(pair_contours(ia, ib))  # A's contour order
     tracks: list[_ContourTrack] = []
+    # compatible masters keep their contours as drawn (direction and start), but only all
+    # together: turning some contours and not others would break the fill's winding
+    as_drawn = len(sa.contours) == len(sb.contours) == len(cpairs) and all(
+        _point_compatible(sa.contours[p], sb.contours[q]) for p, q in cpairs)
     for p, q in cpairs:
         kw = dict(params)
         if not ca[p].closed:
             kw.setdefault("allow_reverse", True)
         flip_a, flip_b = ca[p] is not sa.contours[p], cb[q] is not sb.contours[q]
-        if _point_compatible(sa.contours[p], sb.contours[q]):
+        if as_drawn:
             # compatible masters: the points already correspond, as drawn (direction and
             # start kept, so the in-between has the masters' structure)
             xa, xb = sa.contours[p], sb.contours[q]
