@@ -11,6 +11,7 @@ import types
 
 from .errors import (
     CorrespondenceError,
+    FontError,
     IncompatibleError,
     OutputError,
     RenderError,
@@ -80,6 +81,7 @@ __all__ = [
     "Correspondence",
     "CorrespondenceError",
     "Drawing",
+    "FontError",
     "GradientStop",
     "Group",
     "IncompatibleError",

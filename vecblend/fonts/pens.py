@@ -54,33 +54,40 @@ class DrawingPen(BasePen):
     def __init__(self, glyphSet: Any = None) -> None:
         super().__init__(glyphSet)
         self.contours: list[Contour] = []
-        self._segments: list[np.ndarray] = []
+        self._segments: list[tuple[float, ...]] = []  # x0, y0, ..., x3, y3 (y down), as floats
 
-    def _point(self, p: Sequence[float]) -> np.ndarray:
-        return np.array([p[0], -p[1]], dtype=np.float64)
+    def _start(self) -> tuple[float, float]:
+        x, y = self._getCurrentPoint()
+        return float(x), -float(y)
 
     def _moveTo(self, pt: Sequence[float]) -> None:
         self._segments = []
 
     def _lineTo(self, pt: Sequence[float]) -> None:
-        p0, p1 = self._point(self._getCurrentPoint()), self._point(pt)
-        self._segments.append(lines_to_cubics(p0[None], p1[None])[0])
+        # handles at thirds, computed as lines_to_cubics does
+        x0, y0 = self._start()
+        x1, y1 = float(pt[0]), -float(pt[1])
+        self._segments.append((x0, y0, (2 * x0 + x1) / 3, (2 * y0 + y1) / 3, (x0 + 2 * x1) / 3, (y0 + 2 * y1) / 3, x1, y1))
 
     def _curveToOne(self, pt1: Sequence[float], pt2: Sequence[float], pt3: Sequence[float]) -> None:
-        self._segments.append(np.array([self._point(self._getCurrentPoint()), self._point(pt1),
-                                        self._point(pt2), self._point(pt3)]))
+        x0, y0 = self._start()
+        self._segments.append((x0, y0, float(pt1[0]), -float(pt1[1]), float(pt2[0]), -float(pt2[1]),
+                               float(pt3[0]), -float(pt3[1])))
 
     def _qCurveToOne(self, pt1: Sequence[float], pt2: Sequence[float]) -> None:
         # the exact cubic of a quadratic: handles two thirds of the way to the control point
-        p0, q, p2 = self._point(self._getCurrentPoint()), self._point(pt1), self._point(pt2)
-        self._segments.append(np.array([p0, p0 + 2 / 3 * (q - p0), p2 + 2 / 3 * (q - p2), p2]))
+        x0, y0 = self._start()
+        qx, qy = float(pt1[0]), -float(pt1[1])
+        x2, y2 = float(pt2[0]), -float(pt2[1])
+        self._segments.append((x0, y0, x0 + 2 / 3 * (qx - x0), y0 + 2 / 3 * (qy - y0),
+                               x2 + 2 / 3 * (qx - x2), y2 + 2 / 3 * (qy - y2), x2, y2))
 
     def _finish(self, closed: bool) -> None:
         segs = self._segments
         self._segments = []
         if not segs:
             return
-        arr = np.array(segs)
+        arr = np.array(segs, dtype=np.float64).reshape(-1, 4, 2)
         if closed and not np.array_equal(arr[-1, 3], arr[0, 0]):
             arr = np.concatenate([arr, lines_to_cubics(arr[-1:, 3], arr[:1, 0])])
         self.contours.append(Contour(arr, closed))
