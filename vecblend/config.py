@@ -57,3 +57,15 @@ PAIR_UNMATCHED = 0.5
 #: Floor of the closing weights of the intrinsic path, relative to the mean edge length,
 #: so that a pure rotation (no length changes) is not singular.
 INTRINSIC_WEIGHT_FLOOR = 0.05
+
+# --- warps ------------------------------------------------------------------------------
+#: Beier & Neely's field-warp constants: a (smoothness near a line), b (fall-off), p (line
+#: length's weight). The paper suggests a small positive a, b in [0.5, 2], p in [0, 1].
+FIELD_A = 0.001
+FIELD_B = 2.0
+FIELD_P = 0.5
+#: A warped curve is refined until it is within this fraction of the drawing's diagonal of
+#: the true image of the original curve.
+WARP_TOLERANCE = 5e-4
+#: Most times one segment is halved while refining a warp (2**depth pieces at most).
+WARP_MAX_DEPTH = 12

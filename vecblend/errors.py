@@ -16,6 +16,8 @@ __all__ = [
     "CorrespondenceError",
     "IncompatibleError",
     "FontError",
+    "WarpError",
+    "FoldoverError",
 ]
 
 
@@ -53,3 +55,18 @@ class IncompatibleError(VecblendError):
 
 class FontError(VecblendError):
     """A font cannot be read, or has no such glyph."""
+
+
+class WarpError(VecblendError):
+    """A warp cannot be built or applied as asked (bad features, not invertible here)."""
+
+
+class FoldoverError(WarpError):
+    """A triangle-mesh warp would turn triangles over (the target mesh folds).
+
+    ``triangles`` lists the source triangles (as index triples into the feature points)
+    that fold."""
+
+    def __init__(self, message: str, triangles: list[tuple[int, int, int]], source: str | None = None):
+        super().__init__(message, source)
+        self.triangles = triangles

@@ -111,14 +111,21 @@ class Schedule:
 
     shape: Union[str, Easing, None] = "linear"
     paint: Union[str, Easing, None] = "linear"
+    #: how fast the features move in a feature-driven morph (``None``: as the shape)
+    warp: Union[str, Easing, None] = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_shape", easing(self.shape))
         object.__setattr__(self, "_paint", easing(self.paint))
+        object.__setattr__(self, "_warp", easing(self.warp) if self.warp is not None else self._shape)  # type: ignore[attr-defined]
 
     def shape_t(self, t: float) -> float:
         """Shape progress; may leave [0, 1] for easings that overshoot (a "back" ease)."""
         return float(self._shape(t)) if 0.0 < t < 1.0 else t  # type: ignore[attr-defined]
+
+    def warp_t(self, t: float) -> float:
+        """Feature progress (the warp's own timing); clamped to [0, 1]."""
+        return _clamp(self._warp(t)) if 0.0 < t < 1.0 else t  # type: ignore[attr-defined]
 
     def paint_t(self, t: float) -> float:
         return _clamp(self._paint(t)) if 0.0 < t < 1.0 else t  # type: ignore[attr-defined]
