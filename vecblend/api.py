@@ -10,7 +10,7 @@ from .render.raster import render_png
 from .svg.read import read_svg
 from .svg.write import fmt
 
-__all__ = ["render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size", "write_picture"]
+__all__ = ["render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size", "warp_file", "write_picture"]
 
 
 def render_file(
@@ -82,14 +82,15 @@ def parse_size(text: str | None) -> tuple[int | None, int | None] | None:
     return (vals[0], vals[1] if len(vals) == 2 else None)
 
 
-def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease: str | None, features=None):
+def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease: str | None, features=None,
+           warp_ease: str | None = None):
     from .interpolate.schedule import TEMPLATE, Schedule
     from .morph import morph
 
     if paint_ease == "template":
-        schedule = Schedule(shape=ease or TEMPLATE.shape, paint=TEMPLATE.paint)
+        schedule = Schedule(shape=ease or TEMPLATE.shape, paint=TEMPLATE.paint, warp=warp_ease)
     else:
-        schedule = Schedule(shape=ease or "linear", paint=paint_ease or ease or "linear")
+        schedule = Schedule(shape=ease or "linear", paint=paint_ease or ease or "linear", warp=warp_ease)
     kw = {}
     if features is not None:
         kw["features"] = features
@@ -122,7 +123,7 @@ def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", e
     """Write the in-between at t as SVG (or PNG, by the output's extension)."""
     from .svg.write import to_svg
 
-    m = _morph(a_path, b_path, method, path, ease, paint_ease, kw.get("features"))
+    m = _morph(a_path, b_path, method, path, ease, paint_ease, kw.get("features"), kw.get("warp_ease"))
     d = m.at(t)
     if os.fspath(out).lower().endswith(".png"):
         write_picture(d, out, size=kw.get("size"), background=kw.get("background"))
@@ -132,11 +133,74 @@ def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", e
 
 def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None, paint_ease=None, frames=30,
                 size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
-                progress=False, features=None) -> str:
+                progress=False, features=None, warp_ease=None) -> str:
     """Morph two SVG files and write the animation; returns the kind of output written."""
     from .render.animation import output_kind, write_animation
 
     output_kind(os.fspath(out))  # refuse an unknown extension before any work
-    m = _morph(a_path, b_path, method, path, ease, paint_ease, features)
+    m = _morph(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
     return write_animation(m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop, pingpong=pingpong,
                            background=background, frame_format=frame_format, progress=progress)
+
+
+def _lattice(path, d: Drawing):
+    """A free-form deformation from a lattice file: ``{"rows": R, "cols": C, "box": [x, y,
+    w, h] (default: the drawing's bounds), "points": [[x, y], ...] or "offsets": [[dx, dy],
+    ...]}``, R x C entries row by row (rows along y)."""
+    import json
+
+    import numpy as np
+
+    from .errors import WarpError
+    from .warp import FreeFormDeformation
+
+    src = os.fspath(path)
+    try:
+        with open(src, "rb") as fh:
+            doc = json.loads(fh.read(16 * 1024 * 1024))
+    except FileNotFoundError:
+        raise WarpError("no such file", src) from None
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise WarpError(f"not a lattice file ({e})", src) from None
+    try:
+        rows, cols = int(doc["rows"]), int(doc["cols"])
+        b = d.bounds() or (0.0, 0.0, 1.0, 1.0)
+        box = tuple(float(v) for v in doc.get("box", (b[0], b[1], b[2] - b[0], b[3] - b[1])))
+        base = FreeFormDeformation.lattice(box, rows, cols)  # type: ignore[arg-type]
+        if "points" in doc:
+            pts = np.asarray(doc["points"], dtype=np.float64).reshape(rows, cols, 2)
+        else:
+            pts = base + np.asarray(doc["offsets"], dtype=np.float64).reshape(rows, cols, 2)
+        return FreeFormDeformation(box, pts)  # type: ignore[arg-type]
+    except WarpError as e:
+        raise WarpError(e.message, src) from None
+    except (KeyError, TypeError, ValueError, AttributeError) as e:
+        raise WarpError(f'a lattice file needs "rows", "cols" and R x C "points" or "offsets" ({e})', src) from None
+
+
+def warp_file(src, dst, *, features=None, taper=None, twist=None, bend=None, lattice=None, tolerance=None,
+              scale_strokes=False, size=None, background=None) -> None:
+    """Read ``src``, warp it by exactly one of the options, write ``dst`` (SVG, PNG or PDF)."""
+    from .warp import Bend, Taper, Twist, read_features, warp_drawing
+
+    chosen = [k for k, v in dict(features=features, taper=taper, twist=twist, bend=bend, lattice=lattice).items()
+              if v is not None]
+    if len(chosen) != 1:
+        raise ValueError(f"give exactly one warp (features, taper, twist, bend or lattice), got {chosen or 'none'}")
+    d = read_svg(src)
+    b = d.bounds() or (0.0, 0.0, 1.0, 1.0)
+    centre, extent = ((b[0] + b[2]) / 2, (b[1] + b[3]) / 2), (max(b[2] - b[0], 1e-9), max(b[3] - b[1], 1e-9))
+    if features is not None:
+        w = read_features(features).warp(0, 1.0)
+    elif lattice is not None:
+        w = _lattice(lattice, d)
+    else:
+        kind, amount = {"taper": (Taper, taper), "twist": (Twist, twist), "bend": (Bend, bend)}[chosen[0]]
+        w = kind(amount, centre, extent)
+    from .errors import WarpError
+
+    try:
+        out = warp_drawing(d, w, tolerance=tolerance, scale_strokes=scale_strokes)
+    except WarpError as e:
+        raise type(e)(e.message, e.source or os.fspath(src)) if not hasattr(e, "triangles") else e from None
+    write_picture(out, dst, size=size, background=background)

@@ -14,6 +14,8 @@ examples:
   vecblend morph a.svg b.svg -o morph.svg --pingpong          (animated SVG, plays in browsers)
   vecblend morph a.svg b.svg -o morph.html                    (a page with a t slider)
   vecblend frame a.svg b.svg --t 0.5 -o middle.svg
+  vecblend morph face_a.svg face_b.svg -o faces.gif --features faces.features.json
+  vecblend warp logo.svg -o twisted.svg --twist 0.8
   vecblend render icon.svg -o icon.png --width 512
   vecblend render logo.svg -o logo.png --width 800 --height 600 --background white
   vecblend info drawing.svg
@@ -53,6 +55,9 @@ def _parser() -> argparse.ArgumentParser:
         q.add_argument("--ease", metavar="EASING", help="shape timing: linear, ease-in-out, cubic-bezier(x1,y1,x2,y2), steps(n), ...")
         q.add_argument("--paint-ease", metavar="EASING",
                        help="paint timing (default: as --ease); 'template' keeps colour still at both ends")
+        q.add_argument("--features", metavar="F.json",
+                       help="corresponding points and lines on A and B (see README): warp then blend")
+        q.add_argument("--warp-ease", metavar="EASING", help="timing of the features (default: as --ease)")
 
     f = sub.add_parser(
         "frame",
@@ -80,6 +85,24 @@ def _parser() -> argparse.ArgumentParser:
     mo.add_argument("--pingpong", action="store_true", help="play forwards then backwards")
     mo.add_argument("--format", choices=["svg", "png"], default="svg", help="frame files in a folder (default svg)")
     mo.add_argument("--background", metavar="COLOUR", help="background colour (GIF and video default to white)")
+    w = sub.add_parser(
+        "warp",
+        help="warp an SVG file (features, taper, twist, bend or a lattice)",
+        description="Warp IN.svg and write OUT (.svg, .png or .pdf). Curves stay curves: they are refined "
+        "until the warped outline is within --tolerance of the true warp of the original.",
+    )
+    w.add_argument("input", metavar="IN.svg")
+    w.add_argument("-o", "--output", metavar="OUT.svg", required=True)
+    how = w.add_mutually_exclusive_group(required=True)
+    how.add_argument("--features", metavar="F.json", help="move each feature's first position to its second")
+    how.add_argument("--taper", type=float, metavar="K", help="width grows by K from the middle to the bottom")
+    how.add_argument("--twist", type=float, metavar="A", help="turn by A radians at the corners, 0 at the centre")
+    how.add_argument("--bend", type=float, metavar="K", help="bend the width through K radians")
+    how.add_argument("--lattice", metavar="L.json", help="free-form deformation lattice (see README)")
+    w.add_argument("--tolerance", type=float, metavar="T", help="in drawing units (default: 0.05%% of the diagonal)")
+    w.add_argument("--scale-strokes", action="store_true", help="stroke widths follow the local scale")
+    w.add_argument("--size", metavar="W[xH]", help="pixel size for PNG output")
+    w.add_argument("--background", metavar="COLOUR", help="background for PNG output")
     i = sub.add_parser(
         "info",
         help="describe an SVG file: shapes, contours, segments, bounds, paints",
@@ -101,13 +124,18 @@ def main(argv: list[str] | None = None) -> int:
             print(api.describe(api.read_svg(args.input)))
         elif args.command == "frame":
             api.frame_file(args.a, args.b, args.t, args.output, method=args.method, path=args.path, ease=args.ease,
-                           paint_ease=args.paint_ease, size=api.parse_size(args.size), background=args.background)
+                           paint_ease=args.paint_ease, size=api.parse_size(args.size), background=args.background,
+                           features=args.features, warp_ease=args.warp_ease)
+        elif args.command == "warp":
+            api.warp_file(args.input, args.output, features=args.features, taper=args.taper, twist=args.twist,
+                          bend=args.bend, lattice=args.lattice, tolerance=args.tolerance,
+                          scale_strokes=args.scale_strokes, size=api.parse_size(args.size), background=args.background)
         elif args.command == "morph":
             kind = api.morph_files(
                 args.a, args.b, args.output, method=args.method, path=args.path, ease=args.ease,
                 paint_ease=args.paint_ease, frames=args.frames, size=api.parse_size(args.size), fps=args.fps,
                 loop=args.loop, pingpong=args.pingpong, background=args.background, frame_format=args.format,
-                progress=sys.stderr.isatty(),
+                progress=sys.stderr.isatty(), features=args.features, warp_ease=args.warp_ease,
             )
             print(f"wrote {args.output} ({kind})", file=sys.stderr)
     except VecblendError as e:

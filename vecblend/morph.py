@@ -138,13 +138,26 @@ def _ordered(pairs: list[tuple[int | None, int | None]], nb: int) -> list[tuple[
 class Morph:
     """A morph between two drawings; sample it at any t in [0, 1] with :meth:`at`."""
 
-    def __init__(self, a: Drawing, b: Drawing, tracks: list[_ShapeTrack], path: str, schedule: Schedule, notes: list[str]):
+    def __init__(self, a: Drawing, b: Drawing, tracks: list[_ShapeTrack], path: str, schedule: Schedule, notes: list[str],
+                 features: Any = None):
         self.a = a
         self.b = b
         self.tracks = tracks
         self.path = path
         self.schedule = schedule
         self.notes = notes
+        self.features = features
+        self._warp_cache: tuple[float, Any, Any] | None = None
+
+    def warps_at(self, t: float) -> tuple[Any, Any] | None:
+        """With features: the warps taking A's and B's features to the features at time t
+        (on the schedule's warp timing); ``None`` for a plain morph."""
+        if self.features is None:
+            return None
+        if self._warp_cache is None or self._warp_cache[0] != t:
+            tw = self.schedule.warp_t(t)
+            self._warp_cache = (t, self.features.warp(0, tw), self.features.warp(1, tw))
+        return self._warp_cache[1], self._warp_cache[2]
 
     def at(self, t: float) -> Drawing:
         """The in-between drawing at time t (0 gives A, 1 gives B)."""
@@ -180,10 +193,14 @@ class Morph:
         ts = self.schedule.shape_t(t)
         tp = self.schedule.paint_t(t)
         step = intrinsic if self.path == "intrinsic" else None
+        warps = self.warps_at(t) if 0.0 < t < 1.0 else None
         contours = []
         for c in tr.contours:
             tc = _contour_progress(c.kind, ts) if c.fast else ts
-            contours.append(Contour(step(c.a, c.b, tc, c.closed) if step else linear(c.a, c.b, tc), c.closed))
+            ca, cb = c.a, c.b
+            if warps is not None:  # warp then blend: both sides carried to the features at t
+                ca, cb = _warp_compatible(ca, warps[0]), _warp_compatible(cb, warps[1])
+            contours.append(Contour(step(ca, cb, tc, c.closed) if step else linear(ca, cb, tc), c.closed))
         paint = blend_paint(tr.paint_a, tr.paint_b, tp)
         if tr.fade == "out":
             paint = fade(paint, 1.0 - tp)
@@ -266,6 +283,16 @@ class Morph:
         return {"path": self.path, "shapes": shapes, "notes": list(self.notes)}
 
 
+def _warp_compatible(seg: NDArray[np.float64], warp: Any) -> NDArray[np.float64]:
+    """Compatible segments warped without refinement (the structure must stay): warped
+    end points, handles through the Jacobian."""
+    from .warp.apply import _fit
+
+    out = _fit(seg, warp)
+    out[1:, 0] = out[:-1, 3]
+    return out
+
+
 def _leaves_early(role: str, fill_rule: str) -> bool:
     """Unmatched holes (and, under evenodd, any unmatched contour) cross their moving
     siblings if they take the whole morph to vanish; they go in the first half instead."""
@@ -295,6 +322,7 @@ def morph(
     path: Literal["linear", "intrinsic"] = "linear",
     schedule: Schedule | None = None,
     pairing: Sequence[tuple[int | None, int | None]] | None = None,
+    features: Any = None,
     **params: Any,
 ) -> Morph:
     """Prepare a morph from drawing ``a`` to drawing ``b``.
@@ -306,6 +334,11 @@ def morph(
     schedule : :class:`~vecblend.interpolate.schedule.Schedule` (shape and paint easing).
     pairing : explicit shape pairs ``(i, j)``; ``(i, None)`` makes shape i of A vanish and
         ``(None, j)`` makes shape j of B appear. Shapes not named are paired automatically.
+    features : corresponding points and line segments on A and B
+        (:class:`vecblend.warp.Features`, or the path of a feature file): a feature-driven
+        morph. At time t both drawings are warped to the features interpolated to t (A
+        forwards, B backwards) and the warped drawings blended; the features also pin
+        the correspondence of the contours they lie on. ``schedule.warp`` times the warp.
     **params : passed to :func:`vecblend.correspond.correspond` (work constants, tolerance).
 
     Examples
@@ -323,12 +356,26 @@ def morph(
         raise TypeError("morph takes two Drawings (see vecblend.read_svg)")
     schedule = schedule or Schedule()
     notes: list[str] = []
+    if features is not None:
+        from .warp.features import Features, read_features
+
+        if not isinstance(features, Features):
+            features = read_features(features)
+        full = features.warp(0, 1.0)  # A's features onto B's: pairing and matching see A aligned
+        pins = features.pin_points().copy()
+        pins[:, 0] = full(pins[:, 0])
+        params = dict(params, _pins=pins)
+        align = lambda c: Contour(_warp_compatible(c.segments, full), c.closed)  # noqa: E731
+    else:
+        align = None
     if any(s.groups for s in a.shapes) or any(s.groups for s in b.shapes):
         notes.append("group opacity folded into each shape's opacity; clip groups dropped")
     a0, b0 = a, b
     a = a.replace(shapes=tuple(_closed_for_fill(s) for s in a.shapes))
     b = b.replace(shapes=tuple(_closed_for_fill(s) for s in b.shapes))
-    infos_a = [shape_info(a, s) for s in a.shapes]
+    a_seen = a if align is None else a.replace(shapes=tuple(
+        Shape(tuple(align(c) for c in s.contours), s.paint, s.transform, s.groups, s.id) for s in a.shapes))
+    infos_a = [shape_info(a_seen, s) for s in a_seen.shapes]
     infos_b = [shape_info(b, s) for s in b.shapes]
     pairs = _shape_pairs(a, b, infos_a, infos_b, pairing)
     tracks = []
@@ -336,10 +383,10 @@ def morph(
         sa = a.shapes[i] if i is not None else None
         sb = b.shapes[j] if j is not None else None
         if sa is not None and sb is not None:
-            tracks.append(_pair_track(a, b, i, j, infos_a[i], infos_b[j], method, params))  # type: ignore[index]
+            tracks.append(_pair_track(a, b, i, j, infos_a[i], infos_b[j], method, params, align))  # type: ignore[index]
         else:
             tracks.append(_lone_track(a if sa is not None else b, i if sa is not None else j, sa is not None))  # type: ignore[arg-type]
-    return Morph(a0, b0, tracks, path, schedule, notes)
+    return Morph(a0, b0, tracks, path, schedule, notes, features)
 
 
 def _shape_pairs(a, b, infos_a, infos_b, pairing) -> list[tuple[int | None, int | None]]:
@@ -389,7 +436,34 @@ def _point_compatible(c: Contour, d: Contour) -> bool:
     return bool(cost[0] <= 1.1 * cost.min() + 1e-12 * max(1.0, float(np.abs(pa).max()) ** 2))
 
 
-def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str, params) -> _ShapeTrack:
+def _near(points: NDArray[np.float64], c: Contour, radius: float) -> NDArray[np.bool_]:
+    nodes = flatten(c)
+    d = np.hypot(*(points[:, None, :] - nodes[None]).transpose(2, 0, 1)).min(axis=1)
+    return d <= radius
+
+
+def _pieces_pinned(ca: Contour, cb: Contour, method: str, kw: dict):
+    """compatible_pieces, with the feature points that lie on both contours as pins; if the
+    pins cannot all be kept (they cross), without them."""
+    from .errors import CorrespondenceError
+
+    pins = kw.pop("_pins", None)
+    if pins is not None and len(pins):
+        ba, bb = np.array(ca.bounds()), np.array(cb.bounds())
+        ra = 0.03 * float(np.hypot(*(ba[2:] - ba[:2]))) or 1.0
+        rb = 0.03 * float(np.hypot(*(bb[2:] - bb[:2]))) or 1.0
+        keep = _near(pins[:, 0], ca, ra) & _near(pins[:, 1], cb, rb)
+        chosen = [(tuple(p[0]), tuple(p[1])) for p in pins[keep]]
+        if chosen:
+            try:
+                return compatible_pieces(ca, cb, method=method, pins=chosen, **kw)
+            except CorrespondenceError:
+                pass
+    return compatible_pieces(ca, cb, method=method, **kw)
+
+
+def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str, params,
+                align=None) -> _ShapeTrack:
     sa, sb = a.shapes[i], b.shapes[j]
     ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
     cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
@@ -397,8 +471,9 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     tracks: list[_ContourTrack] = []
     # compatible masters keep their contours as drawn (direction and start), but only all
     # together: turning some contours and not others would break the fill's winding
+    al = align or (lambda c: c)  # with features: compared where A is aligned to B
     as_drawn = len(sa.contours) == len(sb.contours) == len(cpairs) and all(
-        _point_compatible(sa.contours[p], sb.contours[q]) for p, q in cpairs)
+        _point_compatible(al(sa.contours[p]), sb.contours[q]) for p, q in cpairs)
     for p, q in cpairs:
         kw = dict(params)
         if not ca[p].closed:
@@ -409,11 +484,13 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             # start kept, so the in-between has the masters' structure)
             xa, xb = sa.contours[p], sb.contours[q]
             ra, rb = (p, False, None), (q, False, None)
-        elif _point_compatible(ca[p], cb[q]):
+        elif _point_compatible(al(ca[p]), cb[q]):
             xa, xb = ca[p], cb[q]
             ra, rb = (p, flip_a, None), (q, flip_b, None)
         else:
-            pa, pb, rev = compatible_pieces(ca[p], cb[q], method=method, **kw)
+            # matched where A is aligned to B by the features (same segments, so the
+            # pieces cut A itself)
+            pa, pb, rev = _pieces_pinned(al(ca[p]), cb[q], method, kw)
             xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
             ra, rb = (p, flip_a, pa), (q, flip_b != rev, pb)
         tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched", pair=(p, q),

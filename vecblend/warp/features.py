@@ -62,9 +62,23 @@ class Features:
         return self.points[:, s], self.lines[:, s]
 
     def at(self, t: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """The features interpolated to time t."""
+        """The features interpolated to time t: points on straight lines; each segment by
+        its centre, length and direction (the shorter way round), as Beier & Neely
+        recommend over moving the end points, which would shrink a turning line."""
         (pa, la), (pb, lb) = self.side(0), self.side(1)
-        return (1 - t) * pa + t * pb, (1 - t) * la + t * lb
+        if t == 0.0:
+            return pa, la
+        if t == 1.0:
+            return pb, lb
+        ca, cb = la.mean(axis=1), lb.mean(axis=1)
+        da, db = la[:, 1] - la[:, 0], lb[:, 1] - lb[:, 0]
+        na, nb = np.hypot(da[:, 0], da[:, 1]), np.hypot(db[:, 0], db[:, 1])
+        aa, ab = np.arctan2(da[:, 1], da[:, 0]), np.arctan2(db[:, 1], db[:, 0])
+        turn = (ab - aa + np.pi) % (2 * np.pi) - np.pi
+        ang, half = aa + t * turn, 0.5 * ((1 - t) * na + t * nb)
+        c = (1 - t) * ca + t * cb
+        h = np.stack([np.cos(ang), np.sin(ang)], axis=1) * half[:, None]
+        return (1 - t) * pa + t * pb, np.stack([c - h, c + h], axis=1)
 
     def warp(self, side: int, t: float) -> Warp:
         """The warp taking side ``side``'s features to the features at time t."""
