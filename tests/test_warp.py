@@ -14,7 +14,6 @@ from hypothesis import strategies as st
 from vecblend import Contour, Drawing, Shape, morph, read_svg
 from vecblend.cli import main
 from vecblend.errors import FoldoverError, WarpError
-from vecblend.geometry.polygon import flatten
 from vecblend.warp import (
     AffineWarp,
     Bend,

@@ -11,12 +11,14 @@ import types
 
 from .errors import (
     CorrespondenceError,
+    FoldoverError,
     FontError,
     IncompatibleError,
     OutputError,
     RenderError,
     SVGError,
     VecblendError,
+    WarpError,
 )
 from .model import (
     Color,
@@ -81,6 +83,7 @@ __all__ = [
     "Correspondence",
     "CorrespondenceError",
     "Drawing",
+    "FoldoverError",
     "FontError",
     "GradientStop",
     "Group",
@@ -95,6 +98,7 @@ __all__ = [
     "Schedule",
     "Shape",
     "VecblendError",
+    "WarpError",
     "correspond",
     "make_compatible",
     "morph",

@@ -101,7 +101,7 @@ def affine_from_points(src: ArrayLike, dst: ArrayLike) -> AffineWarp:
     """The affine map taking ``src`` to ``dst``: exact for 3 pairs, least squares for more.
 
     >>> w = affine_from_points([(0, 0), (1, 0), (0, 1)], [(1, 1), (3, 1), (1, 2)])
-    >>> w([0.5, 0.5]).tolist()
+    >>> w([0.5, 0.5]).round(12).tolist()
     [2.0, 1.5]
     """
     s, d = _pairs(src, dst, 3, "an affine warp")
@@ -124,7 +124,7 @@ def projective_from_points(src: ArrayLike, dst: ArrayLike) -> ProjectiveWarp:
     the normalised DLT least-squares fit for more.
 
     >>> w = projective_from_points([(0, 0), (1, 0), (1, 1), (0, 1)], [(0, 0), (2, 0), (2, 2), (0, 2)])
-    >>> [round(v, 12) for v in w([0.5, 0.25])]
+    >>> w([0.5, 0.25]).round(12).tolist()
     [1.0, 0.5]
     """
     s, d = _pairs(src, dst, 4, "a projective warp")
