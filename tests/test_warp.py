@@ -207,6 +207,9 @@ def test_affine_warps_are_exact_and_not_refined() -> None:
     w = AffineWarp([[0.5, 0.2, 3], [0.1, 1.5, -2]])
     out = warp_drawing(d, w)
     assert out.segment_count == d.segment_count
+    assert all(s.transform == o.transform for s, o in zip(d.shapes, out.shapes, strict=True))  # strokes kept
+    scaled = warp_drawing(d, w, scale_strokes=True)
+    assert scaled.shapes[0].transform == pytest.approx((0.5, 0.1, 0.2, 1.5, 3, -2))  # the stroke follows
     for s, o in zip(d.shapes, out.shapes, strict=True):
         for c, oc in zip(s.contours, o.contours, strict=True):
             np.testing.assert_allclose(oc.segments, w(c.segments.reshape(-1, 2)).reshape(c.segments.shape), atol=1e-12)

@@ -100,7 +100,7 @@ def _parser() -> argparse.ArgumentParser:
     how.add_argument("--bend", type=float, metavar="K", help="bend the width through K radians")
     how.add_argument("--lattice", metavar="L.json", help="free-form deformation lattice (see README)")
     w.add_argument("--tolerance", type=float, metavar="T", help="in drawing units (default: 0.05%% of the diagonal)")
-    w.add_argument("--scale-strokes", action="store_true", help="stroke widths follow the local scale")
+    w.add_argument("--scale-strokes", action="store_true", help="strokes (and user-space gradients) follow the warp's local scale")
     w.add_argument("--size", metavar="W[xH]", help="pixel size for PNG output")
     w.add_argument("--background", metavar="COLOUR", help="background for PNG output")
     i = sub.add_parser(

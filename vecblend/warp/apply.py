@@ -9,9 +9,11 @@ the tolerance (``config.WARP_TOLERANCE`` of the drawing's diagonal by default), 
 ``config.WARP_MAX_DEPTH`` halvings. All segments of the drawing are refined together, as
 arrays.
 
-Strokes, gradients in user space and each shape's stroke space follow the warp's local
-affine approximation at the shape's centre; with ``scale_strokes`` stroke widths also
-scale by the local area change (``sqrt |det J|``).
+Stroke widths stay as they are unless ``scale_strokes`` is set (Illustrator's "scale strokes
+and effects"): then each shape's own space — where its stroke and any user-space gradient
+live — follows the warp's local affine approximation at the shape's centre, so strokes
+thicken where the warp stretches. Bounding-box gradients follow the warped outline either
+way.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..config import WARP_MAX_DEPTH, WARP_TOLERANCE
-from ..model import Affine, Contour, Drawing, LinearGradient, Paint, RadialGradient, Shape, compose
+from ..model import Affine, Contour, Drawing, Shape, compose
 from .base import Warp
 
 __all__ = ["warp_contours", "warp_drawing", "warp_segments"]
@@ -118,23 +120,11 @@ def warp_contours(contours, warp: Warp, tolerance: float) -> list[Contour]:
 def _local_affine(warp: Warp, c: NDArray[np.float64]) -> Affine:
     if warp.affine:
         m = warp.matrix  # type: ignore[attr-defined]
-        return (m[0, 0], m[1, 0], m[0, 1], m[1, 1], m[0, 2], m[1, 2])
+        return tuple(float(v) for v in (m[0, 0], m[1, 0], m[0, 1], m[1, 1], m[0, 2], m[1, 2]))  # type: ignore[return-value]
     J = warp.jacobian(c[None])[0]
     w = warp.map(c[None])[0]
     t = w - J @ c
-    return (J[0, 0], J[1, 0], J[0, 1], J[1, 1], t[0], t[1])
-
-
-def _paint(p: Paint, m: Affine, scale_strokes: bool) -> Paint:
-    def src(g):
-        if isinstance(g, (LinearGradient, RadialGradient)) and g.units == "userSpaceOnUse":
-            return replace(g, transform=compose(m, g.transform))
-        return g
-
-    width = p.stroke_width
-    if scale_strokes:
-        width *= float(np.sqrt(abs(m[0] * m[3] - m[1] * m[2])))
-    return replace(p, fill=src(p.fill), stroke=src(p.stroke), stroke_width=width)
+    return tuple(float(v) for v in (J[0, 0], J[1, 0], J[0, 1], J[1, 1], t[0], t[1]))  # type: ignore[return-value]
 
 
 def warp_drawing(d: Drawing, warp: Warp, *, tolerance: float | None = None, scale_strokes: bool = False) -> Drawing:
@@ -161,9 +151,8 @@ def warp_drawing(d: Drawing, warp: Warp, *, tolerance: float | None = None, scal
     for s in d.shapes:
         sb = s.bounds()
         centre = np.array([(sb[0] + sb[2]) / 2, (sb[1] + sb[3]) / 2]) if sb else np.zeros(2)
-        m = _local_affine(warp, centre)
-        shapes.append(Shape(tuple(warp_contours(s.contours, warp, tol)), _paint(s.paint, m, scale_strokes),
-                            compose(m, s.transform), s.groups, s.id))
+        transform = compose(_local_affine(warp, centre), s.transform) if scale_strokes else s.transform
+        shapes.append(Shape(tuple(warp_contours(s.contours, warp, tol)), s.paint, transform, s.groups, s.id))
     groups = tuple(replace(g, clip=tuple(warp_contours(g.clip, warp, tol))) if g.clip else g for g in d.groups)
     out = d.replace(shapes=tuple(shapes), groups=groups)
     nb = out.bounds()
