@@ -78,6 +78,30 @@ def test_bend_work_matches_both_oracles(seed: int) -> None:
             assert abs((got - sampled) % p.p_b) < 1e-2 or abs(abs(got - sampled) - p.p_b) < 1.0
 
 
+@pytest.mark.parametrize("closed", [True, False])
+@pytest.mark.parametrize("e_b", [2.0, 1.5])
+def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float) -> None:
+    """bend_tables (edge angles computed once) against bend_tables_general (every entry from
+    bend_work), on random polygons with repeated vertices (zero-length edges) and straight
+    runs, for the default exponent and another. (A vertex whose edges lie exactly on each
+    other, a spike, sits on the fold boundary: there the two may differ by p_b.)"""
+    from vecblend.correspond.work import WorkParams
+
+    p = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b).vector()
+    rng = np.random.default_rng(11)
+    for m, n in ((7, 9), (13, 6), (30, 30)):
+        a = rng.normal(size=(m, 2))
+        b = rng.normal(size=(n, 2))
+        a[3] = a[2]  # a zero edge
+        b[1] = (b[0] + b[2]) / 2  # a straight vertex
+        fast = np.empty((5, m, n))
+        ref = np.empty((5, m, n))
+        args = (a[:, 0].copy(), a[:, 1].copy(), b[:, 0].copy(), b[:, 1].copy(), closed, p)
+        assert K.bend_tables(*args, fast) == K.OK
+        assert K.bend_tables_general(*args, ref) == K.OK
+        np.testing.assert_allclose(fast, ref, rtol=1e-9, atol=1e-9)
+
+
 def test_bend_examples() -> None:
     p = PURE_1992.vector()  # k_b = 1, the paper's constants
     # the same right angle in both shapes: no work

@@ -1,8 +1,9 @@
 """numba kernels of the least-work correspondence (Sederberg & Greenwood 1992).
 
 Private: arrays and scalars in and out, status codes instead of exceptions; the wrappers in
-:mod:`.work` and :mod:`.cyclic` validate and raise. Every kernel has an explicit signature
-and ``cache=True``, so compilation happens once per machine (see README, "numba cache").
+:mod:`.work` and :mod:`.cyclic` validate and raise. Every kernel on the morph path has an
+explicit signature and ``cache=True``, so compilation happens once per machine (see README,
+"numba cache"); the reference ``bend_tables_general`` compiles lazily, for the tests.
 
 Conventions
 -----------
@@ -45,6 +46,13 @@ BAD_INPUT = 2
 _TWO_PI = 2.0 * math.pi
 
 
+@njit("float64(float64, float64)", cache=True, nogil=True, inline="never")
+def _power(x, e):
+    """x ** e, kept out of line on purpose: inlined, LLVM computes the pow speculatively
+    even where the exponent is 2 and x * x is taken (20 ns an entry in the bend tables)."""
+    return x**e
+
+
 @njit("float64(float64, float64, float64[::1])", cache=True, nogil=True, inline="always")
 def stretch_work(l0, l1, p):
     """W_s = k_s·|L1 − L0|^e_s / ((1 − c_s)·min + c_s·max); zero when both are zero."""
@@ -57,7 +65,7 @@ def stretch_work(l0, l1, p):
     if p[E_S] == 2.0:
         num = d * d
     else:
-        num = d ** p[E_S]
+        num = _power(d, p[E_S])
     return p[K_S] * num / den
 
 
@@ -195,7 +203,7 @@ def bend_work(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, p):
     if p[E_B] == 2.0:
         w = p[K_B] * x * x
     else:
-        w = p[K_B] * x ** p[E_B]
+        w = p[K_B] * _power(x, p[E_B])
     if fold:
         w += p[P_B]
     return w
@@ -225,12 +233,18 @@ def _passes_zero(lo, hi):
     return (math.floor(lo / _TWO_PI) + 1.0) * _TWO_PI < hi
 
 
-@njit("float64(float64, float64, float64, boolean, float64[::1])", cache=True, nogil=True, inline="always")
-def _bend_value(theta0, theta1, over, fold, p):
-    x = abs(theta1 - theta0) + p[M_B] * over
-    w = p[K_B] * (x * x if p[E_B] == 2.0 else x ** p[E_B])
+@njit("float64(float64, float64, float64, boolean, float64, float64, float64, float64)", cache=True, nogil=True,
+      inline="always")
+def _bend_value(theta0, theta1, over, fold, kb, mb, eb, pb):
+    # the constants come as scalars, not as the array p: the loops that call this then see
+    # them as invariant and branch once on eb == 2, instead of computing a pow per entry
+    x = abs(theta1 - theta0) + mb * over
+    if eb == 2.0:
+        w = kb * x * x
+    else:
+        w = kb * _power(x, eb)
     if fold or _passes_zero(min(theta0, theta1), max(theta0, theta1)):
-        w += p[P_B]
+        w += pb
     return w
 
 
@@ -241,11 +255,12 @@ def _sweep(ux, uy, vx, vy):
 
 
 @njit(
-    "float64(float64, float64, float64, float64, float64, float64, float64, float64, float64, float64, float64, float64[::1])",
+    "float64(float64, float64, float64, float64, float64, float64, float64, float64, float64, float64, float64,"
+    " float64, float64, float64, float64)",
     cache=True,
     nogil=True,
 )
-def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, p):
+def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, kb, mb, eb, pb):
     """The (diag, diag) bend from edge angles: θ(t) = arg B(t) − arg F(t), so
     θ1 = θ0 + Δφ_B − Δφ_F. Only when both sweep the same way can θ(t) overshoot."""
     theta1 = theta0 + dphib - dphif
@@ -289,10 +304,10 @@ def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, p):
             if _passes_zero(min(prev, theta1), max(prev, theta1)):
                 fold = True
             over = (ext_hi - hi) + (lo - ext_lo)
-            x = (hi - lo) + p[M_B] * over
-            w = p[K_B] * (x * x if p[E_B] == 2.0 else x ** p[E_B])
-            return w + (p[P_B] if fold else 0.0)
-    return _bend_value(theta0, theta1, 0.0, fold, p)
+            x = (hi - lo) + mb * over
+            w = kb * x * x if eb == 2.0 else kb * _power(x, eb)
+            return w + (pb if fold else 0.0)
+    return _bend_value(theta0, theta1, 0.0, fold, kb, mb, eb, pb)
 
 
 @njit(
@@ -315,6 +330,7 @@ def bend_tables(ax, ay, bx, by, closed, p, out):
     n = bx.shape[0]
     if out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n:
         return BAD_INPUT
+    kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
     # direction of each vertex's backward and forward edge, and whether it has length
     pba = np.empty(m)
     pfa = np.empty(m)
@@ -372,28 +388,24 @@ def bend_tables(ax, ay, bx, by, closed, p, out):
             if pa and na and pb and nb:
                 out[0, i, j] = _bend_full(
                     abx, aby, afx, afy, bx[jp] - bx[j], by[jp] - by[j], bx[jn] - bx[j], by[jn] - by[j],
-                    int_a, dphib, dphif, p,
+                    int_a, dphib, dphif, kb, mb, eb, pb_,
                 )  # fmt: skip
             else:
                 out[0, i, j] = 0.0
             # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
-            out[1, i, j] = _bend_value(int_a, int_a + dphib, 0.0, dphib == math.pi, p) if pa and na and pb else 0.0
+            out[1, i, j] = _bend_value(int_a, int_a + dphib, 0.0, dphib == math.pi, kb, mb, eb, pb_) if pa and na and pb else 0.0
             # (diag, B alone): F(t) has B's forward direction throughout
             t0 = _wrap(pba[i] - pfb[j])
-            out[2, i, j] = _bend_value(t0, t0 + dphib, 0.0, dphib == math.pi, p) if pa and pb and nb else 0.0
+            out[2, i, j] = _bend_value(t0, t0 + dphib, 0.0, dphib == math.pi, kb, mb, eb, pb_) if pa and pb and nb else 0.0
             # (A alone, diag): B(t) keeps A's backward direction, F(t) sweeps
-            out[3, i, j] = _bend_value(int_a, int_a - dphif, 0.0, dphif == math.pi, p) if pa and na and nb else 0.0
+            out[3, i, j] = _bend_value(int_a, int_a - dphif, 0.0, dphif == math.pi, kb, mb, eb, pb_) if pa and na and nb else 0.0
             # (B alone, diag): B(t) has B's backward direction throughout
             t0 = _wrap(pbb[j] - pfa[i])
-            out[4, i, j] = _bend_value(t0, t0 - dphif, 0.0, dphif == math.pi, p) if na and pb and nb else 0.0
+            out[4, i, j] = _bend_value(t0, t0 - dphif, 0.0, dphif == math.pi, kb, mb, eb, pb_) if na and pb and nb else 0.0
     return OK
 
 
-@njit(
-    "int64(float64[::1], float64[::1], float64[::1], float64[::1], boolean, float64[::1], float64[:, :, ::1])",
-    cache=True,
-    nogil=True,
-)
+@njit(cache=True, nogil=True)  # the tests' reference: compiled on first use, not at import
 def bend_tables_general(ax, ay, bx, by, closed, p, out):
     """Reference for :func:`bend_tables`: every entry from the general :func:`bend_work`.
 
