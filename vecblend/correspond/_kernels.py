@@ -46,14 +46,14 @@ BAD_INPUT = 2
 _TWO_PI = 2.0 * math.pi
 
 
-@njit("float64(float64, float64)", cache=True, nogil=True, inline="never")
+@njit(cache=True, nogil=True, inline="never")
 def _power(x, e):
     """x ** e, kept out of line on purpose: inlined, LLVM computes the pow speculatively
     even where the exponent is 2 and x * x is taken (20 ns an entry in the bend tables)."""
     return x**e
 
 
-@njit("float64(float64, float64, float64[::1])", cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def stretch_work(l0, l1, p):
     """W_s = k_s·|L1 − L0|^e_s / ((1 − c_s)·min + c_s·max); zero when both are zero."""
     lo = min(l0, l1)
@@ -69,14 +69,14 @@ def stretch_work(l0, l1, p):
     return p[K_S] * num / den
 
 
-@njit("float64(float64, float64, float64)", cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _arg_near(qx, qy, ref):
     """The polar angle of (qx, qy) on the branch nearest to ``ref``."""
     a = math.atan2(qy, qx)
     return a + round((ref - a) / _TWO_PI) * _TWO_PI
 
 
-@njit("UniTuple(float64, 2)(float64, float64, float64)", cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _roots01(qa, qb, qc):
     """The roots of qa·t² + qb·t + qc strictly inside (0, 1); 2.0 where there is none.
     Coefficients are normalised first."""
@@ -108,11 +108,7 @@ def _roots01(qa, qb, qc):
     return r1, r2
 
 
-@njit(
-    "float64(float64, float64, float64, float64, float64, float64, float64, float64, float64[::1])",
-    cache=True,
-    nogil=True,
-)
+@njit(cache=True, nogil=True)
 def bend_work(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, p):
     """Bending work of one vertex: backward/forward edges (b0, f0) in A, (b1, f1) in B.
 
@@ -209,7 +205,7 @@ def bend_work(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, p):
     return w
 
 
-@njit("float64(float64)", cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _wrap(a):
     """An angle difference in (-2π, 2π) brought to (-π, π]."""
     if a > math.pi:
@@ -219,7 +215,7 @@ def _wrap(a):
     return a
 
 
-@njit("Tuple((float64, int64))(float64, float64, float64)", cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _argmin3(v0, v1, v2):
     """The least of three values and which it was (the first on ties)."""
     if v1 < v0:
@@ -227,14 +223,13 @@ def _argmin3(v0, v1, v2):
     return (v0, 0) if v0 <= v2 else (v2, 2)
 
 
-@njit("boolean(float64, float64)", cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _passes_zero(lo, hi):
     """Whether a multiple of 2π lies strictly between lo and hi."""
     return (math.floor(lo / _TWO_PI) + 1.0) * _TWO_PI < hi
 
 
-@njit("float64(float64, float64, float64, boolean, float64, float64, float64, float64)", cache=True, nogil=True,
-      inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _bend_value(theta0, theta1, over, fold, kb, mb, eb, pb):
     # the constants come as scalars, not as the array p: the loops that call this then see
     # them as invariant and branch once on eb == 2, instead of computing a pow per entry
@@ -248,18 +243,13 @@ def _bend_value(theta0, theta1, over, fold, kb, mb, eb, pb):
     return w
 
 
-@njit("float64(float64, float64, float64, float64)", cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _sweep(ux, uy, vx, vy):
     """Signed angle swept from u to v (the short way)."""
     return math.atan2(ux * vy - uy * vx, ux * vx + uy * vy)
 
 
-@njit(
-    "float64(float64, float64, float64, float64, float64, float64, float64, float64, float64, float64, float64,"
-    " float64, float64, float64, float64)",
-    cache=True,
-    nogil=True,
-)
+@njit(cache=True, nogil=True)
 def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, kb, mb, eb, pb):
     """The (diag, diag) bend from edge angles: θ(t) = arg B(t) − arg F(t), so
     θ1 = θ0 + Δφ_B − Δφ_F. Only when both sweep the same way can θ(t) overshoot."""
