@@ -62,9 +62,9 @@ def cold_start() -> list[list[object]]:
 
 
 def main() -> None:
-    from vecblend.correspond import correspond
-    from vecblend.correspond.cyclic import search_exhaustive, search_fast
-    from vecblend.correspond.work import DEFAULT_PARAMS, prepare
+    from vecblend.correspondence import correspond
+    from vecblend.correspondence.cyclic import search_exhaustive, search_fast
+    from vecblend.correspondence.work import DEFAULT_PARAMS, prepare
 
     quick = "--quick" in sys.argv
     correspond(poly(8, 0), poly(9, 1))  # compile / load the kernels

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from vecblend.correspond.work import WorkParams
+from vecblend.correspondence.work import WorkParams
 
 
 def stretch(l0: float, l1: float, p: WorkParams) -> float:

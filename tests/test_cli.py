@@ -39,13 +39,15 @@ def test_missing_input_one_line(tmp_path, capsys) -> None:
 
 
 def test_importing_submodules_keeps_the_functions() -> None:
-    """``import vecblend.morph`` (the module) must not hide ``vecblend.morph`` (the function)."""
+    """Importing the modules behind ``vecblend.morph`` and ``vecblend.correspond`` (the
+    functions) must not hide them, in any import form."""
     import subprocess
     import sys
 
-    code = ("import vecblend.morph, vecblend.correspond.core, vecblend\n"
+    code = ("import vecblend.morphing, vecblend.correspondence.core, vecblend\n"
+            "import vecblend.correspondence._kernels as K\n"
             "assert callable(vecblend.morph) and callable(vecblend.correspond), (vecblend.morph, vecblend.correspond)\n"
-            "from vecblend.morph import Morph\n"
-            "assert vecblend.Morph is Morph\n")
+            "from vecblend.morphing import Morph\n"
+            "assert vecblend.Morph is Morph and K.OK == 0\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

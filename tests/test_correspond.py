@@ -13,11 +13,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from vecblend import Contour, CorrespondenceError, parse_svg
-from vecblend.correspond import correspond
-from vecblend.correspond import _kernels as K
-from vecblend.correspond.compatible import make_compatible
-from vecblend.correspond.merge import align_offset, circle_positions, merge_order, resample
-from vecblend.correspond.work import DEFAULT_PARAMS, PURE_1992, WorkParams
+from vecblend.correspondence import correspond
+from vecblend.correspondence import _kernels as K
+from vecblend.correspondence.compatible import make_compatible
+from vecblend.correspondence.merge import align_offset, circle_positions, merge_order, resample
+from vecblend.correspondence.work import DEFAULT_PARAMS, PURE_1992, WorkParams
 from vecblend.geometry.bezier import evaluate
 
 from . import naive
@@ -85,7 +85,7 @@ def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float) -> No
     bend_work), on random polygons with repeated vertices (zero-length edges) and straight
     runs, for the default exponent and another. (A vertex whose edges lie exactly on each
     other, a spike, sits on the fold boundary: there the two may differ by p_b.)"""
-    from vecblend.correspond.work import WorkParams
+    from vecblend.correspondence.work import WorkParams
 
     p = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b).vector()
     rng = np.random.default_rng(11)

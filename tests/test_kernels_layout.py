@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent.parent / "vecblend"
-KERNELS = PACKAGE / "correspond" / "_kernels.py"
+KERNELS = PACKAGE / "correspondence" / "_kernels.py"
 
 
 def test_all_jitted_code_is_in_one_file() -> None:
@@ -20,9 +20,16 @@ def test_all_jitted_code_is_in_one_file() -> None:
 
 
 def test_kernels_have_signatures_and_cache() -> None:
+    """Every jitted function is cached; the kernels Python calls (the ones the wrappers in
+    other files use) carry explicit signatures, so they compile or load at import; helpers
+    are typed from their callers and compiled into them."""
     text = KERNELS.read_text()
-    decorators = re.findall(r"@njit\((.*?)\)\ndef", text, flags=re.S)
-    assert decorators, "no kernels found"
-    for d in decorators:
-        assert "cache=True" in d, d
-        assert d.lstrip().startswith(('"', "'")), f"kernel without an explicit signature: {d[:60]}"
+    decorated = re.findall(r"@njit\((.*?)\)(?:\s*#[^\n]*)?\ndef (\w+)", text, flags=re.S)
+    assert decorated, "no kernels found"
+    callers = "\n".join(p.read_text() for p in PACKAGE.rglob("*.py") if p != KERNELS)
+    called = set(re.findall(r"\bK\.(\w+)\(", callers))
+    assert called, "no kernel is called from the wrappers"
+    for args, name in decorated:
+        assert "cache=True" in args, name
+        if name in called:
+            assert args.lstrip().startswith(('"', "'")), f"kernel {name} is called from Python without a signature"

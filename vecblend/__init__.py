@@ -6,8 +6,6 @@ The public surface. Stages live in their own modules (see README): SVG in and ou
 
 from __future__ import annotations
 
-import sys
-import types
 
 from .errors import (
     CorrespondenceError,
@@ -40,11 +38,11 @@ __version__ = "0.1.0"
 # Correspondence and morphing need numba; they load on first use, so that reading and
 # rendering (``vecblend render``) never pay for it.
 _LAZY = {
-    "correspond": ("vecblend.correspond.core", "correspond"),
-    "Correspondence": ("vecblend.correspond.core", "Correspondence"),
-    "make_compatible": ("vecblend.correspond.compatible", "make_compatible"),
-    "morph": ("vecblend.morph", "morph"),
-    "Morph": ("vecblend.morph", "Morph"),
+    "correspond": ("vecblend.correspondence.core", "correspond"),
+    "Correspondence": ("vecblend.correspondence.core", "Correspondence"),
+    "make_compatible": ("vecblend.correspondence.compatible", "make_compatible"),
+    "morph": ("vecblend.morphing", "morph"),
+    "Morph": ("vecblend.morphing", "Morph"),
     "Schedule": ("vecblend.interpolate.schedule", "Schedule"),
 }
 
@@ -63,19 +61,6 @@ def __getattr__(name: str):
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(_LAZY))
 
-
-class _Surface(types.ModuleType):
-    """Importing the submodule ``vecblend.morph`` (or the package ``vecblend.correspond``)
-    makes Python set the package attribute of that name to the module, hiding the function
-    ``vecblend.morph``; this package keeps its functions instead."""
-
-    def __setattr__(self, name: str, value: object) -> None:
-        if name in _LAZY and isinstance(value, types.ModuleType):
-            return
-        super().__setattr__(name, value)
-
-
-sys.modules[__name__].__class__ = _Surface
 
 __all__ = [
     "Color",

@@ -85,7 +85,7 @@ def parse_size(text: str | None) -> tuple[int | None, int | None] | None:
 def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease: str | None, features=None,
            warp_ease: str | None = None):
     from .interpolate.schedule import TEMPLATE, Schedule
-    from .morph import morph
+    from .morphing import morph
 
     if paint_ease == "template":
         schedule = Schedule(shape=ease or TEMPLATE.shape, paint=TEMPLATE.paint, warp=warp_ease)

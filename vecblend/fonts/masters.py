@@ -80,7 +80,7 @@ class CompatibleGlyphs:
 
 
 def _problems(a: Drawing, b: Drawing, morph: Any) -> list[dict[str, Any]]:
-    from ..morph import _point_compatible
+    from ..morphing import _point_compatible
 
     ca, cb = _contours(a), _contours(b)
     out: list[dict[str, Any]] = []
@@ -113,7 +113,7 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
     contour pairs are kept point for point); a contour without a partner becomes a
     contour collapsed to a point in the other master (where it grows from or shrinks to).
     ``params`` go to :func:`vecblend.morph`."""
-    from ..morph import morph
+    from ..morphing import morph
 
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
@@ -122,7 +122,7 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
 
 def _already_compatible(a: Drawing, b: Drawing) -> bool:
     """Same structure, and each contour's points already correspond to its partner's."""
-    from ..morph import _point_compatible
+    from ..morphing import _point_compatible
 
     return point_compatible([a, b]) and all(_point_compatible(x, y) for x, y in zip(_contours(a), _contours(b)))
 
@@ -135,9 +135,9 @@ def compatible_masters(masters: Sequence[Drawing], **params: Any) -> list[Drawin
     and contour order) form a class; each class is carried as one: the first class is
     made compatible with the next through its first master (:func:`compatible_glyphs`'s
     morph), and every other member of both classes is rebuilt by the same recipe
-    (:meth:`vecblend.morph.Morph.transfer`). DejaVu Sans and Sans Condensed, say, stay
+    (:meth:`vecblend.morphing.Morph.transfer`). DejaVu Sans and Sans Condensed, say, stay
     point for point what they were relative to each other while both meet Bold."""
-    from ..morph import morph
+    from ..morphing import morph
 
     if not masters:
         raise ValueError("compatible_masters needs at least one master")

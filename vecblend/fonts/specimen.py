@@ -76,7 +76,7 @@ class Blender(_Fonts):
         return (1.0 - t, t)
 
     def glyph(self, ch: str, t: float) -> Drawing:
-        from ..morph import morph
+        from ..morphing import morph
 
         if ch not in self._morphs:
             a, b = self.masters(ch)

@@ -4,11 +4,11 @@ The pipeline of the course notes (Gomes, Darsa, Costa & Velho): a morph is a geo
 alignment followed by a blend of shape and attributes, each on its own timing.
 
 1. Shapes of A pair with shapes of B, and contours within paired shapes with each other
-   (:mod:`vecblend.correspond.pairing`). Contours are oriented first — outlines one way,
+   (:mod:`vecblend.correspondence.pairing`). Contours are oriented first — outlines one way,
    holes the other, as their fill rule makes them — so an outline never pairs with a hole
    and nothing turns inside out.
 2. Each contour pair is matched (``method``: least work or circle projection) and rebuilt
-   as compatible outlines (:func:`vecblend.correspond.compatible.make_compatible`).
+   as compatible outlines (:func:`vecblend.correspondence.compatible.make_compatible`).
 3. Unmatched contours grow from or shrink to a point: the point where the shape's matched
    contours carry the contour's centroid (the least-squares affine map between the
    matched outlines), so a vanishing hole stays inside its moving outline; a contour with
@@ -30,10 +30,10 @@ from typing import Any, Literal, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .correspond.compatible import compatible_pieces, cut
-from .correspond.core import METHODS, _choice
+from .correspondence.compatible import compatible_pieces, cut
+from .correspondence.core import METHODS, _choice
 from .errors import IncompatibleError
-from .correspond.pairing import ShapeInfo, pair_contours, pair_shapes, shape_info
+from .correspondence.pairing import ShapeInfo, pair_contours, pair_shapes, shape_info
 from .geometry.polygon import centroid, fit_affine, flatten, signed_area
 from .interpolate.paint import blend_paint, fade
 from .interpolate.paths import PATHS, intrinsic, linear
@@ -339,7 +339,7 @@ def morph(
         morph. At time t both drawings are warped to the features interpolated to t (A
         forwards, B backwards) and the warped drawings blended; the features also pin
         the correspondence of the contours they lie on. ``schedule.warp`` times the warp.
-    **params : passed to :func:`vecblend.correspond.correspond` (work constants, tolerance).
+    **params : passed to :func:`vecblend.correspondence.correspond` (work constants, tolerance).
 
     Examples
     --------

@@ -123,7 +123,7 @@ def correspond(
         ``"exact"`` (every start pair).
     allow_reverse : open contours: also try B backwards and keep the better.
     tolerance : sampling flatness for Contours, relative to their size.
-    **params : :class:`~vecblend.correspond.work.WorkParams` fields (``k_s``, ``k_d``, ...)
+    **params : :class:`~vecblend.correspondence.work.WorkParams` fields (``k_s``, ``k_d``, ...)
         for ``"work"``; ``samples``/``mapping`` for ``"merge"``.
 
     Examples
