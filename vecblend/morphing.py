@@ -18,6 +18,15 @@ alignment followed by a blend of shape and attributes, each on its own timing.
    schedule's shape progress and the paint (OKLab colours, opacities, widths, dashes,
    gradients) with its paint progress.
 
+With ``features`` (corresponding points and lines, :mod:`vecblend.warp.features`) the
+morph is driven by them: A is aligned to B by the features' warp before pairing and
+matching (so eyes pair with eyes), the feature points pin the correspondence, and at time t
+both sides are warped to the features interpolated to t and then blended — the course
+notes' warp-then-blend, on the schedule's own warp timing.
+
+Compatible masters (same contours, segment counts, directions and start points: font
+masters) blend point for point, with no correspondence at all.
+
 Group opacity is folded into each shape's opacity, and clip groups are not carried
 (both noted in :meth:`Morph.report`): exact for the flat drawings icon sets use.
 """
@@ -32,8 +41,8 @@ from numpy.typing import NDArray
 
 from .correspondence.compatible import compatible_pieces, cut
 from .correspondence.core import METHODS, _choice
-from .errors import IncompatibleError
 from .correspondence.pairing import ShapeInfo, pair_contours, pair_shapes, shape_info
+from .errors import IncompatibleError
 from .geometry.polygon import centroid, fit_affine, flatten, signed_area
 from .interpolate.paint import blend_paint, fade
 from .interpolate.paths import PATHS, intrinsic, linear
