@@ -34,7 +34,7 @@ Group opacity is folded into each shape's opacity, and clip groups are not carri
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Literal, Sequence
+from typing import Any, Literal, Mapping, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -331,6 +331,7 @@ def morph(
     path: Literal["linear", "intrinsic"] = "linear",
     schedule: Schedule | None = None,
     pairing: Sequence[tuple[int | None, int | None]] | None = None,
+    contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
     features: Any = None,
     **params: Any,
 ) -> Morph:
@@ -343,6 +344,9 @@ def morph(
     schedule : :class:`~vecblend.interpolate.schedule.Schedule` (shape and paint easing).
     pairing : explicit shape pairs ``(i, j)``; ``(i, None)`` makes shape i of A vanish and
         ``(None, j)`` makes shape j of B appear. Shapes not named are paired automatically.
+    contour_pairing : for a pair of shapes ``(i, j)``, its contour pairs ``[(p, q), ...]``
+        in place of the automatic ones (roles may then mix: an outline may become a hole);
+        a contour not named, or named with ``None``, shrinks or grows.
     features : corresponding points and line segments on A and B
         (:class:`vecblend.warp.Features`, or the path of a feature file): a feature-driven
         morph. At time t both drawings are warped to the features interpolated to t (A
@@ -387,12 +391,14 @@ def morph(
     infos_a = [shape_info(a_seen, s) for s in a_seen.shapes]
     infos_b = [shape_info(b, s) for s in b.shapes]
     pairs = _shape_pairs(a, b, infos_a, infos_b, pairing)
+    overrides = _contour_overrides(contour_pairing, pairs, a, b)
     tracks = []
     for i, j in _ordered(pairs, len(b.shapes)):
         sa = a.shapes[i] if i is not None else None
         sb = b.shapes[j] if j is not None else None
         if sa is not None and sb is not None:
-            tracks.append(_pair_track(a, b, i, j, infos_a[i], infos_b[j], method, params, align))  # type: ignore[index]
+            tracks.append(_pair_track(a, b, i, j, infos_a[i], infos_b[j], method, params, align,
+                                      overrides.get((i, j))))  # type: ignore[index]
         else:
             tracks.append(_lone_track(a if sa is not None else b, i if sa is not None else j, sa is not None))  # type: ignore[arg-type]
     return Morph(a0, b0, tracks, path, schedule, notes, features)
@@ -471,12 +477,44 @@ def _pieces_pinned(ca: Contour, cb: Contour, method: str, kw: dict):
     return compatible_pieces(ca, cb, method=method, **kw)
 
 
+def _contour_overrides(contour_pairing, pairs, a: Drawing, b: Drawing) -> dict[tuple[int, int], list[tuple[int, int]]]:
+    """The caller's contour pairs per shape pair, checked."""
+    out: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    if not contour_pairing:
+        return out
+    paired = {(i, j) for i, j in pairs if i is not None and j is not None}
+    for key, cps in contour_pairing.items():
+        i, j = key
+        if (i, j) not in paired:
+            raise ValueError(f"contour_pairing names shapes {key!r}, which are not paired (pairs: {sorted(paired)})")
+        m, n = len(a.shapes[i].contours), len(b.shapes[j].contours)
+        seen_a: set[int] = set()
+        seen_b: set[int] = set()
+        chosen = []
+        for p, q in cps:
+            if (p is not None and not 0 <= p < m) or (q is not None and not 0 <= q < n):
+                raise ValueError(f"contour pair {(p, q)!r} of shapes {key!r}: shape {i} of A has {m} contours, "
+                                 f"shape {j} of B has {n}")
+            if p in seen_a or q in seen_b:
+                raise ValueError(f"contour pair {(p, q)!r} of shapes {key!r} uses a contour twice")
+            if p is not None:
+                seen_a.add(p)
+            if q is not None:
+                seen_b.add(q)
+            if p is not None and q is not None:
+                if a.shapes[i].contours[p].closed != b.shapes[j].contours[q].closed:
+                    raise ValueError(f"contour pair {(p, q)!r} of shapes {key!r} pairs an open contour with a closed one")
+                chosen.append((p, q))
+        out[(i, j)] = chosen
+    return out
+
+
 def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str, params,
-                align=None) -> _ShapeTrack:
+                align=None, override: list[tuple[int, int]] | None = None) -> _ShapeTrack:
     sa, sb = a.shapes[i], b.shapes[j]
     ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
     cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
-    cpairs = sorted(pair_contours(ia, ib))  # A's contour order
+    cpairs = sorted(override if override is not None else pair_contours(ia, ib))  # A's contour order
     tracks: list[_ContourTrack] = []
     # compatible masters keep their contours as drawn (direction and start), but only all
     # together: turning some contours and not others would break the fill's winding
