@@ -242,7 +242,9 @@ def test_feature_morph_ends_and_keeps_features_together() -> None:
 def test_feature_files_are_checked(tmp_path) -> None:
     bad = tmp_path / "f.json"
     for text, msg in (("{", "not JSON"), ('{"points": [[1, 2]]}', "shape"), ('{"nope": 1}', "unknown keys"),
-                      ("{}", "no features"), ('{"points": [[[0,0],[1,1]]], "warp": "blur"}', "unknown feature warp")):
+                      ("{}", "no features"), ('{"points": [[[0,0],[1,1]]], "warp": "blur"}', "unknown feature warp"),
+                      ('{"points": [[[0,0],[1,1]]]}', "at least 3"),
+                      ('{"lines": [[[[0,0],[0,0]],[[1,1],[2,2]]]]}', "zero length on A")):
         bad.write_text(text)
         with pytest.raises(WarpError, match=msg) as e:
             read_features(bad)
@@ -266,6 +268,15 @@ def test_cli_warp_every_kind(tmp_path, capsys) -> None:
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "l.json" in err
     assert not (tmp_path / "x.svg").exists()
+
+
+def test_cli_feature_errors_name_the_feature_file(tmp_path, capsys) -> None:
+    f = tmp_path / "flat.json"
+    f.write_text('{"points": [[[0,0],[0,0]],[[1,1],[1,1]],[[2,2],[2,2]]]}')  # collinear: no mesh
+    args = [str(SAMPLES / "heart.svg"), str(SAMPLES / "star.svg"), "--features", str(f)]
+    assert main(["frame", *args, "-o", str(tmp_path / "x.svg")]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "flat.json" in err and "collinear" in err
 
 
 def test_cli_morph_with_features(tmp_path) -> None:

@@ -94,7 +94,15 @@ def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease:
     kw = {}
     if features is not None:
         kw["features"] = features
-    return morph(read_svg(a_path), read_svg(b_path), method=method, path=path, schedule=schedule, **kw)  # type: ignore[arg-type]
+    a, b = read_svg(a_path), read_svg(b_path)
+    from .errors import FoldoverError, WarpError
+
+    try:
+        return morph(a, b, method=method, path=path, schedule=schedule, **kw)  # type: ignore[arg-type]
+    except WarpError as e:
+        if e.source or isinstance(e, FoldoverError) or features is None:
+            raise
+        raise WarpError(e.message, os.fspath(features)) from None
 
 
 PICTURE_FORMATS = (".svg", ".png", ".pdf")

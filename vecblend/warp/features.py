@@ -54,6 +54,13 @@ class Features:
             raise WarpError(f"unknown feature warp {self.kind!r}: use one of {', '.join(KINDS)}")
         if self.kind == "field" and len(q) == 0:
             object.__setattr__(self, "kind", "mesh")
+        for side, name in ((0, "A"), (1, "B")):
+            d = q[:, side, 1] - q[:, side, 0]
+            zero = np.flatnonzero(np.hypot(d[:, 0], d[:, 1]) == 0) if len(q) else []
+            if len(zero):
+                raise WarpError(f"line {int(zero[0])} has zero length on {name}")
+        if self.kind == "mesh" and len(p) + 2 * len(q) < 3:
+            raise WarpError("a mesh warp needs at least 3 feature points (line ends count)")
         object.__setattr__(self, "points", p)
         object.__setattr__(self, "lines", q)
 
