@@ -302,3 +302,11 @@ def test_contour_pairing_override() -> None:
         morph(a, b, contour_pairing={(0, 0): [(0, 5)]})
     with pytest.raises(ValueError, match="twice"):
         morph(a, b, contour_pairing={(0, 0): [(0, 0), (1, 0)]})
+
+
+def test_report_gives_the_correspondence_cost() -> None:
+    heart, star = read_svg(SAMPLES / "heart.svg"), read_svg(SAMPLES / "star.svg")
+    costs = [c["cost"] for s in morph(heart, star).report()["shapes"] for c in s["contours"]]
+    assert costs and all(c > 0 for c in costs)
+    same = [c["cost"] for s in morph(heart, heart).report()["shapes"] for c in s["contours"]]
+    assert same == [0.0] * len(same)  # compatible already: nothing to pay

@@ -458,11 +458,13 @@ def _near(points: NDArray[np.float64], c: Contour, radius: float) -> NDArray[np.
 
 
 def _pieces_pinned(ca: Contour, cb: Contour, method: str, kw: dict):
-    """compatible_pieces, with the feature points that lie on both contours as pins; if the
-    pins cannot all be kept (they cross), without them."""
+    """The correspondence's cost and its compatible_pieces, with the feature points that lie
+    on both contours as pins; if the pins cannot all be kept (they cross), without them."""
+    from .correspondence.core import correspond
     from .errors import CorrespondenceError
 
     pins = kw.pop("_pins", None)
+    corr = None
     if pins is not None and len(pins):
         ba, bb = np.array(ca.bounds()), np.array(cb.bounds())
         ra = 0.03 * float(np.hypot(*(ba[2:] - ba[:2]))) or 1.0
@@ -471,10 +473,12 @@ def _pieces_pinned(ca: Contour, cb: Contour, method: str, kw: dict):
         chosen = [(tuple(p[0]), tuple(p[1])) for p in pins[keep]]
         if chosen:
             try:
-                return compatible_pieces(ca, cb, method=method, pins=chosen, **kw)
+                corr = correspond(ca, cb, method=method, pins=chosen, **kw)
             except CorrespondenceError:
-                pass
-    return compatible_pieces(ca, cb, method=method, **kw)
+                corr = None
+    if corr is None:
+        corr = correspond(ca, cb, method=method, **kw)
+    return float(corr.cost), *compatible_pieces(ca, cb, corr)
 
 
 def _contour_overrides(contour_pairing, pairs, a: Drawing, b: Drawing) -> dict[tuple[int, int], list[tuple[int, int]]]:
@@ -526,6 +530,7 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         if not ca[p].closed:
             kw.setdefault("allow_reverse", True)
         flip_a, flip_b = ca[p] is not sa.contours[p], cb[q] is not sb.contours[q]
+        cost = 0.0  # compatible already: no correspondence to pay for
         if as_drawn:
             # compatible masters: the points already correspond, as drawn (direction and
             # start kept, so the in-between has the masters' structure)
@@ -537,11 +542,11 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         else:
             # matched where A is aligned to B by the features (same segments, so the
             # pieces cut A itself)
-            pa, pb, rev = _pieces_pinned(al(ca[p]), cb[q], method, kw)
+            cost, pa, pb, rev = _pieces_pinned(al(ca[p]), cb[q], method, kw)
             xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
             ra, rb = (p, flip_a, pa), (q, flip_b != rev, pb)
-        tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched", pair=(p, q),
-                                    recipe_a=ra, recipe_b=rb))
+        tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched", cost=cost,
+                                    pair=(p, q), recipe_a=ra, recipe_b=rb))
     fwd = _affine_between(tracks)
     back = None
     if fwd is not None:
