@@ -269,7 +269,17 @@ def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, kb,
         cx, cy = q0x, q0y
         bx, by = 2.0 * (q1x - q0x), 2.0 * (q1y - q0y)
         ax, ay = q0x - 2.0 * q1x + q2x, q0y - 2.0 * q1y + q2y
-        e1, e2 = _roots01(-(ax * by - ay * bx), 2.0 * (cx * ay - cy * ax), cx * by - cy * bx)
+        # θ(t) is extremal where g(t) = Q×Q' = ga t² + gb t + gc vanishes; when g's three
+        # Bernstein coefficients on [0, 1] share a sign it has no root there (the convex
+        # hull property) and θ is monotone: no roots to solve for, the common case
+        ga = -(ax * by - ay * bx)
+        gb = 2.0 * (cx * ay - cy * ax)
+        gc = cx * by - cy * bx
+        h1 = gc + 0.5 * gb
+        h2 = ga + gb + gc
+        if (gc > 0.0 and h1 > 0.0 and h2 > 0.0) or (gc < 0.0 and h1 < 0.0 and h2 < 0.0):
+            return _bend_value(theta0, theta1, 0.0, fold, kb, mb, eb, pb)
+        e1, e2 = _roots01(ga, gb, gc)
         if e1 <= 1.0 or e2 <= 1.0:
             lo = min(theta0, theta1)
             hi = max(theta0, theta1)
