@@ -310,6 +310,25 @@ def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, kb,
     return _bend_value(theta0, theta1, 0.0, fold, kb, mb, eb, pb)
 
 
+@njit(cache=True, nogil=True)
+def _edge_directions(x, y):
+    """Per vertex of a closed polygon: the direction of its backward and of its forward
+    edge, and whether the forward edge has zero length."""
+    k = x.shape[0]
+    back = np.empty(k)
+    fwd = np.empty(k)
+    zero = np.zeros(k, dtype=np.bool_)
+    for i in range(k):
+        nx = (i + 1) % k
+        dx = x[nx] - x[i]
+        dy = y[nx] - y[i]
+        fwd[i] = math.atan2(dy, dx)
+        zero[i] = dx == 0.0 and dy == 0.0
+    for i in range(k):
+        back[i] = _wrap(fwd[(i - 1) % k] + math.pi)
+    return back, fwd, zero
+
+
 @njit(
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], boolean, float64[::1], float64[:, :, ::1])",
     cache=True,
@@ -332,30 +351,8 @@ def bend_tables(ax, ay, bx, by, closed, p, out):
         return BAD_INPUT
     kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
     # direction of each vertex's backward and forward edge, and whether it has length
-    pba = np.empty(m)
-    pfa = np.empty(m)
-    za = np.zeros(m, dtype=np.bool_)
-    for i in range(m):
-        inx = (i + 1) % m
-        dx = ax[inx] - ax[i]
-        dy = ay[inx] - ay[i]
-        pfa[i] = math.atan2(dy, dx)
-        za[i] = dx == 0.0 and dy == 0.0
-    for i in range(m):
-        ip = (i - 1) % m
-        pba[i] = _wrap(pfa[ip] + math.pi)
-    pbb = np.empty(n)
-    pfb = np.empty(n)
-    zb = np.zeros(n, dtype=np.bool_)
-    for j in range(n):
-        jn = (j + 1) % n
-        dx = bx[jn] - bx[j]
-        dy = by[jn] - by[j]
-        pfb[j] = math.atan2(dy, dx)
-        zb[j] = dx == 0.0 and dy == 0.0
-    for j in range(n):
-        jp = (j - 1) % n
-        pbb[j] = _wrap(pfb[jp] + math.pi)
+    pba, pfa, za = _edge_directions(ax, ay)
+    pbb, pfb, zb = _edge_directions(bx, by)
     for i in range(m):
         pa = closed or i > 0
         na = closed or i < m - 1
