@@ -37,6 +37,28 @@ class _Boxed(Warp):
         self.center = np.asarray(center, dtype=np.float64)
         self.size = np.asarray(size, dtype=np.float64)
 
+    def unmap(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The closed-form inverse map."""
+        raise NotImplementedError
+
+    @property
+    def inverse(self) -> Warp:
+        return _Inverse(self)
+
+
+class _Inverse(Warp):
+    """A deformation run backwards by its closed-form :meth:`_Boxed.unmap`."""
+
+    def __init__(self, w: _Boxed) -> None:
+        self.w = w
+
+    def map(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        return self.w.unmap(q)
+
+    @property
+    def inverse(self) -> Warp:
+        return self.w
+
 
 class Taper(_Boxed):
     """Width scales by ``1 + k * (y - cy) / h``: ``k = 1`` doubles it at the bottom edge of
@@ -52,22 +74,9 @@ class Taper(_Boxed):
         s = self._scale(p[:, 1])
         return np.stack([self.center[0] + (p[:, 0] - self.center[0]) * s, p[:, 1]], axis=1)
 
-    @property
-    def inverse(self) -> Warp:
-        return _Untaper(self)
-
-
-class _Untaper(Warp):
-    def __init__(self, t: Taper) -> None:
-        self.t = t
-
-    def map(self, p: NDArray[np.float64]) -> NDArray[np.float64]:
-        s = self.t._scale(p[:, 1])  # y is unchanged by a taper
-        return np.stack([self.t.center[0] + (p[:, 0] - self.t.center[0]) / s, p[:, 1]], axis=1)
-
-    @property
-    def inverse(self) -> Warp:
-        return self.t
+    def unmap(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        s = self._scale(q[:, 1])  # y is unchanged by a taper
+        return np.stack([self.center[0] + (q[:, 0] - self.center[0]) / s, q[:, 1]], axis=1)
 
 
 class Twist(_Boxed):
@@ -86,21 +95,8 @@ class Twist(_Boxed):
     def map(self, p: NDArray[np.float64]) -> NDArray[np.float64]:
         return self._turn(p, 1.0)
 
-    @property
-    def inverse(self) -> Warp:
-        return _Untwist(self)
-
-
-class _Untwist(Warp):
-    def __init__(self, t: Twist) -> None:
-        self.t = t
-
-    def map(self, p: NDArray[np.float64]) -> NDArray[np.float64]:
-        return self.t._turn(p, -1.0)
-
-    @property
-    def inverse(self) -> Warp:
-        return self.t
+    def unmap(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        return self._turn(q, -1.0)
 
 
 class Bend(_Boxed):
@@ -123,27 +119,14 @@ class Bend(_Boxed):
             raise WarpError("the bend is so tight that part of the drawing passes the centre of curvature")
         return np.stack([cx + r * np.sin(th), cy + 1.0 / k - r * np.cos(th)], axis=1)
 
-    @property
-    def inverse(self) -> Warp:
-        return _Unbend(self)
-
-
-class _Unbend(Warp):
-    def __init__(self, b: Bend) -> None:
-        self.b = b
-
-    def map(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
-        k = self.b._curvature()
+    def unmap(self, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        k = self._curvature()
         if abs(k) < 1e-15:
             return q.copy()
-        cx, cy = self.b.center
+        cx, cy = self.center
         oy = cy + 1.0 / k  # the centre of curvature is (cx, oy)
         dx, dy = q[:, 0] - cx, oy - q[:, 1]
         sgn = 1.0 if k > 0 else -1.0
         r = sgn * np.hypot(dx, dy)
         th = np.arctan2(sgn * dx, sgn * dy)
         return np.stack([cx + th / k, cy + 1.0 / k - r], axis=1)
-
-    @property
-    def inverse(self) -> Warp:
-        return self.b
