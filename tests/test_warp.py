@@ -277,6 +277,13 @@ def test_cli_feature_errors_name_the_feature_file(tmp_path, capsys) -> None:
     assert main(["frame", *args, "-o", str(tmp_path / "x.svg")]) == 1
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and "flat.json" in err and "collinear" in err
+    f = tmp_path / "folds.json"  # the centre pushed past the right edge: the mesh turns over
+    f.write_text('{"points": [[[0,0],[0,0]], [[200,0],[200,0]], [[200,200],[200,200]], [[0,200],[0,200]],'
+                 ' [[100,100],[300,100]]], "warp": "mesh"}')
+    args[-1] = str(f)
+    assert main(["frame", *args, "-o", str(tmp_path / "x.svg")]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "folds.json" in err and "folds over" in err
 
 
 def test_cli_morph_with_features(tmp_path) -> None:

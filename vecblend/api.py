@@ -95,14 +95,14 @@ def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease:
     if features is not None:
         kw["features"] = features
     a, b = read_svg(a_path), read_svg(b_path)
-    from .errors import FoldoverError, WarpError
+    from .errors import WarpError
 
     try:
         return morph(a, b, method=method, path=path, schedule=schedule, **kw)  # type: ignore[arg-type]
     except WarpError as e:
-        if e.source or isinstance(e, FoldoverError) or features is None:
+        if features is None:
             raise
-        raise WarpError(e.message, os.fspath(features)) from None
+        raise e.with_source(os.fspath(features)) from None
 
 
 PICTURE_FORMATS = (".svg", ".png", ".pdf")
@@ -181,7 +181,7 @@ def _lattice(path, d: Drawing):
             pts = base + np.asarray(doc["offsets"], dtype=np.float64).reshape(rows, cols, 2)
         return FreeFormDeformation(box, pts)  # type: ignore[arg-type]
     except WarpError as e:
-        raise WarpError(e.message, src) from None
+        raise e.with_source(src) from None
     except (KeyError, TypeError, ValueError, AttributeError) as e:
         raise WarpError(f'a lattice file needs "rows", "cols" and R x C "points" or "offsets" ({e})', src) from None
 
@@ -210,5 +210,5 @@ def warp_file(src, dst, *, features=None, taper=None, twist=None, bend=None, lat
     try:
         out = warp_drawing(d, w, tolerance=tolerance, scale_strokes=scale_strokes)
     except WarpError as e:
-        raise type(e)(e.message, e.source or os.fspath(src)) if not hasattr(e, "triangles") else e from None
+        raise e.with_source(os.fspath(src)) from None
     write_picture(out, dst, size=size, background=background)

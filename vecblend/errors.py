@@ -32,6 +32,16 @@ class VecblendError(Exception):
         self.source = source
         super().__init__(f"{source}: {message}" if source else message)
 
+    def with_source(self, source: str) -> VecblendError:
+        """This error, naming ``source`` if it names no file yet (same type, same details)."""
+        if self.source:
+            return self
+        named = type(self).__new__(type(self))  # no __init__: subclasses take other arguments
+        named.__dict__.update(self.__dict__)
+        named.source = source
+        named.args = (f"{source}: {self.message}",)
+        return named
+
 
 class SVGError(VecblendError):
     """The SVG document cannot be read: malformed, hostile, too large or unsupported."""

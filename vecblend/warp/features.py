@@ -164,4 +164,4 @@ def read_features(path: str | os.PathLike[str]) -> Features:
     try:
         return Features(points, lines, kind if isinstance(kind, str) else repr(kind))
     except WarpError as e:
-        raise WarpError(e.message, src) from None
+        raise e.with_source(src) from None
