@@ -1,4 +1,4 @@
-"""What the fonts_demo scripts share: one place that turns vecblend's errors into one line."""
+"""What the fonts_demo scripts share: their errors become one line, as in the vecblend command."""
 
 from __future__ import annotations
 
@@ -8,17 +8,11 @@ from typing import Callable, Sequence
 
 def run(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | None = None) -> int:
     """Run a script's ``main``; a vecblend error (or a bad argument) is one line on stderr
-    and exit status 1, never a traceback."""
-    from vecblend.errors import VecblendError
+    and exit status 1, never a traceback (:func:`vecblend.cli.report_errors`)."""
+    from vecblend.cli import report_errors
 
     try:
-        return main(argv)
-    except VecblendError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
-    except ValueError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+        return report_errors(lambda: main(argv), prog=None)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import Callable
 
 from .errors import VecblendError
 
@@ -113,38 +114,45 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def report_errors(call: Callable[[], int | None], prog: str | None = "vecblend") -> int:
+    """Run ``call``; a :class:`VecblendError` or a bad value (``ValueError``) becomes one line
+    on stderr (``PROG: error: ...``) and exit status 1, never a traceback. The one place
+    that does so, for this command and the ``fonts_demo`` scripts."""
+    try:
+        return call() or 0
+    except (VecblendError, ValueError) as e:
+        print(f"{prog + ': ' if prog else ''}error: {e}", file=sys.stderr)
+        return 1
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    return report_errors(lambda: _run(args))
+
+
+def _run(args: argparse.Namespace) -> None:
     from . import api
 
-    try:
-        if args.command == "render":
-            api.render_file(args.input, args.output, width=args.width, height=args.height, background=args.background)
-        elif args.command == "info":
-            print(api.describe(api.read_svg(args.input)))
-        elif args.command == "frame":
-            api.frame_file(args.a, args.b, args.t, args.output, method=args.method, path=args.path, ease=args.ease,
-                           paint_ease=args.paint_ease, size=api.parse_size(args.size), background=args.background,
-                           features=args.features, warp_ease=args.warp_ease)
-        elif args.command == "warp":
-            api.warp_file(args.input, args.output, features=args.features, taper=args.taper, twist=args.twist,
-                          bend=args.bend, lattice=args.lattice, tolerance=args.tolerance,
-                          scale_strokes=args.scale_strokes, size=api.parse_size(args.size), background=args.background)
-        elif args.command == "morph":
-            kind = api.morph_files(
-                args.a, args.b, args.output, method=args.method, path=args.path, ease=args.ease,
-                paint_ease=args.paint_ease, frames=args.frames, size=api.parse_size(args.size), fps=args.fps,
-                loop=args.loop, pingpong=args.pingpong, background=args.background, frame_format=args.format,
-                progress=sys.stderr.isatty(), features=args.features, warp_ease=args.warp_ease,
-            )
-            print(f"wrote {args.output} ({kind})", file=sys.stderr)
-    except VecblendError as e:
-        print(f"vecblend: error: {e}", file=sys.stderr)
-        return 1
-    except ValueError as e:
-        print(f"vecblend: error: {e}", file=sys.stderr)
-        return 1
-    return 0
+    if args.command == "render":
+        api.render_file(args.input, args.output, width=args.width, height=args.height, background=args.background)
+    elif args.command == "info":
+        print(api.describe(api.read_svg(args.input)))
+    elif args.command == "frame":
+        api.frame_file(args.a, args.b, args.t, args.output, method=args.method, path=args.path, ease=args.ease,
+                       paint_ease=args.paint_ease, size=api.parse_size(args.size), background=args.background,
+                       features=args.features, warp_ease=args.warp_ease)
+    elif args.command == "warp":
+        api.warp_file(args.input, args.output, features=args.features, taper=args.taper, twist=args.twist,
+                      bend=args.bend, lattice=args.lattice, tolerance=args.tolerance,
+                      scale_strokes=args.scale_strokes, size=api.parse_size(args.size), background=args.background)
+    elif args.command == "morph":
+        kind = api.morph_files(
+            args.a, args.b, args.output, method=args.method, path=args.path, ease=args.ease,
+            paint_ease=args.paint_ease, frames=args.frames, size=api.parse_size(args.size), fps=args.fps,
+            loop=args.loop, pingpong=args.pingpong, background=args.background, frame_format=args.format,
+            progress=sys.stderr.isatty(), features=args.features, warp_ease=args.warp_ease,
+        )
+        print(f"wrote {args.output} ({kind})", file=sys.stderr)
 
 
 if __name__ == "__main__":  # pragma: no cover
