@@ -398,7 +398,7 @@ def morph(
         sb = b.shapes[j] if j is not None else None
         if sa is not None and sb is not None:
             tracks.append(_pair_track(a, b, i, j, infos_a[i], infos_b[j], method, params, align,
-                                      overrides.get((i, j))))  # type: ignore[index]
+                                      overrides.get((i, j)), a_seen.shapes[i]))  # type: ignore[index]
         else:
             tracks.append(_lone_track(a if sa is not None else b, i if sa is not None else j, sa is not None))  # type: ignore[arg-type]
     return Morph(a0, b0, tracks, path, schedule, notes, features)
@@ -514,7 +514,9 @@ def _contour_overrides(contour_pairing, pairs, a: Drawing, b: Drawing) -> dict[t
 
 
 def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str, params,
-                align=None, override: list[tuple[int, int]] | None = None) -> _ShapeTrack:
+                align=None, override: list[tuple[int, int]] | None = None, seen: Shape | None = None) -> _ShapeTrack:
+    """The tracks of one shape pair. With features, ``align`` carries a contour of A onto
+    B and ``seen`` is shape i of A so carried (as pairing saw it)."""
     sa, sb = a.shapes[i], b.shapes[j]
     ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
     cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
@@ -523,8 +525,9 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     # compatible masters keep their contours as drawn (direction and start), but only all
     # together: turning some contours and not others would break the fill's winding
     al = align or (lambda c: c)  # with features: compared where A is aligned to B
+    seen_a = (seen or sa).contours
     as_drawn = len(sa.contours) == len(sb.contours) == len(cpairs) and all(
-        _point_compatible(al(sa.contours[p]), sb.contours[q]) for p, q in cpairs)
+        _point_compatible(seen_a[p], sb.contours[q]) for p, q in cpairs)
     for p, q in cpairs:
         kw = dict(params)
         if not ca[p].closed:
@@ -536,13 +539,13 @@ def _pair_track(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             # start kept, so the in-between has the masters' structure)
             xa, xb = sa.contours[p], sb.contours[q]
             ra, rb = (p, False, None), (q, False, None)
-        elif _point_compatible(al(ca[p]), cb[q]):
+        elif _point_compatible(aligned := al(ca[p]), cb[q]):
             xa, xb = ca[p], cb[q]
             ra, rb = (p, flip_a, None), (q, flip_b, None)
         else:
             # matched where A is aligned to B by the features (same segments, so the
             # pieces cut A itself)
-            cost, pa, pb, rev = _pieces_pinned(al(ca[p]), cb[q], method, kw)
+            cost, pa, pb, rev = _pieces_pinned(aligned, cb[q], method, kw)
             xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
             ra, rb = (p, flip_a, pa), (q, flip_b != rev, pb)
         tracks.append(_ContourTrack(xa.segments.copy(), xb.segments.copy(), xa.closed, "matched", cost=cost,
