@@ -31,6 +31,7 @@ class _Fonts:
         self.kern = tuple(kerning(f) for f in self.fonts)
         self.params = params
         self._names: dict[str, tuple[str, ...]] = {}
+        self._advances: dict[str, tuple[float, ...]] = {}
 
     def names(self, ch: str) -> tuple[str, ...]:
         if ch not in self._names:
@@ -51,8 +52,9 @@ class _Fonts:
         raise NotImplementedError
 
     def advance(self, ch: str, where: Any) -> float:
-        w = self.weights(where)
-        return sum(wi * advance_width(f, n) for wi, f, n in zip(w, self.fonts, self.names(ch)))
+        if ch not in self._advances:  # each master's advance, read once per character
+            self._advances[ch] = tuple(advance_width(f, n) for f, n in zip(self.fonts, self.names(ch), strict=True))
+        return sum(wi * a for wi, a in zip(self.weights(where), self._advances[ch], strict=True))
 
     def kerning(self, left: str, right: str, where: Any) -> float:
         w = self.weights(where)

@@ -109,8 +109,7 @@ def warp_contours(contours, warp: Warp, tolerance: float) -> list[Contour]:
     result = []
     for k, c in enumerate(contours):
         s = out[owner == k].copy()
-        for i in range(len(s) - 1):  # consecutive original segments meet where they did
-            s[i + 1, 0] = s[i, 3]
+        s[1:, 0] = s[:-1, 3]  # consecutive original segments meet where they did
         if c.closed:
             s[-1, 3] = s[0, 0]
         result.append(Contour(s, c.closed))
