@@ -20,9 +20,6 @@ import sys
 import tempfile
 import time
 
-import numpy as np
-import shapely
-
 from _common import write_table
 
 DEJAVU = "/usr/share/fonts/truetype/dejavu/"
@@ -35,23 +32,6 @@ def timed(fn):
     return time.perf_counter() - t, out
 
 
-def hausdorff(a, b) -> float:
-    from vecblend.geometry.polygon import flatten
-
-    def rings(d):
-        return [flatten(c, 64) for s in d.shapes for c in s.contours if np.ptp(c.segments, axis=(0, 1)).max() > 0]
-
-    ra, rb = rings(a), rings(b)
-    if not ra or not rb:
-        return 0.0 if not ra and not rb else float("inf")
-
-    def directed(src, dst):
-        lines = shapely.MultiLineString([np.vstack([r, r[:1]]) for r in dst])
-        return float(shapely.distance(shapely.points(np.vstack(src)), lines).max())
-
-    return max(directed(ra, rb), directed(rb, ra))
-
-
 def main() -> None:
     from fontTools.pens.recordingPen import RecordingPen
     from fontTools.ttLib import TTFont
@@ -60,6 +40,7 @@ def main() -> None:
     from vecblend import morph
     from vecblend.fonts import compatible_glyphs, glyph_drawing, load_font
     from vecblend.fonts.build import compatible_fonts
+    from vecblend.testing import outline_distance
 
     paths = sys.argv[1:3] if len(sys.argv) >= 3 else [DEJAVU + "DejaVuSans.ttf", DEJAVU + "DejaVuSans-Bold.ttf"]
     fa, fb = load_font(paths[0]), load_font(paths[1])
@@ -92,7 +73,7 @@ def main() -> None:
             t = (w - 400) / 300
             inst = instancer.instantiateVariableFont(TTFont(report.variable), {"wght": w})
             for n, (a, b) in zip(names, drawings, strict=True):
-                h = hausdorff(glyph_drawing(inst, n), morph(a, b).at(t))
+                h = outline_distance(glyph_drawing(inst, n), morph(a, b).at(t))
                 if h > worst:
                     worst, where = h, f"{n} at wght {w}"
         structural = report.structural()

@@ -9,7 +9,6 @@ import sys
 
 import numpy as np
 import pytest
-import shapely
 from fontTools.fontBuilder import FontBuilder
 from fontTools.pens.recordingPen import RecordingPen
 from fontTools.pens.svgPathPen import SVGPathPen
@@ -31,7 +30,7 @@ from vecblend.fonts import (
 from vecblend.fonts.build import STRUCTURAL, compatible_fonts
 from vecblend.fonts.layout import kerning
 from vecblend.fonts.masters import compatible_masters
-from vecblend.geometry.polygon import flatten
+from vecblend.testing import outline_distance
 
 from .conftest import DATA, ROOT
 
@@ -41,25 +40,8 @@ INTER = FONTS / "Inter-roman-subset.var.ttf"
 SUBSET_CHARS = ':"+AgQ8o@&D'
 
 
-def rings(d: Drawing) -> list[np.ndarray]:
-    # contours collapsed to a point (where an unmatched one grows from) draw nothing
-    return [flatten(c, 64) for s in d.shapes for c in s.contours if np.ptp(c.segments, axis=(0, 1)).max() > 0]
-
-
 def hausdorff(a: Drawing, b: Drawing) -> float:
-    """Symmetric Hausdorff distance between the outlines: each densely sampled point of
-    one to the other's polylines."""
-    ra, rb = rings(a), rings(b)
-    if not ra or not rb:
-        return 0.0 if not ra and not rb else float("inf")
-
-    def lines(rs):
-        return shapely.MultiLineString([np.vstack([r, r[:1]]) for r in rs])
-
-    def directed(src, dst):
-        return float(shapely.distance(shapely.points(np.vstack(src)), lines(dst)).max())
-
-    return max(directed(ra, rb), directed(rb, ra))
+    return outline_distance(a, b)
 
 
 # -- glyphs in ---------------------------------------------------------------------------

@@ -8,7 +8,7 @@ import numpy as np
 
 from .model import Color, Drawing, Group, Paint, Shape
 
-__all__ = ["assert_drawings_equal", "assert_images_similar"]
+__all__ = ["assert_drawings_equal", "assert_images_similar", "outline_distance"]
 
 
 def _group_chain(d: Drawing, s: Shape) -> list[Group]:
@@ -89,3 +89,33 @@ def assert_images_similar(a: np.ndarray, b: np.ndarray, threshold: int = 64, max
     frac = float((np.abs(flat(a) - flat(b)).max(-1) > threshold).mean())
     if frac >= max_fraction:
         raise AssertionError(f"{frac:.2%} of pixels differ by more than {threshold}/255")
+
+
+def outline_distance(a: Drawing, b: Drawing, per_segment: int = 64) -> float:
+    """Symmetric Hausdorff distance between two drawings' outlines: every point of one,
+    sampled ``per_segment`` times along each curve, to the other's polylines, both ways.
+    Contours collapsed to a point (where an unmatched one grows from) draw nothing and
+    are left out; an empty drawing is at distance 0 from another empty one, infinity from
+    any other.
+
+    >>> from vecblend import Contour, Shape
+    >>> sq = lambda s: Drawing((Shape((Contour.polygon([(0, 0), (s, 0), (s, s), (0, s)]),)),))
+    >>> round(outline_distance(sq(10), sq(12)), 6)  # corner to corner
+    2.828427
+    """
+    import shapely
+
+    from .geometry.polygon import flatten
+
+    def rings(d: Drawing) -> list[np.ndarray]:
+        return [flatten(c, per_segment) for s in d.shapes for c in s.contours if np.ptp(c.segments, axis=(0, 1)).max() > 0]
+
+    ra, rb = rings(a), rings(b)
+    if not ra or not rb:
+        return 0.0 if not ra and not rb else float("inf")
+
+    def directed(src: list[np.ndarray], dst: list[np.ndarray]) -> float:
+        lines = shapely.MultiLineString([np.vstack([r, r[:1]]) for r in dst])
+        return float(shapely.distance(shapely.points(np.vstack(src)), lines).max())
+
+    return max(directed(ra, rb), directed(rb, ra))
