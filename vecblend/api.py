@@ -162,13 +162,14 @@ def _lattice(path, d: Drawing):
     from .errors import WarpError
     from .warp import FreeFormDeformation
 
+    from .config import MAX_JSON_BYTES
+    from .io import read_input
+
     src = os.fspath(path)
+    data = read_input(src, MAX_JSON_BYTES, WarpError, "a lattice file")
     try:
-        with open(src, "rb") as fh:
-            doc = json.loads(fh.read(16 * 1024 * 1024))
-    except FileNotFoundError:
-        raise WarpError("no such file", src) from None
-    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+        doc = json.loads(data)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise WarpError(f"not a lattice file ({e})", src) from None
     try:
         rows, cols = int(doc["rows"]), int(doc["cols"])

@@ -7,6 +7,8 @@ from __future__ import annotations
 MAX_SVG_BYTES = 64 * 1024 * 1024
 #: Most elements in one document.
 MAX_ELEMENTS = 200_000
+#: Largest feature or lattice file (JSON) read, in bytes.
+MAX_JSON_BYTES = 16 * 1024 * 1024
 #: Largest font file read, in bytes (the big CJK fonts are 20-30 MB).
 MAX_FONT_BYTES = 256 * 1024 * 1024
 #: Deepest element nesting, counting ``use`` indirections.

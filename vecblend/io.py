@@ -1,14 +1,37 @@
-"""Writing output files atomically: a temporary file beside the target, then a rename, so a
-failed run never leaves a half-written file or clobbers an old one."""
+"""Files in and out: input read whole within a size limit, errors naming the file; output
+written atomically (a temporary file beside the target, then a rename), so a failed run
+never leaves a half-written file or clobbers an old one."""
 
 from __future__ import annotations
 
 import os
 import tempfile
 
-from .errors import OutputError
+from .errors import OutputError, VecblendError
 
-__all__ = ["atomic_write"]
+__all__ = ["atomic_write", "read_input"]
+
+
+def read_input(path: str | os.PathLike[str], limit: int, error: type[VecblendError], what: str) -> bytes:
+    """The bytes of an input file of at most ``limit`` bytes; anything wrong (missing, a
+    folder, unreadable, too large) raises ``error`` naming the file. ``what`` names the
+    kind of file expected ("an SVG file")."""
+    name = os.fspath(path)
+    try:
+        size = os.path.getsize(name)
+        if size > limit:
+            raise error(f"file is {size} bytes, more than the limit of {limit}", name)
+        with open(name, "rb") as f:
+            data = f.read(limit + 1)
+    except FileNotFoundError:
+        raise error("no such file", name) from None
+    except IsADirectoryError:
+        raise error(f"is a directory, not {what}", name) from None
+    except OSError as e:
+        raise error(f"cannot read: {e.strerror or e}", name) from None
+    if len(data) > limit:  # it grew while we read it
+        raise error(f"file is more than the limit of {limit} bytes", name)
+    return data
 
 
 def atomic_write(path: str | os.PathLike[str], data: bytes) -> None:

@@ -24,6 +24,7 @@ import numpy as np
 from fontTools.pens.basePen import BasePen
 
 from ..errors import FontError, IncompatibleError
+from ..io import read_input
 from ..model import Contour, Drawing, Paint, Shape, lines_to_cubics
 
 __all__ = [
@@ -122,15 +123,7 @@ def load_font(font: Any) -> Any:
     if isinstance(font, TTFont):
         return font
     path = os.fspath(font)
-    try:
-        with open(path, "rb") as fh:
-            data = fh.read(MAX_FONT_BYTES + 1)
-    except FileNotFoundError:
-        raise FontError("no such file", path) from None
-    except OSError as e:
-        raise FontError(f"cannot read: {e.strerror or e}", path) from None
-    if len(data) > MAX_FONT_BYTES:
-        raise FontError(f"larger than {MAX_FONT_BYTES // (1024 * 1024)} MB", path)
+    data = read_input(path, MAX_FONT_BYTES, FontError, "a font")
     try:
         ft = TTFont(io.BytesIO(data))
         ft.getGlyphOrder()  # reads maxp/post: a broken font fails here, not later

@@ -32,6 +32,7 @@ from defusedxml import DefusedXmlException
 from .. import config
 from ..color import CURRENT_COLOR, parse_color
 from ..errors import SVGError
+from ..io import read_input
 from ..model import (
     IDENTITY,
     Affine,
@@ -76,18 +77,7 @@ def read_svg(source: PathLike | BinaryIO) -> Drawing:
             data = data.encode("utf-8")
     else:
         name = os.fspath(source)
-        try:
-            size = os.path.getsize(name)
-            if size > config.MAX_SVG_BYTES:
-                raise SVGError(f"file is {size} bytes, more than the limit of {config.MAX_SVG_BYTES}", name)
-            with open(name, "rb") as f:
-                data = f.read(config.MAX_SVG_BYTES + 1)
-        except FileNotFoundError:
-            raise SVGError("no such file", name) from None
-        except IsADirectoryError:
-            raise SVGError("is a directory, not an SVG file", name) from None
-        except OSError as e:
-            raise SVGError(f"cannot read: {e.strerror or e}", name) from None
+        data = read_input(name, config.MAX_SVG_BYTES, SVGError, "an SVG file")
     return _parse_bytes(data, str(name))
 
 

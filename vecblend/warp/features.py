@@ -24,7 +24,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..config import MAX_JSON_BYTES
 from ..errors import WarpError
+from ..io import read_input
 from .base import Warp
 from .field import FieldWarp
 from .mesh import MeshWarp
@@ -140,15 +142,7 @@ def _pairs(v: Any, shape: tuple[int, ...], what: str, source: str) -> NDArray[np
 def read_features(path: str | os.PathLike[str]) -> Features:
     """Read a feature file (see the module notes); errors name the file."""
     src = os.fspath(path)
-    try:
-        with open(src, "rb") as fh:
-            data = fh.read(16 * 1024 * 1024 + 1)
-    except FileNotFoundError:
-        raise WarpError("no such file", src) from None
-    except OSError as e:
-        raise WarpError(f"cannot read: {e.strerror or e}", src) from None
-    if len(data) > 16 * 1024 * 1024:
-        raise WarpError("feature file larger than 16 MB", src)
+    data = read_input(src, MAX_JSON_BYTES, WarpError, "a feature file")
     try:
         doc = json.loads(data)
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
