@@ -155,22 +155,15 @@ def _lattice(path, d: Drawing):
     """A free-form deformation from a lattice file: ``{"rows": R, "cols": C, "box": [x, y,
     w, h] (default: the drawing's bounds), "points": [[x, y], ...] or "offsets": [[dx, dy],
     ...]}``, R x C entries row by row (rows along y)."""
-    import json
-
     import numpy as np
 
+    from .config import MAX_JSON_BYTES
     from .errors import WarpError
+    from .io import read_json
     from .warp import FreeFormDeformation
 
-    from .config import MAX_JSON_BYTES
-    from .io import read_input
-
     src = os.fspath(path)
-    data = read_input(src, MAX_JSON_BYTES, WarpError, "a lattice file")
-    try:
-        doc = json.loads(data)
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise WarpError(f"not a lattice file ({e})", src) from None
+    doc = read_json(src, MAX_JSON_BYTES, WarpError, "a lattice file")
     try:
         rows, cols = int(doc["rows"]), int(doc["cols"])
         b = d.bounds() or (0.0, 0.0, 1.0, 1.0)

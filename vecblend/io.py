@@ -9,7 +9,7 @@ import tempfile
 
 from .errors import OutputError, VecblendError
 
-__all__ = ["atomic_write", "read_input"]
+__all__ = ["atomic_write", "read_input", "read_json"]
 
 
 def read_input(path: str | os.PathLike[str], limit: int, error: type[VecblendError], what: str) -> bytes:
@@ -32,6 +32,17 @@ def read_input(path: str | os.PathLike[str], limit: int, error: type[VecblendErr
     if len(data) > limit:  # it grew while we read it
         raise error(f"file is more than the limit of {limit} bytes", name)
     return data
+
+
+def read_json(path: str | os.PathLike[str], limit: int, error: type[VecblendError], what: str) -> object:
+    """The decoded JSON document of an input file (see :func:`read_input`)."""
+    import json
+
+    data = read_input(path, limit, error, what)
+    try:
+        return json.loads(data)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise error(f"not JSON ({e})", os.fspath(path)) from None
 
 
 def atomic_write(path: str | os.PathLike[str], data: bytes) -> None:

@@ -16,7 +16,6 @@ points and line ends; lines become mesh edges) — default: field when there are
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass
 from typing import Any
@@ -26,7 +25,7 @@ from numpy.typing import NDArray
 
 from ..config import MAX_JSON_BYTES
 from ..errors import WarpError
-from ..io import read_input
+from ..io import read_json
 from .base import Warp
 from .field import FieldWarp
 from .mesh import MeshWarp
@@ -142,11 +141,7 @@ def _pairs(v: Any, shape: tuple[int, ...], what: str, source: str) -> NDArray[np
 def read_features(path: str | os.PathLike[str]) -> Features:
     """Read a feature file (see the module notes); errors name the file."""
     src = os.fspath(path)
-    data = read_input(src, MAX_JSON_BYTES, WarpError, "a feature file")
-    try:
-        doc = json.loads(data)
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise WarpError(f"not JSON ({e})", src) from None
+    doc = read_json(src, MAX_JSON_BYTES, WarpError, "a feature file")
     if not isinstance(doc, dict):
         raise WarpError('a feature file is a JSON object with "points" and/or "lines"', src)
     unknown = set(doc) - {"points", "lines", "warp"}
