@@ -80,13 +80,17 @@ def test_bend_work_matches_both_oracles(seed: int) -> None:
 
 @pytest.mark.parametrize("closed", [True, False])
 @pytest.mark.parametrize("e_b", [2.0, 1.5])
-def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float) -> None:
-    """bend_tables (edge angles computed once) against bend_tables_general (every entry from
-    bend_work), on random polygons with repeated vertices (zero-length edges) and straight
-    runs, for the default exponent and another. (A vertex whose edges lie exactly on each
-    other, a spike, sits on the fold boundary: there the two may differ by p_b.)"""
-    from vecblend.correspondence.work import WorkParams
+@pytest.mark.parametrize("threaded", [False, True])
+def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, threaded: bool, monkeypatch) -> None:
+    """bend_tables (edge angles computed once; zero-edge pairs patched by bend_general)
+    against bend_general on every entry, on random polygons with repeated vertices
+    (zero-length edges) and straight runs, for the default exponent and another, in one
+    thread or split over two. (A vertex whose edges lie exactly on each other, a spike,
+    sits on the fold boundary: there the two may differ by p_b.)"""
+    from vecblend import config
+    from vecblend.correspondence.work import WorkParams, bend_tables
 
+    monkeypatch.setattr(config, "THREADED_TABLE_ENTRIES", 1 if threaded else 10**12)
     p = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b).vector()
     rng = np.random.default_rng(11)
     for m, n in ((7, 9), (13, 6), (30, 30)):
@@ -94,12 +98,18 @@ def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float) -> No
         b = rng.normal(size=(n, 2))
         a[3] = a[2]  # a zero edge
         b[1] = (b[0] + b[2]) / 2  # a straight vertex
-        fast = np.empty((5, m, n))
-        ref = np.empty((5, m, n))
-        args = (a[:, 0].copy(), a[:, 1].copy(), b[:, 0].copy(), b[:, 1].copy(), closed, p)
-        assert K.bend_tables(*args, fast) == K.OK
-        assert K.bend_tables_general(*args, ref) == K.OK
+        ax, ay, bx, by = a[:, 0].copy(), a[:, 1].copy(), b[:, 0].copy(), b[:, 1].copy()
+        la = np.hypot(np.roll(ax, -1) - ax, np.roll(ay, -1) - ay)
+        lb = np.hypot(np.roll(bx, -1) - bx, np.roll(by, -1) - by)
+        if not closed:
+            la[-1] = lb[-1] = 0.0
+        fast = bend_tables(ax, ay, bx, by, la, lb, closed, p)
+        ref = np.full((5, m, n + 1), np.nan)
+        everything = np.ones(m, bool), np.ones(n, bool)
+        assert K.bend_general(ax, ay, bx, by, closed, p, *everything, ref) == K.OK
         np.testing.assert_allclose(fast, ref, rtol=1e-9, atol=1e-9)
+        # column 0 repeats column n: pair (i, j) sits in column j + 1
+        np.testing.assert_array_equal(fast[:, :, 0], fast[:, :, n])
 
 
 def test_bend_examples() -> None:

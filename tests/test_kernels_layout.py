@@ -19,10 +19,16 @@ def test_all_jitted_code_is_in_one_file() -> None:
     assert offenders == [], f"jitted functions outside {KERNELS.name}: {offenders}"
 
 
+# kernels Python calls only for rare inputs (zero-length edges): compiled on first use, so
+# that a first morph of ordinary drawings does not wait for them
+LAZY = {"bend_general"}
+
+
 def test_kernels_have_signatures_and_cache() -> None:
     """Every jitted function is cached; the kernels Python calls (the ones the wrappers in
     other files use) carry explicit signatures, so they compile or load at import; helpers
-    are typed from their callers and compiled into them."""
+    are typed from their callers and compiled into them. The few rare-path kernels in
+    LAZY are the exception, and must say so."""
     text = KERNELS.read_text()
     decorated = re.findall(r"@njit\((.*?)\)(?:\s*#[^\n]*)?\ndef (\w+)", text, flags=re.S)
     assert decorated, "no kernels found"
@@ -31,5 +37,7 @@ def test_kernels_have_signatures_and_cache() -> None:
     assert called, "no kernel is called from the wrappers"
     for args, name in decorated:
         assert "cache=True" in args, name
-        if name in called:
+        if name in LAZY:
+            assert name in called and "first use" in args + text.split(f"def {name}(")[0][-200:], name
+        elif name in called:
             assert args.lstrip().startswith(('"', "'")), f"kernel {name} is called from Python without a signature"

@@ -42,6 +42,8 @@ WORK_TRAVEL = 1.0e4
 WORK_BENDING = 10.0
 #: Start columns rescored exactly after the divide-and-conquer start search.
 WORK_START_CANDIDATES = 4
+#: bending tables with at least this many vertex pairs are filled by two threads
+THREADED_TABLE_ENTRIES = 250_000
 #: Samples per contour for the circle-projection alignment.
 MERGE_SAMPLES = 512
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.

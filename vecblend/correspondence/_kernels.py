@@ -215,12 +215,15 @@ def _wrap(a):
     return a
 
 
-@njit(cache=True, nogil=True, inline="always")
-def _argmin3(v0, v1, v2):
-    """The least of three values and which it was (the first on ties)."""
-    if v1 < v0:
-        return (v1, 1) if v1 <= v2 else (v2, 2)
-    return (v0, 0) if v0 <= v2 else (v2, 2)
+@njit(cache=True, nogil=True)
+def _pick3(v0, v1, v2):
+    """The least of three values and which it was (the first on ties), written as selects
+    so that the compiled loop does not branch on the data (mispredicted half the time)."""
+    later = v2 < v1
+    m12 = v2 if later else v1
+    g12 = 2 if later else 1
+    take = m12 < v0
+    return (m12 if take else v0), (g12 if take else 0)
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -313,106 +316,170 @@ def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, kb,
 @njit(cache=True, nogil=True)
 def _edge_directions(x, y):
     """Per vertex of a closed polygon: the direction of its backward and of its forward
-    edge, and whether the forward edge has zero length."""
+    edge, those edges as vectors, and whether the forward edge has zero length."""
     k = x.shape[0]
     back = np.empty(k)
     fwd = np.empty(k)
+    vec = np.empty((4, k))  # backward x, y; forward x, y
     zero = np.zeros(k, dtype=np.bool_)
     for i in range(k):
-        nx = (i + 1) % k
+        nx = i + 1 if i + 1 < k else 0
         dx = x[nx] - x[i]
         dy = y[nx] - y[i]
         fwd[i] = math.atan2(dy, dx)
         zero[i] = dx == 0.0 and dy == 0.0
+        vec[2, i] = dx
+        vec[3, i] = dy
+        vec[0, nx] = -dx
+        vec[1, nx] = -dy
     for i in range(k):
-        back[i] = _wrap(fwd[(i - 1) % k] + math.pi)
-    return back, fwd, zero
+        back[i] = _wrap(fwd[i - 1 if i > 0 else k - 1] + math.pi)
+    return back, fwd, vec, zero
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _fold_code(theta0, theta1, reverses):
+    """1.0 when the angle passes strictly through a multiple of 2π between theta0 and
+    theta1 (both within 3π of zero) or an edge reverses on the way, else 0.0; as
+    arithmetic, so the loops that call it stay branch-free."""
+    lo = min(theta0, theta1)
+    hi = max(theta0, theta1)
+    inside = (lo < 0.0 < hi) or (lo < _TWO_PI < hi) or (lo < -_TWO_PI < hi)
+    return 1.0 if inside or reverses else 0.0
+
+
+@njit(cache=True, nogil=True)
+def _open_ends(out, i, m, n):
+    """Zero the entries of row i that need an edge an open contour lacks: before its first
+    vertex or after its last (``out`` in the column-shifted layout of bend_tables)."""
+    no_back_a = i == 0
+    no_fwd_a = i == m - 1
+    for j in range(n):
+        no_back_b = j == 0
+        no_fwd_b = j == n - 1
+        c = j + 1
+        if no_back_a or no_fwd_a or no_back_b or no_fwd_b:
+            out[0, i, c] = 0.0
+        if no_back_a or no_fwd_a or no_back_b:
+            out[1, i, c] = 0.0
+        if no_back_a or no_back_b or no_fwd_b:
+            out[2, i, c] = 0.0
+        if no_back_a or no_fwd_a or no_fwd_b:
+            out[3, i, c] = 0.0
+        if no_fwd_a or no_back_b or no_fwd_b:
+            out[4, i, c] = 0.0
 
 
 @njit(
-    "int64(float64[::1], float64[::1], float64[::1], float64[::1], boolean, float64[::1], float64[:, :, ::1])",
+    "int64(float64[::1], float64[::1], float64[::1], float64[::1], boolean, float64[::1], int64, int64,"
+    " float64[:, :, ::1])",
     cache=True,
     nogil=True,
 )
-def bend_tables(ax, ay, bx, by, closed, p, out):
-    """Fill ``out[k, i, j]`` with the bending work of vertex pair (i, j) for the direction
-    pair of table k (see ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone),
-    3 (A alone, diag), 4 (B alone, diag). A direction that does not advance a shape gives
-    it a zero edge. Entries whose edges an open contour lacks are never used; left zero.
+def bend_tables(ax, ay, bx, by, closed, p, i0, i1, out):
+    """Fill rows ``i0 <= i < i1`` of the bending tables: ``out[k, i, j + 1]`` is the
+    bending work of vertex pair (i, j) for the direction pair of table k (see ``COMBO``):
+    0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag), 4 (B alone,
+    diag); column 0 repeats column n, so that ``out[k, i, j]`` is pair (i, j - 1 mod n) and
+    the lattice search reads both neighbours of a column without wrapping. A direction
+    that does not advance a shape gives it a zero edge. Entries whose edges an open
+    contour lacks are never used; left zero. Rows may be filled by several threads.
 
-    Fast form of :func:`bend_tables_general`: with θ(t) = arg B(t) − arg F(t) every angle
-    comes from the m + n edge directions, computed once; a zero edge makes its blended
-    edge keep the partner's direction, so tables 1–4 are monotone. Pairs next to an input
-    edge of zero length go through the general :func:`bend_work`.
+    With θ(t) = arg B(t) − arg F(t) every angle comes from the m + n edge directions,
+    computed once; a zero edge makes its blended edge keep the partner's direction, so
+    tables 1–4 are monotone, and so is table 0 unless both edges turn the same way and
+    θ(t) has an extremum inside the blend: those few entries are finished one by one.
+    Pairs next to an input edge of zero length are not handled here (their entries are
+    left as if the edge had direction zero): :func:`bend_general` overwrites them.
     """
     m = ax.shape[0]
     n = bx.shape[0]
-    if out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n:
+    if out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n + 1 or i0 < 0 or i1 > m:
         return BAD_INPUT
     kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
-    # direction of each vertex's backward and forward edge, and whether it has length
-    pba, pfa, za = _edge_directions(ax, ay)
-    pbb, pfb, zb = _edge_directions(bx, by)
-    for i in range(m):
-        pa = closed or i > 0
-        na = closed or i < m - 1
-        ip = (i - 1) % m
-        inx = (i + 1) % m
-        abx = ax[ip] - ax[i]
-        aby = ay[ip] - ay[i]
-        afx = ax[inx] - ax[i]
-        afy = ay[inx] - ay[i]
-        degenerate_a = (pa and za[ip]) or (na and za[i])
-        int_a = _wrap(pba[i] - pfa[i])
+    pba, pfa, va, _ = _edge_directions(ax, ay)
+    pbb, pfb, vb, _ = _edge_directions(bx, by)
+    # per B vertex: |B1|², |F1|² for the extremum test
+    nb1 = np.empty(n)
+    nf1 = np.empty(n)
+    for j in range(n):
+        nb1[j] = vb[0, j] * vb[0, j] + vb[1, j] * vb[1, j]
+        nf1[j] = vb[2, j] * vb[2, j] + vb[3, j] * vb[3, j]
+    x = np.empty((5, n))  # per row: the angle measure of each table
+    f = np.empty((5, n))  # and 1.0 where the vertex folds
+    dpb = np.empty(n)
+    dpf = np.empty(n)
+    hard = np.empty(n, dtype=np.bool_)
+    for i in range(i0, i1):
+        b0x, b0y, f0x, f0y = va[0, i], va[1, i], va[2, i], va[3, i]
+        nb0 = b0x * b0x + b0y * b0y
+        nf0 = f0x * f0x + f0y * f0y
+        pba_i = pba[i]
+        pfa_i = pfa[i]
+        ia = _wrap(pba_i - pfa_i)
         for j in range(n):
-            pb = closed or j > 0
-            nb = closed or j < n - 1
-            jp = (j - 1) % n
-            jn = (j + 1) % n
-            if degenerate_a or (pb and zb[jp]) or (nb and zb[j]):
-                bbx = bx[jp] - bx[j]
-                bby = by[jp] - by[j]
-                bfx = bx[jn] - bx[j]
-                bfy = by[jn] - by[j]
-                out[0, i, j] = bend_work(abx, aby, afx, afy, bbx, bby, bfx, bfy, p) if pa and na and pb and nb else 0.0
-                out[1, i, j] = bend_work(abx, aby, afx, afy, bbx, bby, 0.0, 0.0, p) if pa and na and pb else 0.0
-                out[2, i, j] = bend_work(abx, aby, 0.0, 0.0, bbx, bby, bfx, bfy, p) if pa and pb and nb else 0.0
-                out[3, i, j] = bend_work(abx, aby, afx, afy, 0.0, 0.0, bfx, bfy, p) if pa and na and nb else 0.0
-                out[4, i, j] = bend_work(0.0, 0.0, afx, afy, bbx, bby, bfx, bfy, p) if na and pb and nb else 0.0
-                continue
-            dphib = _wrap(pbb[j] - pba[i])
-            dphif = _wrap(pfb[j] - pfa[i])
-            if pa and na and pb and nb:
-                out[0, i, j] = _bend_full(
-                    abx, aby, afx, afy, bx[jp] - bx[j], by[jp] - by[j], bx[jn] - bx[j], by[jn] - by[j],
-                    int_a, dphib, dphif, kb, mb, eb, pb_,
-                )  # fmt: skip
-            else:
-                out[0, i, j] = 0.0
+            dphib = _wrap(pbb[j] - pba_i)
+            dphif = _wrap(pfb[j] - pfa_i)
+            dpb[j] = dphib
+            dpf[j] = dphif
+            rb = dphib == math.pi
+            rf = dphif == math.pi
+            # (diag, diag): both edges sweep
+            t1 = ia + dphib - dphif
+            x[0, j] = abs(t1 - ia)
+            f[0, j] = _fold_code(ia, t1, rb or rf)
+            # θ(t) is extremal where g(t) = (B0×B1)|F(t)|² − (F0×F1)|B(t)|² vanishes; when
+            # g's Bernstein coefficients on [0, 1] share a sign it has no root there (the
+            # convex hull property) and θ is monotone, the common case
+            cb = b0x * vb[1, j] - b0y * vb[0, j]
+            cf = f0x * vb[3, j] - f0y * vb[2, j]
+            g0 = cb * nf0 - cf * nb0
+            g1 = cb * (f0x * vb[2, j] + f0y * vb[3, j]) - cf * (b0x * vb[0, j] + b0y * vb[1, j])
+            g2 = cb * nf1[j] - cf * nb1[j]
+            monotone = (g0 > 0.0 and g1 > 0.0 and g2 > 0.0) or (g0 < 0.0 and g1 < 0.0 and g2 < 0.0)
+            hard[j] = dphib * dphif > 0.0 and not monotone
             # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
-            out[1, i, j] = _bend_value(int_a, int_a + dphib, 0.0, dphib == math.pi, kb, mb, eb, pb_) if pa and na and pb else 0.0
+            x[1, j] = abs(dphib)
+            f[1, j] = _fold_code(ia, ia + dphib, rb)
             # (diag, B alone): F(t) has B's forward direction throughout
-            t0 = _wrap(pba[i] - pfb[j])
-            out[2, i, j] = _bend_value(t0, t0 + dphib, 0.0, dphib == math.pi, kb, mb, eb, pb_) if pa and pb and nb else 0.0
+            t0 = _wrap(pba_i - pfb[j])
+            x[2, j] = abs(dphib)
+            f[2, j] = _fold_code(t0, t0 + dphib, rb)
             # (A alone, diag): B(t) keeps A's backward direction, F(t) sweeps
-            out[3, i, j] = _bend_value(int_a, int_a - dphif, 0.0, dphif == math.pi, kb, mb, eb, pb_) if pa and na and nb else 0.0
+            x[3, j] = abs(dphif)
+            f[3, j] = _fold_code(ia, ia - dphif, rf)
             # (B alone, diag): B(t) has B's backward direction throughout
-            t0 = _wrap(pbb[j] - pfa[i])
-            out[4, i, j] = _bend_value(t0, t0 - dphif, 0.0, dphif == math.pi, kb, mb, eb, pb_) if na and pb and nb else 0.0
+            t0 = _wrap(pbb[j] - pfa_i)
+            x[4, j] = abs(dphif)
+            f[4, j] = _fold_code(t0, t0 - dphif, rf)
+        for k in range(5):
+            if eb == 2.0:
+                for j in range(n):
+                    out[k, i, j + 1] = kb * x[k, j] * x[k, j] + pb_ * f[k, j]
+            else:
+                for j in range(n):
+                    out[k, i, j + 1] = kb * _power(x[k, j], eb) + pb_ * f[k, j]
+        for j in range(n):
+            if hard[j]:
+                out[0, i, j + 1] = _bend_full(
+                    b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j], ia, dpb[j], dpf[j], kb, mb, eb, pb_
+                )
+        if not closed:
+            _open_ends(out, i, m, n)
+        for k in range(5):
+            out[k, i, 0] = out[k, i, n]
     return OK
 
 
-@njit(cache=True, nogil=True)  # the tests' reference: compiled on first use, not at import
-def bend_tables_general(ax, ay, bx, by, closed, p, out):
-    """Reference for :func:`bend_tables`: every entry from the general :func:`bend_work`.
-
-    Fill ``out[k, i, j]`` with the bending work of vertex pair (i, j) for the direction
-    pair of table k (see ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone),
-    3 (A alone, diag), 4 (B alone, diag). A direction that does not advance a shape gives
-    it a zero edge. Entries whose edges an open contour lacks are never used; left zero."""
+@njit(cache=True, nogil=True)  # rare inputs and the tests' reference: compiled on first use
+def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
+    """Every entry of the rows ``rows[i]`` and of the columns ``cols[j]`` of the bending
+    tables (layout of :func:`bend_tables`) from the general :func:`bend_work`: the
+    reference the fast tables are tested against, and the pairs next to an input edge of
+    zero length, which the fast tables leave to it."""
     m = ax.shape[0]
     n = bx.shape[0]
-    if out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n:
+    if out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n + 1 or rows.shape[0] != m or cols.shape[0] != n:
         return BAD_INPUT
     for i in range(m):
         pa = closed or i > 0
@@ -424,6 +491,8 @@ def bend_tables_general(ax, ay, bx, by, closed, p, out):
         afx = ax[inx] - ax[i]
         afy = ay[inx] - ay[i]
         for j in range(n):
+            if not (rows[i] or cols[j]):
+                continue
             pb = closed or j > 0
             nb = closed or j < n - 1
             jp = (j - 1) % n
@@ -432,34 +501,43 @@ def bend_tables_general(ax, ay, bx, by, closed, p, out):
             bby = by[jp] - by[j]
             bfx = bx[jn] - bx[j]
             bfy = by[jn] - by[j]
-            out[0, i, j] = bend_work(abx, aby, afx, afy, bbx, bby, bfx, bfy, p) if pa and na and pb and nb else 0.0
-            out[1, i, j] = bend_work(abx, aby, afx, afy, bbx, bby, 0.0, 0.0, p) if pa and na and pb else 0.0
-            out[2, i, j] = bend_work(abx, aby, 0.0, 0.0, bbx, bby, bfx, bfy, p) if pa and pb and nb else 0.0
-            out[3, i, j] = bend_work(abx, aby, afx, afy, 0.0, 0.0, bfx, bfy, p) if pa and na and nb else 0.0
-            out[4, i, j] = bend_work(0.0, 0.0, afx, afy, bbx, bby, bfx, bfy, p) if na and pb and nb else 0.0
+            c = j + 1
+            out[0, i, c] = bend_work(abx, aby, afx, afy, bbx, bby, bfx, bfy, p) if pa and na and pb and nb else 0.0
+            out[1, i, c] = bend_work(abx, aby, afx, afy, bbx, bby, 0.0, 0.0, p) if pa and na and pb else 0.0
+            out[2, i, c] = bend_work(abx, aby, 0.0, 0.0, bbx, bby, bfx, bfy, p) if pa and pb and nb else 0.0
+            out[3, i, c] = bend_work(abx, aby, afx, afy, 0.0, 0.0, bfx, bfy, p) if pa and na and nb else 0.0
+            out[4, i, c] = bend_work(0.0, 0.0, afx, afy, bbx, bby, bfx, bfy, p) if na and pb and nb else 0.0
+        for k in range(5):
+            out[k, i, 0] = out[k, i, n]
     return OK
 
 
 @njit(
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[::1],"
     " float64[:, :, ::1], float64[::1], boolean, int64, int64, int64, int64[::1], int64[::1],"
-    " int64, float64[:, :, ::1], uint8[:, :, ::1], int64[:, ::1], float64[::1])",
+    " int64, float64[:, :, ::1], uint8[:, ::1], int64[:, ::1], float64[::1])",
     cache=True,
     nogil=True,
 )
 def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi, first, cost, back, path, result):
     """Least-work lattice path from node (0, c0) to (rows - 1, c0 + cols - 1).
 
-    Row r is A vertex ``r mod m``, column c is B vertex ``c mod n`` (columns may run past n
-    for closed contours: the doubled grid of the cyclic search). Only columns
-    ``lo[r] <= c <= hi[r]`` are used. For closed contours the first step is forced to
+    Row r is A vertex ``r mod m``, column c is B vertex ``c mod n`` (columns may run up to
+    2n for closed contours: the doubled grid of the cyclic search). Only columns
+    ``lo[r] <= c <= hi[r]`` are used; ``lo`` and ``hi`` must not decrease with r (every
+    band built from monotone paths or pins is so). ``bend`` is in the column-shifted
+    layout of :func:`bend_tables`. For closed contours the first step is forced to
     direction ``first`` (0, 1, 2), or free with ``first = -1`` (the closing bend is then
     left out: an estimate for the start search); the bending work at the start node is
     added at the end, when the last step is known.
 
-    ``cost`` and ``back`` are work buffers of at least ``(rows, max column + 1, 3)``.
-    Writes the path's nodes into ``path`` (k, 2) and returns the status; ``result[0]`` is the
-    work and ``result[1]`` the number of nodes.
+    ``cost`` is a work buffer ``(2, 4, W)`` with W at least the last column + 2: for the
+    previous and the current row, the work of the best path into each node per arriving
+    state (0 diagonal, 1 A alone, 2 B alone) and the squared vertex distance, column c in
+    slot c + 1. ``back`` (at least ``(rows, last column + 1)``) packs each node's three
+    back-pointers into one byte, two bits per state. Writes the path's nodes into
+    ``path`` (k, 2) and returns the status; ``result[0]`` is the work and ``result[1]``
+    the number of nodes.
     """
     m = ax.shape[0]
     n = bx.shape[0]
@@ -467,128 +545,130 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     c_end = c0 + cols - 1
     if lo[0] > c0 or hi[0] < c0 or lo[rows - 1] > c_end or hi[rows - 1] < c_end:
         return NO_PATH
-    kd = p[K_D]
+    if (
+        cost.shape[0] != 2 or cost.shape[1] != 4 or cost.shape[2] < c_end + 2 or c_end > 2 * n
+        or back.shape[0] < rows or back.shape[1] <= c_end or bend.shape[2] != n + 1 or c0 < 0
+    ):  # fmt: skip
+        return BAD_INPUT
+    for r in range(1, rows):
+        if lo[r] < lo[r - 1] or hi[r] < hi[r - 1]:
+            return BAD_INPUT
+    kd = 0.25 * p[K_D]
+    # per B vertex j, the edge arriving at it (j - 1 mod n): length and collapse work
+    lbp = np.empty(n)
+    cbp = np.empty(n)
+    for j in range(n):
+        lbp[j] = lb[j - 1 if j > 0 else n - 1]
+        cbp[j] = stretch_work(0.0, lbp[j], p)
+    # free first steps cost nothing; a closed search may force one direction
+    forced = closed and first >= 0
+    s_diag = inf if forced and first != 0 else 0.0
+    s_a = inf if forced and first != 1 else 0.0
+    s_b = inf if forced and first != 2 else 0.0
     ks = p[K_S]
     cs = p[C_S]
     quadratic = p[E_S] == 2.0
-    # stretching work of a collapse, per edge: the same for every start
-    coll_a = np.empty(m)
-    for i in range(m):
-        coll_a[i] = stretch_work(la[i], 0.0, p)
-    coll_b = np.empty(n)
-    for j in range(n):
-        coll_b[j] = stretch_work(0.0, lb[j], p)
-    width = cost.shape[1]
-    d2prev = np.empty(width)
-    d2cur = np.empty(width)
+    p_lo = 0
+    p_hi = -1
     for r in range(rows):
         i = r if r < m else r - m
         pi = i - 1 if i > 0 else m - 1
         c_lo = max(lo[r], c0)
         c_hi = hi[r]
+        # row buffers by index, not as views: a view costs two atomic reference counts,
+        # which in the narrow bands of the start search is most of a row's time
+        cb = r & 1
+        pb = 1 - cb
+        # the previous row holds no path outside [p_lo, p_hi]: read as infinite work
+        # (and a finite distance, which the step work multiplies)
         if r > 0:
-            p_lo = max(lo[r - 1], c0)
-            p_hi = hi[r - 1]
-        else:
-            p_lo = 1
-            p_hi = 0
+            for q in range(c_lo, min(p_lo + 1, c_hi + 2)):
+                cost[pb, 0, q] = inf
+                cost[pb, 1, q] = inf
+                cost[pb, 2, q] = inf
+                cost[pb, 3, q] = 0.0
+            for q in range(max(p_hi + 2, c_lo), c_hi + 2):
+                cost[pb, 0, q] = inf
+                cost[pb, 1, q] = inf
+                cost[pb, 2, q] = inf
+                cost[pb, 3, q] = 0.0
+        la_p = la[pi]
+        coll_ap = stretch_work(la_p, 0.0, p)
         axi = ax[i]
         ayi = ay[i]
+        # the node left of the band: no path
+        h0 = inf
+        h1 = inf
+        h2 = inf
+        j = c_lo % n
         for c in range(c_lo, c_hi + 1):
-            j = c
-            while j >= n:
-                j -= n
-            pj = j - 1 if j > 0 else n - 1
+            q = c + 1
             dx = axi - bx[j]
             dy = ayi - by[j]
             d2 = dx * dx + dy * dy
-            d2cur[c] = d2
-            if r == 0 and c == c0:
-                cost[r, c, 0] = inf
-                cost[r, c, 1] = inf
-                cost[r, c, 2] = inf
-                continue
-            start_diag = r - 1 == 0 and c - 1 == c0
-            start_a = r - 1 == 0 and c == c0
-            start_b = r == 0 and c - 1 == c0
-            # -- diagonal from (r-1, c-1): edge pi of A matches edge pj of B
-            best = inf
-            arg = 0
-            if r > 0 and p_lo <= c - 1 <= p_hi:
-                l0 = la[pi]
-                l1 = lb[pj]
+            cost[cb, 3, q] = d2
+            l1 = lbp[j]
+            if r == 0:
+                # only B-alone steps, from the start node
+                w0 = inf
+                w1 = inf
+                if c == c0:
+                    w2 = inf
+                else:
+                    w2 = (s_b if c == c0 + 1 else h2) + cbp[j] + kd * l1 * (d2 + cost[cb, 3, q - 1])
+                    back[r, c] = (3 if c == c0 + 1 else 2) << 4
+            else:
+                # diagonal from (r-1, c-1): edge pi of A matches edge j-1 of B
                 if quadratic:
-                    dl = l1 - l0
-                    den = (1.0 - cs) * min(l0, l1) + cs * max(l0, l1)
+                    dl = l1 - la_p
+                    den = (1.0 - cs) * min(la_p, l1) + cs * max(la_p, l1)
                     step = ks * dl * dl / den if den > 0.0 else 0.0
                 else:
-                    step = stretch_work(l0, l1, p)
-                if kd != 0.0:
-                    step += kd * 0.25 * (l0 + l1) * (d2 + d2prev[c - 1])
-                if start_diag:
-                    if not (closed and first >= 0 and first != 0):
-                        best = 0.0
-                        arg = 3
+                    step = stretch_work(la_p, l1, p)
+                step += kd * (la_p + l1) * (d2 + cost[pb, 3, q - 1])
+                if r == 1 and c == c0 + 1:
+                    w0 = s_diag + step
+                    g0 = 3
                 else:
-                    v0 = cost[r - 1, c - 1, 0] + bend[0, pi, pj]
-                    v1 = cost[r - 1, c - 1, 1] + bend[3, pi, pj]
-                    v2 = cost[r - 1, c - 1, 2] + bend[4, pi, pj]
-                    best, arg = _argmin3(v0, v1, v2)
-                best += step
-            cost[r, c, 0] = best
-            back[r, c, 0] = arg
-            # -- A alone from (r-1, c): edge pi of A collapses onto vertex j of B
-            best = inf
-            arg = 0
-            if r > 0 and p_lo <= c <= p_hi:
-                l0 = la[pi]
-                step = coll_a[pi]
-                if kd != 0.0:
-                    step += kd * 0.25 * l0 * (d2 + d2prev[c])
-                if start_a:
-                    if not (closed and first >= 0 and first != 1):
-                        best = 0.0
-                        arg = 3
+                    v, g0 = _pick3(cost[pb, 0, q - 1] + bend[0, pi, j], cost[pb, 1, q - 1] + bend[3, pi, j], cost[pb, 2, q - 1] + bend[4, pi, j])
+                    w0 = v + step
+                # A alone from (r-1, c): edge pi of A collapses onto vertex j of B
+                step = coll_ap + kd * la_p * (d2 + cost[pb, 3, q])
+                if r == 1 and c == c0:
+                    w1 = s_a + step
+                    g1 = 3
                 else:
-                    v0 = cost[r - 1, c, 0] + bend[1, pi, j]
-                    v1 = cost[r - 1, c, 1]
-                    v2 = cost[r - 1, c, 2]
-                    best, arg = _argmin3(v0, v1, v2)
-                best += step
-            cost[r, c, 1] = best
-            back[r, c, 1] = arg
-            # -- B alone from (r, c-1): edge pj of B collapses onto vertex i of A
-            best = inf
-            arg = 0
-            if c - 1 >= c_lo:
-                l1 = lb[pj]
-                step = coll_b[pj]
-                if kd != 0.0:
-                    step += kd * 0.25 * l1 * (d2 + d2cur[c - 1])
-                if start_b:
-                    if not (closed and first >= 0 and first != 2):
-                        best = 0.0
-                        arg = 3
+                    v, g1 = _pick3(cost[pb, 0, q] + bend[1, pi, j + 1], cost[pb, 1, q], cost[pb, 2, q])
+                    w1 = v + step
+                # B alone from (r, c-1): edge j-1 of B collapses onto vertex i of A
+                if c > c_lo:
+                    v, g2 = _pick3(h0 + bend[2, i, j], h1, h2)
+                    w2 = v + cbp[j] + kd * l1 * (d2 + cost[cb, 3, q - 1])
                 else:
-                    v0 = cost[r, c - 1, 0] + bend[2, i, pj]
-                    v1 = cost[r, c - 1, 1]
-                    v2 = cost[r, c - 1, 2]
-                    best, arg = _argmin3(v0, v1, v2)
-                best += step
-            cost[r, c, 2] = best
-            back[r, c, 2] = arg
-        d2prev, d2cur = d2cur, d2prev
+                    w2 = inf
+                    g2 = 0
+                back[r, c] = g0 | (g1 << 2) | (g2 << 4)
+            cost[cb, 0, q] = w0
+            cost[cb, 1, q] = w1
+            cost[cb, 2, q] = w2
+            h0, h1, h2 = w0, w1, w2
+            j += 1
+            if j == n:
+                j = 0
+        p_lo = c_lo
+        p_hi = c_hi
     # the end node
     best = inf
     sbest = -1
+    last = cost[(rows - 1) & 1]
     for s in range(3):
-        v = cost[rows - 1, c_end, s]
+        v = last[s, c_end + 1]
         if v == inf:
             continue
-        if closed and first >= 0:
+        if forced:
             k = COMBO[s, first]
             if k >= 0:
-                v += bend[k, 0 % m, c0 % n]
+                v += bend[k, 0, c0 % n + 1]
         if v < best:
             best = v
             sbest = s
@@ -603,7 +683,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
         k += 1
         if r == 0 and c == c0:
             break
-        sp = back[r, c, s]
+        sp = (back[r, c] >> (2 * s)) & 3
         if s == 0:
             r, c = r - 1, c - 1
         elif s == 1:
@@ -623,7 +703,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
 
 @njit(
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[::1],"
-    " float64[:, :, ::1], float64[::1], float64[:, :, ::1], uint8[:, :, ::1], int64[:, ::1],"
+    " float64[:, :, ::1], float64[::1], float64[:, :, ::1], uint8[:, ::1], int64[:, ::1],"
     " float64[::1], int64[:, ::1], int64[:, ::1])",
     cache=True,
     nogil=True,

@@ -78,13 +78,13 @@ def shape_info(d: Drawing, shape: Shape) -> ShapeInfo:
 def assign(cost: NDArray[np.float64], unmatched: float) -> list[tuple[int, int]]:
     """Pairs (i, j) of a minimum-cost assignment where leaving a row or column alone costs
     ``unmatched``; entries at or above BIG are never paired."""
-    from scipy.optimize import linear_sum_assignment
-
     m, n = cost.shape
     if m == 0 or n == 0:
         return []
     if m == 1 and n == 1:  # the common case needs no solver (nor scipy's import time)
         return [(0, 0)] if cost[0, 0] < min(BIG, 2 * unmatched) else []
+    from scipy.optimize import linear_sum_assignment  # here: its import costs 0.25 s
+
     big = np.full((m + n, n + m), 0.0)
     big[:m, :n] = np.minimum(cost, BIG)
     big[:m, n:] = np.where(np.eye(m, dtype=bool), unmatched, BIG)

@@ -136,8 +136,40 @@ def prepare(a: NDArray[np.float64], b: NDArray[np.float64], closed: bool, params
         return np.ascontiguousarray(d)
 
     p = params.vector()
-    bend = np.empty((5, len(ax), len(bx)))
-    status = K.bend_tables(ax, ay, bx, by, closed, p, bend)
-    if status != K.OK:  # pragma: no cover - shapes are built right above
-        raise CorrespondenceError(f"bend_tables failed with status {status}")
-    return Prepared(ax, ay, bx, by, lengths(ax, ay), lengths(bx, by), bend, p, closed)
+    la, lb = lengths(ax, ay), lengths(bx, by)
+    return Prepared(ax, ay, bx, by, la, lb, bend_tables(ax, ay, bx, by, la, lb, closed, p), p, closed)
+
+
+def _zero_edge_neighbours(lengths: NDArray[np.float64], closed: bool) -> NDArray[np.bool_]:
+    """Vertices with an input edge of zero length before or after them."""
+    zero = lengths == 0.0
+    if not closed:
+        zero[-1] = False  # the open end's missing edge is not an edge
+    return zero | np.roll(zero, 1) if closed else zero | np.concatenate([[False], zero[:-1]])
+
+
+def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The bending tables (layout of ``_kernels.bend_tables``): rows split over two
+    threads when the table is large (the kernel releases the GIL), and the pairs next to
+    a zero-length input edge from the general bend work."""
+    m, n = len(ax), len(bx)
+    bend = np.empty((5, m, n + 1))
+
+    def fill(i0: int, i1: int) -> int:
+        return K.bend_tables(ax, ay, bx, by, closed, p, i0, i1, bend)
+
+    if m * n >= config.THREADED_TABLE_ENTRIES and m >= 2:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(2) as pool:
+            statuses = list(pool.map(fill, (0, m // 2), (m // 2, m)))
+    else:
+        statuses = [fill(0, m)]
+    if any(st != K.OK for st in statuses):  # pragma: no cover - shapes are built right above
+        raise CorrespondenceError(f"bend_tables failed with status {statuses}")
+    rows, cols = _zero_edge_neighbours(la, closed), _zero_edge_neighbours(lb, closed)
+    if rows.any() or cols.any():
+        status = K.bend_general(ax, ay, bx, by, closed, p, rows, cols, bend)
+        if status != K.OK:  # pragma: no cover
+            raise CorrespondenceError(f"bend_general failed with status {status}")
+    return bend
