@@ -53,7 +53,7 @@ def _power(x, e):
     return x**e
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def stretch_work(l0, l1, p):
     """W_s = k_s·|L1 − L0|^e_s / ((1 − c_s)·min + c_s·max); zero when both are zero."""
     lo = min(l0, l1)
@@ -69,14 +69,14 @@ def stretch_work(l0, l1, p):
     return p[K_S] * num / den
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def _arg_near(qx, qy, ref):
     """The polar angle of (qx, qy) on the branch nearest to ``ref``."""
     a = math.atan2(qy, qx)
     return a + round((ref - a) / _TWO_PI) * _TWO_PI
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def _roots01(qa, qb, qc):
     """The roots of qa·t² + qb·t + qc strictly inside (0, 1); 2.0 where there is none.
     Coefficients are normalised first."""
@@ -205,14 +205,10 @@ def bend_work(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, p):
     return w
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def _wrap(a):
-    """An angle difference in (-2π, 2π) brought to (-π, π]."""
-    if a > math.pi:
-        return a - _TWO_PI
-    if a <= -math.pi:
-        return a + _TWO_PI
-    return a
+    """An angle difference in (-2π, 2π) brought to (-π, π] (arithmetic: no branch)."""
+    return a - _TWO_PI * (a > math.pi) + _TWO_PI * (a <= -math.pi)
 
 
 @njit(cache=True, nogil=True)
@@ -226,202 +222,108 @@ def _pick3(v0, v1, v2):
     return (m12 if take else v0), (g12 if take else 0)
 
 
-@njit(cache=True, nogil=True, inline="always")
-def _passes_zero(lo, hi):
-    """Whether a multiple of 2π lies strictly between lo and hi."""
-    return (math.floor(lo / _TWO_PI) + 1.0) * _TWO_PI < hi
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _bend_value(theta0, theta1, over, fold, kb, mb, eb, pb):
-    # the constants come as scalars, not as the array p: the loops that call this then see
-    # them as invariant and branch once on eb == 2, instead of computing a pow per entry
-    x = abs(theta1 - theta0) + mb * over
-    if eb == 2.0:
-        w = kb * x * x
-    else:
-        w = kb * _power(x, eb)
-    if fold or _passes_zero(min(theta0, theta1), max(theta0, theta1)):
-        w += pb
-    return w
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _sweep(ux, uy, vx, vy):
-    """Signed angle swept from u to v (the short way)."""
-    return math.atan2(ux * vy - uy * vx, ux * vx + uy * vy)
+@njit(cache=True, nogil=True)
+def _crosses(a, b):
+    """Whether a multiple of 2π lies strictly between two angles within 3π of zero."""
+    lo = min(a, b)
+    hi = max(a, b)
+    return ((lo < 0.0) & (hi > 0.0)) | ((lo < _TWO_PI) & (hi > _TWO_PI)) | ((lo < -_TWO_PI) & (hi > -_TWO_PI))
 
 
 @njit(cache=True, nogil=True)
-def _bend_full(b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, dphib, dphif, kb, mb, eb, pb):
-    """The (diag, diag) bend from edge angles: θ(t) = arg B(t) − arg F(t), so
-    θ1 = θ0 + Δφ_B − Δφ_F. Only when both sweep the same way can θ(t) overshoot."""
-    theta1 = theta0 + dphib - dphif
-    fold = False
-    # an edge that reverses passes through zero length on the way
-    if dphib == math.pi or dphif == math.pi:
-        fold = True
-    over = 0.0
-    if dphib * dphif > 0.0:
-        q0x = f0x * b0x + f0y * b0y
-        q0y = f0x * b0y - f0y * b0x
-        q1x = 0.5 * ((f1x * b0x + f1y * b0y) + (f0x * b1x + f0y * b1y))
-        q1y = 0.5 * ((f1x * b0y - f1y * b0x) + (f0x * b1y - f0y * b1x))
-        q2x = f1x * b1x + f1y * b1y
-        q2y = f1x * b1y - f1y * b1x
-        cx, cy = q0x, q0y
-        bx, by = 2.0 * (q1x - q0x), 2.0 * (q1y - q0y)
-        ax, ay = q0x - 2.0 * q1x + q2x, q0y - 2.0 * q1y + q2y
-        # θ(t) is extremal where g(t) = Q×Q' = ga t² + gb t + gc vanishes; when g's three
-        # Bernstein coefficients on [0, 1] share a sign it has no root there (the convex
-        # hull property) and θ is monotone: no roots to solve for, the common case
-        ga = -(ax * by - ay * bx)
-        gb = 2.0 * (cx * ay - cy * ax)
-        gc = cx * by - cy * bx
-        h1 = gc + 0.5 * gb
-        h2 = ga + gb + gc
-        if (gc > 0.0 and h1 > 0.0 and h2 > 0.0) or (gc < 0.0 and h1 < 0.0 and h2 < 0.0):
-            return _bend_value(theta0, theta1, 0.0, fold, kb, mb, eb, pb)
-        e1, e2 = _roots01(ga, gb, gc)
-        if e1 <= 1.0 or e2 <= 1.0:
-            lo = min(theta0, theta1)
-            hi = max(theta0, theta1)
-            ext_lo = lo
-            ext_hi = hi
-            prev = theta0
-            t_first = min(e1, e2)
-            t_second = max(e1, e2)
-            for t in (t_first, t_second):
-                if t > 1.0:
-                    continue
-                # θ(t) − θ0 = sweep(B0 → B(t)) − sweep(F0 → F(t)): both sweeps turn the same
-                # way by less than π, so the difference is the angle from Q(0) to Q(t)
-                qtx = cx + t * (bx + t * ax)
-                qty = cy + t * (by + t * ay)
-                th = theta0 + _sweep(cx, cy, qtx, qty)
-                if _passes_zero(min(prev, th), max(prev, th)):
-                    fold = True
-                prev = th
-                ext_lo = min(ext_lo, th)
-                ext_hi = max(ext_hi, th)
-            if _passes_zero(min(prev, theta1), max(prev, theta1)):
-                fold = True
-            over = (ext_hi - hi) + (lo - ext_lo)
-            x = (hi - lo) + mb * over
-            w = kb * x * x if eb == 2.0 else kb * _power(x, eb)
-            return w + (pb if fold else 0.0)
-    return _bend_value(theta0, theta1, 0.0, fold, kb, mb, eb, pb)
-
-
-@njit(cache=True, nogil=True)
-def _edge_directions(x, y):
-    """Per vertex of a closed polygon: the direction of its backward and of its forward
-    edge, those edges as vectors, and whether the forward edge has zero length."""
-    k = x.shape[0]
-    back = np.empty(k)
-    fwd = np.empty(k)
-    vec = np.empty((4, k))  # backward x, y; forward x, y
-    zero = np.zeros(k, dtype=np.bool_)
-    for i in range(k):
-        nx = i + 1 if i + 1 < k else 0
-        dx = x[nx] - x[i]
-        dy = y[nx] - y[i]
-        fwd[i] = math.atan2(dy, dx)
-        zero[i] = dx == 0.0 and dy == 0.0
-        vec[2, i] = dx
-        vec[3, i] = dy
-        vec[0, nx] = -dx
-        vec[1, nx] = -dy
-    for i in range(k):
-        back[i] = _wrap(fwd[i - 1 if i > 0 else k - 1] + math.pi)
-    return back, fwd, vec, zero
-
-
-@njit(cache=True, nogil=True, inline="always")
 def _fold_code(theta0, theta1, reverses):
     """1.0 when the angle passes strictly through a multiple of 2π between theta0 and
-    theta1 (both within 3π of zero) or an edge reverses on the way, else 0.0; as
-    arithmetic, so the loops that call it stay branch-free."""
-    lo = min(theta0, theta1)
-    hi = max(theta0, theta1)
-    inside = (lo < 0.0 < hi) or (lo < _TWO_PI < hi) or (lo < -_TWO_PI < hi)
-    return 1.0 if inside or reverses else 0.0
+    theta1 (both within 3π of zero) or an edge reverses on the way, else 0.0."""
+    return 1.0 * (_crosses(theta0, theta1) | reverses)
 
 
 @njit(cache=True, nogil=True)
-def _open_ends(out, i, m, n):
-    """Zero the entries of row i that need an edge an open contour lacks: before its first
-    vertex or after its last (``out`` in the column-shifted layout of bend_tables)."""
-    no_back_a = i == 0
-    no_fwd_a = i == m - 1
-    for j in range(n):
-        no_back_b = j == 0
-        no_fwd_b = j == n - 1
-        c = j + 1
-        if no_back_a or no_fwd_a or no_back_b or no_fwd_b:
-            out[0, i, c] = 0.0
-        if no_back_a or no_fwd_a or no_back_b:
-            out[1, i, c] = 0.0
-        if no_back_a or no_back_b or no_fwd_b:
-            out[2, i, c] = 0.0
-        if no_back_a or no_fwd_a or no_fwd_b:
-            out[3, i, c] = 0.0
-        if no_fwd_a or no_back_b or no_fwd_b:
-            out[4, i, c] = 0.0
+def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, theta1, fold, kb, mb, eb, pb):
+    """The (diag, diag) bend when both edges turn the same way and θ(t) may have an
+    extremum inside the blend: g(t) (Bernstein coefficients g0, g1, g2) is Q×Q′, whose
+    roots in (0, 1) are the extrema. θ(t) − θ0 is the angle from Q(0) to Q(t): both edge
+    sweeps turn the same way by less than π. ``fold`` says whether an edge reverses."""
+    r1, r2 = _roots01(g0 - 2.0 * g1 + g2, 2.0 * (g1 - g0), g0)
+    lo = min(theta0, theta1)
+    hi = max(theta0, theta1)
+    over = 0.0
+    if r1 <= 1.0 or r2 <= 1.0:
+        q0x = f0x * b0x + f0y * b0y
+        q0y = f0x * b0y - f0y * b0x
+        ext_lo = lo
+        ext_hi = hi
+        prev = theta0
+        for q in range(2):
+            t = min(r1, r2) if q == 0 else max(r1, r2)
+            if t > 1.0:
+                continue
+            bx_ = b0x + t * (b1x - b0x)
+            by_ = b0y + t * (b1y - b0y)
+            fx_ = f0x + t * (f1x - f0x)
+            fy_ = f0y + t * (f1y - f0y)
+            qx = fx_ * bx_ + fy_ * by_
+            qy = fx_ * by_ - fy_ * bx_
+            th = theta0 + math.atan2(q0x * qy - q0y * qx, q0x * qx + q0y * qy)
+            fold = fold or _crosses(prev, th)
+            prev = th
+            ext_lo = min(ext_lo, th)
+            ext_hi = max(ext_hi, th)
+        fold = fold or _crosses(prev, theta1)
+        over = (ext_hi - hi) + (lo - ext_lo)
+    else:
+        fold = fold or _crosses(theta0, theta1)
+    x = (hi - lo) + mb * over
+    w = kb * x * x if eb == 2.0 else kb * _power(x, eb)
+    return w + (pb if fold else 0.0)
 
 
 @njit(
-    "int64(float64[::1], float64[::1], float64[::1], float64[::1], boolean, float64[::1], int64, int64,"
-    " float64[:, :, ::1])",
+    "int64(float64[:, ::1], float64[:, ::1], float64[::1], int64, int64, float64[:, :, ::1])",
     cache=True,
     nogil=True,
 )
-def bend_tables(ax, ay, bx, by, closed, p, i0, i1, out):
-    """Fill rows ``i0 <= i < i1`` of the bending tables: ``out[k, i, j + 1]`` is the
-    bending work of vertex pair (i, j) for the direction pair of table k (see ``COMBO``):
-    0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag), 4 (B alone,
-    diag); column 0 repeats column n, so that ``out[k, i, j]`` is pair (i, j - 1 mod n) and
-    the lattice search reads both neighbours of a column without wrapping. A direction
-    that does not advance a shape gives it a zero edge. Entries whose edges an open
-    contour lacks are never used; left zero. Rows may be filled by several threads.
+def bend_tables(ea, eb_, p, i0, i1, out):
+    """Fill rows ``i0 <= i < i1`` of the bending tables of a closed pair: ``out[k, i, j + 1]``
+    is the bending work of vertex pair (i, j) for the direction pair of table k (see
+    ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag),
+    4 (B alone, diag); column 0 repeats column n, so that ``out[k, i, j]`` is pair
+    (i, j - 1 mod n) and the lattice search reads both neighbours of a column without
+    wrapping. A direction that does not advance a shape gives it a zero edge. Rows may be
+    filled by several threads.
 
-    With θ(t) = arg B(t) − arg F(t) every angle comes from the m + n edge directions,
-    computed once; a zero edge makes its blended edge keep the partner's direction, so
-    tables 1–4 are monotone, and so is table 0 unless both edges turn the same way and
-    θ(t) has an extremum inside the blend: those few entries are finished one by one.
-    Pairs next to an input edge of zero length are not handled here (their entries are
-    left as if the edge had direction zero): :func:`bend_general` overwrites them.
+    ``ea``, ``eb_`` describe each polygon's vertices (see ``work.edge_table``): the
+    directions of the backward and forward edges, those edges as vectors, and their
+    squared lengths. With θ(t) = arg B(t) − arg F(t) every angle comes from these edge
+    directions; a zero edge makes its blended edge keep the partner's direction, so tables
+    1–4 are monotone, and so is table 0 unless both edges turn the same way and θ(t) has
+    an extremum inside the blend: those entries are finished one by one. Pairs next to an
+    input edge of zero length, and the ends of open contours, are the wrapper's to patch.
     """
-    m = ax.shape[0]
-    n = bx.shape[0]
-    if out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n + 1 or i0 < 0 or i1 > m:
+    m = ea.shape[1]
+    n = eb_.shape[1]
+    if ea.shape[0] != 8 or eb_.shape[0] != 8 or out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n + 1:
+        return BAD_INPUT
+    if i0 < 0 or i1 > m:
         return BAD_INPUT
     kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
-    pba, pfa, va, _ = _edge_directions(ax, ay)
-    pbb, pfb, vb, _ = _edge_directions(bx, by)
-    # per B vertex: |B1|², |F1|² for the extremum test
-    nb1 = np.empty(n)
-    nf1 = np.empty(n)
-    for j in range(n):
-        nb1[j] = vb[0, j] * vb[0, j] + vb[1, j] * vb[1, j]
-        nf1[j] = vb[2, j] * vb[2, j] + vb[3, j] * vb[3, j]
+    pbb, pfb = eb_[0], eb_[1]
+    vb = eb_[2:6]
+    nb1, nf1 = eb_[6], eb_[7]
     x = np.empty((5, n))  # per row: the angle measure of each table
     f = np.empty((5, n))  # and 1.0 where the vertex folds
-    dpb = np.empty(n)
-    dpf = np.empty(n)
-    hard = np.empty(n, dtype=np.bool_)
+    hard = np.empty(n, dtype=np.int64)  # per row: the entries to finish one by one
+    gs = np.empty((3, n))  # and their extremum polynomials
     for i in range(i0, i1):
-        b0x, b0y, f0x, f0y = va[0, i], va[1, i], va[2, i], va[3, i]
-        nb0 = b0x * b0x + b0y * b0y
-        nf0 = f0x * f0x + f0y * f0y
-        pba_i = pba[i]
-        pfa_i = pfa[i]
+        b0x, b0y, f0x, f0y = ea[2, i], ea[3, i], ea[4, i], ea[5, i]
+        nb0 = ea[6, i]
+        nf0 = ea[7, i]
+        pba_i = ea[0, i]
+        pfa_i = ea[1, i]
         ia = _wrap(pba_i - pfa_i)
+        nh = 0
         for j in range(n):
             dphib = _wrap(pbb[j] - pba_i)
             dphif = _wrap(pfb[j] - pfa_i)
-            dpb[j] = dphib
-            dpf[j] = dphif
             rb = dphib == math.pi
             rf = dphif == math.pi
             # (diag, diag): both edges sweep
@@ -436,8 +338,13 @@ def bend_tables(ax, ay, bx, by, closed, p, i0, i1, out):
             g0 = cb * nf0 - cf * nb0
             g1 = cb * (f0x * vb[2, j] + f0y * vb[3, j]) - cf * (b0x * vb[0, j] + b0y * vb[1, j])
             g2 = cb * nf1[j] - cf * nb1[j]
-            monotone = (g0 > 0.0 and g1 > 0.0 and g2 > 0.0) or (g0 < 0.0 and g1 < 0.0 and g2 < 0.0)
-            hard[j] = dphib * dphif > 0.0 and not monotone
+            monotone = ((g0 > 0.0) & (g1 > 0.0) & (g2 > 0.0)) | ((g0 < 0.0) & (g1 < 0.0) & (g2 < 0.0))
+            # kept without a branch: the index is written always, counted when hard
+            hard[nh] = j
+            gs[0, nh] = g0
+            gs[1, nh] = g1
+            gs[2, nh] = g2
+            nh += (dphib * dphif > 0.0) & ~monotone
             # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
             x[1, j] = abs(dphib)
             f[1, j] = _fold_code(ia, ia + dphib, rb)
@@ -459,13 +366,14 @@ def bend_tables(ax, ay, bx, by, closed, p, i0, i1, out):
             else:
                 for j in range(n):
                     out[k, i, j + 1] = kb * _power(x[k, j], eb) + pb_ * f[k, j]
-        for j in range(n):
-            if hard[j]:
-                out[0, i, j + 1] = _bend_full(
-                    b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j], ia, dpb[j], dpf[j], kb, mb, eb, pb_
-                )
-        if not closed:
-            _open_ends(out, i, m, n)
+        for h in range(nh):
+            j = hard[h]
+            dphib = _wrap(pbb[j] - pba_i)
+            dphif = _wrap(pfb[j] - pfa_i)
+            out[0, i, j + 1] = _extremum_bend(
+                gs[0, h], gs[1, h], gs[2, h], b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j],
+                ia, ia + dphib - dphif, dphib == math.pi or dphif == math.pi, kb, mb, eb, pb_,
+            )  # fmt: skip
         for k in range(5):
             out[k, i, 0] = out[k, i, n]
     return OK

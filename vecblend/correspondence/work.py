@@ -148,15 +148,29 @@ def _zero_edge_neighbours(lengths: NDArray[np.float64], closed: bool) -> NDArray
     return zero | np.roll(zero, 1) if closed else zero | np.concatenate([[False], zero[:-1]])
 
 
+def edge_table(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Per vertex of a polygon (taken as closed): the direction of its backward and of its
+    forward edge, those edges as vectors (x, y each) and their squared lengths; (8, k),
+    the layout ``_kernels.bend_tables`` reads."""
+    fx, fy = np.roll(x, -1) - x, np.roll(y, -1) - y
+    fwd = np.arctan2(fy, fx)
+    back = np.roll(fwd, 1) + np.pi
+    back = np.where(back > np.pi, back - 2 * np.pi, back)
+    bx, by = -np.roll(fx, 1), -np.roll(fy, 1)
+    return np.ascontiguousarray(np.stack([back, fwd, bx, by, fx, fy, bx * bx + by * by, fx * fx + fy * fy]))
+
+
 def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) -> NDArray[np.float64]:
     """The bending tables (layout of ``_kernels.bend_tables``): rows split over two
-    threads when the table is large (the kernel releases the GIL), and the pairs next to
-    a zero-length input edge from the general bend work."""
+    threads when the table is large (the kernel releases the GIL); the pairs next to a
+    zero-length input edge from the general bend work; for open contours, the entries
+    needing an edge beyond an end are zero (never used)."""
     m, n = len(ax), len(bx)
     bend = np.empty((5, m, n + 1))
+    ea, eb = edge_table(ax, ay), edge_table(bx, by)
 
     def fill(i0: int, i1: int) -> int:
-        return K.bend_tables(ax, ay, bx, by, closed, p, i0, i1, bend)
+        return K.bend_tables(ea, eb, p, i0, i1, bend)
 
     if m * n >= config.THREADED_TABLE_ENTRIES and m >= 2:
         from concurrent.futures import ThreadPoolExecutor
@@ -167,6 +181,14 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
         statuses = [fill(0, m)]
     if any(st != K.OK for st in statuses):  # pragma: no cover - shapes are built right above
         raise CorrespondenceError(f"bend_tables failed with status {statuses}")
+    if not closed:
+        # tables needing A's backward edge (0-3) or forward edge (0, 1, 3, 4), B's backward
+        # edge (0, 1, 2, 4; column 1 is B's vertex 0) or forward edge (0, 2, 3, 4)
+        bend[[0, 1, 2, 3], 0, :] = 0.0
+        bend[[0, 1, 3, 4], m - 1, :] = 0.0
+        bend[[0, 1, 2, 4], :, 1] = 0.0
+        bend[[0, 2, 3, 4], :, n] = 0.0
+        bend[:, :, 0] = bend[:, :, n]
     rows, cols = _zero_edge_neighbours(la, closed), _zero_edge_neighbours(lb, closed)
     if rows.any() or cols.any():
         status = K.bend_general(ax, ay, bx, by, closed, p, rows, cols, bend)
