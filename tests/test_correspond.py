@@ -90,7 +90,7 @@ def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, threa
     from vecblend import config
     from vecblend.correspondence.work import WorkParams, bend_tables
 
-    monkeypatch.setattr(config, "THREADED_TABLE_ENTRIES", 1 if threaded else 10**12)
+    monkeypatch.setattr(config, "THREADED_ENTRIES", 1 if threaded else 10**12)
     p = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b).vector()
     rng = np.random.default_rng(11)
     for m, n in ((7, 9), (13, 6), (30, 30)):
@@ -178,6 +178,25 @@ def test_closed_matches_brute_force(seed: int, start: str) -> None:
     # the path the kernel found has that work in the brute-force model too
     assert oracle_cost(c, a, b, True) == pytest.approx(cost, rel=1e-9)
     check_path(c.pairs, m, n, closed=True)
+
+
+@pytest.mark.parametrize("n", [4, 5, 37])
+def test_threaded_start_search_matches_the_sequential_one(n: int, monkeypatch) -> None:
+    """The start search's two halves in two threads give the very path one thread gives,
+    and neither beats the exhaustive search."""
+    from vecblend import config
+    from vecblend.correspondence.cyclic import search_exhaustive, search_fast
+    from vecblend.correspondence.work import prepare
+
+    rng = np.random.default_rng(n)
+    prep = prepare(polygon(rng, 41), polygon(rng, n), True, DEFAULT_PARAMS)
+    found = []
+    for threshold in (10**12, 1):
+        monkeypatch.setattr(config, "THREADED_ENTRIES", threshold)
+        found.append(search_fast(prep))
+    assert found[0].cost == found[1].cost
+    np.testing.assert_array_equal(found[0].nodes, found[1].nodes)
+    assert found[0].cost >= search_exhaustive(prep).cost * (1 - 1e-12)
 
 
 def test_pins_match_brute_force() -> None:

@@ -42,8 +42,9 @@ WORK_TRAVEL = 1.0e4
 WORK_BENDING = 10.0
 #: Start columns rescored exactly after the divide-and-conquer start search.
 WORK_START_CANDIDATES = 4
-#: bending tables with at least this many vertex pairs are filled by two threads
-THREADED_TABLE_ENTRIES = 250_000
+#: Contour pairs with at least this many vertex pairs fill their bending tables, and run
+#: the start search's two halves, in two threads (below it a thread costs more than it saves)
+THREADED_ENTRIES = 20_000
 #: Samples per contour for the circle-projection alignment.
 MERGE_SAMPLES = 512
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.

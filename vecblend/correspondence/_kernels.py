@@ -611,49 +611,32 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
 
 @njit(
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[::1],"
-    " float64[:, :, ::1], float64[::1], float64[:, :, ::1], uint8[:, ::1], int64[:, ::1],"
+    " float64[:, :, ::1], float64[::1], int64, int64, float64[:, :, ::1], uint8[:, ::1], int64[:, ::1],"
     " float64[::1], int64[:, ::1], int64[:, ::1])",
     cache=True,
     nogil=True,
 )
-def start_estimates(ax, ay, bx, by, la, lb, bend, p, cost, back, path, est, blo, bhi):
-    """Maes' divide and conquer over the start columns of a closed search.
+def start_estimates(ax, ay, bx, by, la, lb, bend, p, jl0, jh0, cost, back, path, est, blo, bhi):
+    """Maes' divide and conquer over the start columns ``jl0 < c < jh0`` of a closed search.
 
-    The path from start column 0 is found over the whole doubled grid; the path from
-    start c lies between those of its neighbours (optimal paths do not cross), so start
-    ``mid`` of an interval is searched only inside the band their paths bound. Fills
-    ``est[c]`` with each start's work (closing bend left out) and ``blo[c]``, ``bhi[c]``
-    with its path's column range per row, for c in 0..n (n repeats 0 shifted by n).
+    The path from start c lies between those of its neighbours (optimal paths do not
+    cross), so start ``mid`` of an interval is searched only inside the band their paths
+    bound. Needs ``blo[c]``, ``bhi[c]`` (a path's column range per row) for c = jl0 and
+    jh0; fills ``est[c]`` with each start's work (closing bend left out) and ``blo[c]``,
+    ``bhi[c]`` for the starts between. Intervals that do not overlap may be filled by
+    different threads, each with its own ``cost``, ``back`` and ``path`` buffers.
     """
     m = ax.shape[0]
     n = bx.shape[0]
     rows = m + 1
+    if jl0 < 0 or jh0 > n or blo.shape[0] != n + 1 or bhi.shape[0] != n + 1 or blo.shape[1] != rows:
+        return BAD_INPUT
     result = np.empty(2)
     lo = np.empty(rows, dtype=np.int64)
     hi = np.empty(rows, dtype=np.int64)
-    for r in range(rows):
-        lo[r] = 0
-        hi[r] = n
-    status = lattice_path(ax, ay, bx, by, la, lb, bend, p, True, 0, rows, n + 1, lo, hi, -1, cost, back, path, result)
-    if status != OK:
-        return status
-    est[0] = result[0]
-    k = int(result[1])
-    for r in range(rows):
-        blo[0, r] = 2 * n + 1
-        bhi[0, r] = -1
-    for q in range(k):
-        r = path[q, 0]
-        c = path[q, 1]
-        blo[0, r] = min(blo[0, r], c)
-        bhi[0, r] = max(bhi[0, r], c)
-    for r in range(rows):
-        blo[n, r] = blo[0, r] + n
-        bhi[n, r] = bhi[0, r] + n
     stack = np.empty((2 * n + 4, 2), dtype=np.int64)
-    top = 0
-    stack[0, 0] = 0
-    stack[0, 1] = n
+    stack[0, 0] = jl0
+    stack[0, 1] = jh0
     top = 1
     while top > 0:
         top -= 1

@@ -108,16 +108,44 @@ def search_exhaustive(prep: Prepared) -> Path:
 
 def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) -> Path:
     """Maes' divide and conquer (in the kernel) to estimate every start, then exact
-    rescoring of the best few, each inside the band between its neighbours' paths."""
+    rescoring of the best few, each inside the band between its neighbours' paths. After
+    the first two levels the two halves are independent: large ones run in two threads."""
     n = prep.n
     lat = Lattice(prep, doubled=True)
     est = np.empty(n + 1)
     blo = np.empty((n + 1, lat.rows), dtype=np.int64)
     bhi = np.empty((n + 1, lat.rows), dtype=np.int64)
-    p = prep
-    status = K.start_estimates(p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, lat.cost, lat.back, lat.path, est, blo, bhi)
-    if status != K.OK:  # pragma: no cover - the band always holds a path
-        raise CorrespondenceError(f"start_estimates failed with status {status}")
+
+    def record(c0: int, path: Path | None) -> None:
+        if path is None:  # pragma: no cover - the band always holds a path
+            raise CorrespondenceError(f"no lattice path from start column {c0}")
+        est[c0] = path.cost
+        blo[c0], bhi[c0] = path.row_bounds(lat.rows)
+
+    # start 0 over the whole doubled grid; start n is the same path shifted by n
+    record(0, lat.run(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64), -1))
+    est[n], blo[n], bhi[n] = est[0], blo[0] + n, bhi[0] + n
+    halves = [(0, n)]
+    if n >= 4:
+        mid = n // 2
+        record(mid, lat.run(mid, blo[0].copy(), bhi[n].copy(), -1))
+        halves = [(0, mid), (mid, n)]
+
+    def fill(jl: int, jh: int, buf: Lattice) -> int:
+        p = prep
+        return K.start_estimates(
+            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, jl, jh, buf.cost, buf.back, buf.path, est, blo, bhi
+        )
+
+    if len(halves) == 2 and prep.m * n >= config.THREADED_ENTRIES:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(2) as pool:
+            statuses = list(pool.map(fill, *zip(*halves), (lat, Lattice(prep, doubled=True))))
+    else:
+        statuses = [fill(jl, jh, lat) for jl, jh in halves]
+    if any(st != K.OK for st in statuses):  # pragma: no cover - the band always holds a path
+        raise CorrespondenceError(f"start_estimates failed with status {statuses}")
     best = None
     for c0 in np.argsort(est[:n], kind="stable")[: max(1, candidates)]:
         c0 = int(c0)

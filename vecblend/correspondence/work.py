@@ -172,7 +172,7 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     def fill(i0: int, i1: int) -> int:
         return K.bend_tables(ea, eb, p, i0, i1, bend)
 
-    if m * n >= config.THREADED_TABLE_ENTRIES and m >= 2:
+    if m * n >= config.THREADED_ENTRIES and m >= 2:
         from concurrent.futures import ThreadPoolExecutor
 
         with ThreadPoolExecutor(2) as pool:
