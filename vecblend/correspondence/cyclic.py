@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 from .. import config
 from ..errors import CorrespondenceError
 from . import _kernels as K
-from .work import Prepared
+from .work import Prepared, thread_pool
 
 
 @dataclass
@@ -138,10 +138,7 @@ def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) 
         )
 
     if len(halves) == 2 and prep.m * n >= config.THREADED_ENTRIES:
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(2) as pool:
-            statuses = list(pool.map(fill, *zip(*halves), (lat, Lattice(prep, doubled=True))))
+        statuses = list(thread_pool().map(fill, *zip(*halves), (lat, Lattice(prep, doubled=True))))
     else:
         statuses = [fill(jl, jh, lat) for jl, jh in halves]
     if any(st != K.OK for st in statuses):  # pragma: no cover - the band always holds a path

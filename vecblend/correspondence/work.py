@@ -148,6 +148,20 @@ def _zero_edge_neighbours(lengths: NDArray[np.float64], closed: bool) -> NDArray
     return zero | np.roll(zero, 1) if closed else zero | np.concatenate([[False], zero[:-1]])
 
 
+_POOL = None
+
+
+def thread_pool():
+    """Two worker threads, started on first use and kept: the kernels release the GIL, and
+    a pool per call would cost a fraction of a millisecond each time."""
+    global _POOL
+    if _POOL is None:
+        from concurrent.futures import ThreadPoolExecutor
+
+        _POOL = ThreadPoolExecutor(2, thread_name_prefix="vecblend")
+    return _POOL
+
+
 def edge_table(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
     """Per vertex of a polygon (taken as closed): the direction of its backward and of its
     forward edge, those edges as vectors (x, y each) and their squared lengths; (8, k),
@@ -173,10 +187,7 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
         return K.bend_tables(ea, eb, p, i0, i1, bend)
 
     if m * n >= config.THREADED_ENTRIES and m >= 2:
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(2) as pool:
-            statuses = list(pool.map(fill, (0, m // 2), (m // 2, m)))
+        statuses = list(thread_pool().map(fill, (0, m // 2), (m // 2, m)))
     else:
         statuses = [fill(0, m)]
     if any(st != K.OK for st in statuses):  # pragma: no cover - shapes are built right above
