@@ -4,10 +4,11 @@ cold start.
 usage: python benchmarks/correspond.py [--quick]
 
 Contours are random star-shaped polygons (and, for the cost gap, sampled simple-icons
-contours). Timings are warm (kernels compiled), best of 3. The exhaustive start search is
+contours). Timings are warm (kernels compiled), best of 7 (3 for 2000 × 2000). The exhaustive start search is
 measured directly up to 1000 × 1000. Cold start is the wall time of a fresh process
 that imports vecblend and morphs two samples, with an empty numba cache (compiling) and
-then with the cache filled, less the same process without the morph.
+then with the cache filled, less the same process without the morph (best of 2 and of 5);
+beside it, the floor numba itself sets: importing it and loading one cached kernel.
 Writes benchmarks/results/correspond.md.
 """
 
@@ -18,6 +19,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -31,7 +33,7 @@ def poly(k: int, seed: int) -> np.ndarray:
     return np.column_stack([r * np.cos(ang), r * np.sin(ang)])
 
 
-def best(fn, reps: int = 3) -> float:
+def best(fn, reps: int = 7) -> float:
     out = []
     for _ in range(reps):
         t = time.perf_counter()
@@ -40,24 +42,43 @@ def best(fn, reps: int = 3) -> float:
     return min(out)
 
 
+FLOOR_MODULE = """
+import numba, numpy as np
+
+@numba.njit("float64(float64[::1])", cache=True)
+def total(x):
+    s = 0.0
+    for v in x:
+        s += v
+    return s
+"""
+
+
 def cold_start() -> list[list[object]]:
     code = ("import vecblend;a=vecblend.read_svg('{s}/heart.svg');b=vecblend.read_svg('{s}/star.svg');"
             "vecblend.morph(a,b).at(0.5)").format(s=ROOT / "svg_samples")
     base = "import vecblend;a=vecblend.read_svg('{s}/heart.svg')".format(s=ROOT / "svg_samples")
     rows = []
-    with tempfile.TemporaryDirectory() as cache:
-        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+    with tempfile.TemporaryDirectory() as tmp:
+        (Path(tmp) / "floor_kernel.py").write_text(FLOOR_MODULE)
+        floor = f"import sys;sys.path.insert(0,{tmp!r});{base};import floor_kernel"
 
-        def run(c: str) -> float:
+        def run(c: str, cache: str) -> float:
+            env = dict(os.environ, NUMBA_CACHE_DIR=cache)
             t = time.perf_counter()
             subprocess.run([sys.executable, "-c", c], check=True, env=env)
             return time.perf_counter() - t
 
-        t_base = min(run(base) for _ in range(2))
-        t_cold = run(code)
-        t_warm = min(run(code) for _ in range(3))
-    rows.append(["first morph, empty numba cache (s)", f"{t_cold - t_base:.2f}", "≤ 5"])
-    rows.append(["first morph, cache filled (s)", f"{t_warm - t_base:.2f}", "≤ 0.5"])
+        caches = [tempfile.mkdtemp(dir=tmp) for _ in range(3)]
+        t_base = min(run(base, caches[0]) for _ in range(3))
+        # twice from an empty cache (the machine is noisy), then from the filled one
+        t_cold = min(run(code, caches[0]), run(code, caches[1]))
+        t_warm = min(run(code, caches[0]) for _ in range(5))
+        run(floor, caches[2])
+        t_floor = min(run(floor, caches[2]) for _ in range(5))
+    rows.append(["first morph, empty numba cache (s)", f"{t_cold - t_base:.2f}", "target ≤ 5"])
+    rows.append(["first morph, cache filled (s)", f"{t_warm - t_base:.2f}", "target ≤ 0.5"])
+    rows.append(["numba floor: import + one cached kernel (s)", f"{t_floor - t_base:.2f}", "numba's own share"])
     return rows
 
 
@@ -72,8 +93,9 @@ def main() -> None:
     rows = []
     for m, n in sizes:
         a, b = poly(m, m), poly(n, n + 1)
-        t_open = best(lambda: correspond(a, b, closed=False))
-        t_fast = best(lambda: correspond(a, b))
+        reps = 3 if m * n > 10**6 else 7
+        t_open = best(lambda: correspond(a, b, closed=False), reps)
+        t_fast = best(lambda: correspond(a, b), reps)
         if m <= (500 if quick else 1000):
             prep = prepare(a, b, True, DEFAULT_PARAMS)
             t0 = time.perf_counter()
@@ -113,7 +135,7 @@ def main() -> None:
     rows_cold = cold_start()
     write_table("correspond", "Least-work correspondence", ["m×n", "open (ms)", "closed fast (ms)",
                 "closed exhaustive (ms)", "fast speed-up", "fast cost excess"], rows + [["", "", "", "", "", ""]]
-                + [[r[0], r[1], "target " + r[2], "", "", ""] for r in rows_cold], notes)
+                + [[r[0], r[1], r[2], "", "", ""] for r in rows_cold], notes)
 
 
 if __name__ == "__main__":

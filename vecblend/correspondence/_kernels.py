@@ -3,7 +3,10 @@
 Private: arrays and scalars in and out, status codes instead of exceptions; the wrappers in
 :mod:`.work` and :mod:`.cyclic` validate and raise. Every kernel on the morph path has an
 explicit signature and ``cache=True``, so compilation happens once per machine (see README,
-"numba cache"); the reference ``bend_tables_general`` compiles lazily, for the tests.
+"numba cache"); ``bend_general``, needed only next to zero-length edges and as the tests'
+reference, compiles on first use. Code kept out of the kernels on purpose, because every
+line here costs compile time on a user's first morph: per-vertex edge tables and the ends
+of open contours are numpy work in the wrappers.
 
 Conventions
 -----------
@@ -24,6 +27,10 @@ blend. With that policy only five of the nine direction pairs can cost anything:
 the middle of a collapse, or between a collapse of A and one of B, keeps a constant angle.
 Those five are tabulated per vertex pair once per contour pair (``bend_tables``) and reused
 for every start pair.
+
+Speed notes: the lattice loop indexes its buffers instead of taking per-row views (a view
+costs two atomic reference counts, most of a row's time in the narrow bands of the start
+search); minima are taken with selects (``_pick3``), since the branches mispredict.
 """
 
 from __future__ import annotations
