@@ -295,12 +295,14 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag),
     4 (B alone, diag); column 0 repeats column n, so that ``out[k, i, j]`` is pair
     (i, j - 1 mod n) and the lattice search reads both neighbours of a column without
-    wrapping. A direction that does not advance a shape gives it a zero edge. Rows may be
-    filled by several threads.
+    wrapping. A direction that does not advance a shape gives it a zero edge. Table 5 is
+    not bending but the stretching work of matching A's forward edge at i with B's at j
+    (a diagonal step), which the lattice search would otherwise recompute, a division a
+    node, for every start. Rows may be filled by several threads.
 
     ``ea``, ``eb_`` describe each polygon's vertices (see ``work.edge_table``): the
-    directions of the backward and forward edges, those edges as vectors, and their
-    squared lengths. With θ(t) = arg B(t) − arg F(t) every angle comes from these edge
+    directions of the backward and forward edges, those edges as vectors, their squared
+    lengths and the forward edge's length. With θ(t) = arg B(t) − arg F(t) every angle comes from these edge
     directions; a zero edge makes its blended edge keep the partner's direction, so tables
     1–4 are monotone, and so is table 0 unless both edges turn the same way and θ(t) has
     an extremum inside the blend: those entries are finished one by one. Pairs next to an
@@ -308,14 +310,14 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     """
     m = ea.shape[1]
     n = eb_.shape[1]
-    if ea.shape[0] != 8 or eb_.shape[0] != 8 or out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n + 1:
+    if ea.shape[0] != 9 or eb_.shape[0] != 9 or out.shape[0] != 6 or out.shape[1] != m or out.shape[2] != n + 1:
         return BAD_INPUT
     if i0 < 0 or i1 > m:
         return BAD_INPUT
     kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
     pbb, pfb = eb_[0], eb_[1]
     vb = eb_[2:6]
-    nb1, nf1 = eb_[6], eb_[7]
+    nb1, nf1, lfb = eb_[6], eb_[7], eb_[8]
     x = np.empty((5, n))  # per row: the angle measure of each table
     f = np.empty((5, n))  # and 1.0 where the vertex folds
     hard = np.empty(n, dtype=np.int64)  # per row: the entries to finish one by one
@@ -373,6 +375,10 @@ def bend_tables(ea, eb_, p, i0, i1, out):
             else:
                 for j in range(n):
                     out[k, i, j + 1] = kb * _power(x[k, j], eb) + pb_ * f[k, j]
+        # the stretching work of matching A's forward edge with B's
+        lfa = ea[8, i]
+        for j in range(n):
+            out[5, i, j + 1] = stretch_work(lfa, lfb[j], p)
         for h in range(nh):
             j = hard[h]
             dphib = _wrap(pbb[j] - pba_i)
@@ -381,7 +387,7 @@ def bend_tables(ea, eb_, p, i0, i1, out):
                 gs[0, h], gs[1, h], gs[2, h], b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j],
                 ia, ia + dphib - dphif, dphib == math.pi or dphif == math.pi, kb, mb, eb, pb_,
             )  # fmt: skip
-        for k in range(5):
+        for k in range(6):
             out[k, i, 0] = out[k, i, n]
     return OK
 
@@ -394,7 +400,7 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
     zero length, which the fast tables leave to it."""
     m = ax.shape[0]
     n = bx.shape[0]
-    if out.shape[0] != 5 or out.shape[1] != m or out.shape[2] != n + 1 or rows.shape[0] != m or cols.shape[0] != n:
+    if out.shape[0] != 6 or out.shape[1] != m or out.shape[2] != n + 1 or rows.shape[0] != m or cols.shape[0] != n:
         return BAD_INPUT
     for i in range(m):
         pa = closed or i > 0
@@ -462,7 +468,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
         return NO_PATH
     if (
         cost.shape[0] != 2 or cost.shape[1] != 4 or cost.shape[2] < c_end + 2 or c_end > 2 * n
-        or back.shape[0] < rows or back.shape[1] <= c_end or bend.shape[2] != n + 1 or c0 < 0
+        or back.shape[0] < rows or back.shape[1] <= c_end or bend.shape[0] != 6 or bend.shape[2] != n + 1 or c0 < 0
     ):  # fmt: skip
         return BAD_INPUT
     for r in range(1, rows):
@@ -480,9 +486,6 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     s_diag = inf if forced and first != 0 else 0.0
     s_a = inf if forced and first != 1 else 0.0
     s_b = inf if forced and first != 2 else 0.0
-    ks = p[K_S]
-    cs = p[C_S]
-    quadratic = p[E_S] == 2.0
     p_lo = 0
     p_hi = -1
     for r in range(rows):
@@ -534,13 +537,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
                     back[r, c] = (3 if c == c0 + 1 else 2) << 4
             else:
                 # diagonal from (r-1, c-1): edge pi of A matches edge j-1 of B
-                if quadratic:
-                    dl = l1 - la_p
-                    den = (1.0 - cs) * min(la_p, l1) + cs * max(la_p, l1)
-                    step = ks * dl * dl / den if den > 0.0 else 0.0
-                else:
-                    step = stretch_work(la_p, l1, p)
-                step += kd * (la_p + l1) * (d2 + cost[pb, 3, q - 1])
+                step = bend[5, pi, j] + kd * (la_p + l1) * (d2 + cost[pb, 3, q - 1])
                 if r == 1 and c == c0 + 1:
                     w0 = s_diag + step
                     g0 = 3

@@ -164,14 +164,16 @@ def thread_pool():
 
 def edge_table(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
     """Per vertex of a polygon (taken as closed): the direction of its backward and of its
-    forward edge, those edges as vectors (x, y each) and their squared lengths; (8, k),
-    the layout ``_kernels.bend_tables`` reads."""
+    forward edge, those edges as vectors (x, y each), their squared lengths and the
+    forward edge's length; (9, k), the layout ``_kernels.bend_tables`` reads."""
     fx, fy = np.roll(x, -1) - x, np.roll(y, -1) - y
     fwd = np.arctan2(fy, fx)
     back = np.roll(fwd, 1) + np.pi
     back = np.where(back > np.pi, back - 2 * np.pi, back)
     bx, by = -np.roll(fx, 1), -np.roll(fy, 1)
-    return np.ascontiguousarray(np.stack([back, fwd, bx, by, fx, fy, bx * bx + by * by, fx * fx + fy * fy]))
+    return np.ascontiguousarray(
+        np.stack([back, fwd, bx, by, fx, fy, bx * bx + by * by, fx * fx + fy * fy, np.hypot(fx, fy)])
+    )
 
 
 def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -180,7 +182,7 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     zero-length input edge from the general bend work; for open contours, the entries
     needing an edge beyond an end are zero (never used)."""
     m, n = len(ax), len(bx)
-    bend = np.empty((5, m, n + 1))
+    bend = np.empty((6, m, n + 1))  # five bending tables and the diagonal stretching work
     ea, eb = edge_table(ax, ay), edge_table(bx, by)
 
     def fill(i0: int, i1: int) -> int:
