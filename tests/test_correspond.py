@@ -204,6 +204,36 @@ def test_threaded_start_search_matches_the_sequential_one(n: int, monkeypatch) -
     assert found[0].cost >= search_exhaustive(prep).cost * (1 - 1e-12)
 
 
+def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
+    """The kernel reports, rather than reads past, buffers too small for the band and
+    bands whose edges go backwards (its sentinel scheme needs them monotone)."""
+    from vecblend.correspondence.cyclic import Lattice
+    from vecblend.correspondence.work import prepare
+
+    rng = np.random.default_rng(5)
+    prep = prepare(polygon(rng, 9), polygon(rng, 7), True, DEFAULT_PARAMS)
+    lat = Lattice(prep, doubled=True)
+    lo, hi = lat.full_band(3)
+    assert lat.run(3, lo, hi, -1) is not None
+
+    def status(cost=lat.cost, back=lat.back, lo=lo, hi=hi) -> int:
+        p = prep
+        return K.lattice_path(
+            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, True, 3, lat.rows, p.n + 1,
+            lo, hi, -1, cost, back, lat.path, lat.result,
+        )  # fmt: skip
+
+    assert status() == K.OK
+    assert status(cost=np.empty((2, 4, 5))) == K.BAD_INPUT
+    assert status(back=np.zeros((lat.rows, 4), dtype=np.uint8)) == K.BAD_INPUT
+    backwards = hi.copy()
+    backwards[4] = backwards[3] - 1
+    assert status(hi=backwards) == K.BAD_INPUT
+    off = lo.copy()
+    off[0] = 4  # the start column lies outside row 0's band
+    assert status(lo=off) == K.NO_PATH
+
+
 def test_pins_match_brute_force() -> None:
     rng = np.random.default_rng(7)
     a, b = rng.normal(size=(5, 2)), rng.normal(size=(5, 2))
