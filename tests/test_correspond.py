@@ -104,17 +104,17 @@ def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, threa
         if not closed:
             la[-1] = lb[-1] = 0.0
         fast = bend_tables(ax, ay, bx, by, la, lb, closed, p)
-        ref = np.full((6, m, n + 1), np.nan)
+        ref = np.full((m, n + 1, 6), np.nan)
         everything = np.ones(m, bool), np.ones(n, bool)
         assert K.bend_general(ax, ay, bx, by, closed, p, *everything, ref) == K.OK
-        np.testing.assert_allclose(fast[:5], ref[:5], rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(fast[..., :5], ref[..., :5], rtol=1e-9, atol=1e-9)
         # column 0 repeats column n: pair (i, j) sits in column j + 1
-        np.testing.assert_array_equal(fast[:, :, 0], fast[:, :, n])
+        np.testing.assert_array_equal(fast[:, 0], fast[:, n])
         # table 5: the stretching work of matching A's forward edge i with B's edge j
         params = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b)
         for i in range(m - (0 if closed else 1)):
             for j in range(n - (0 if closed else 1)):
-                assert fast[5, i, j + 1] == pytest.approx(naive.stretch(la[i], lb[j], params), rel=1e-12, abs=1e-15)
+                assert fast[i, j + 1, 5] == pytest.approx(naive.stretch(la[i], lb[j], params), rel=1e-12, abs=1e-15)
 
 
 def test_bend_examples() -> None:
@@ -224,7 +224,7 @@ def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
         )  # fmt: skip
 
     assert status() == K.OK
-    assert status(cost=np.empty((2, 4, 5))) == K.BAD_INPUT
+    assert status(cost=np.empty((2, 5, 4))) == K.BAD_INPUT
     assert status(back=np.zeros((lat.rows, 4), dtype=np.uint8)) == K.BAD_INPUT
     backwards = hi.copy()
     backwards[4] = backwards[3] - 1

@@ -290,12 +290,12 @@ def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, t
     nogil=True,
 )
 def bend_tables(ea, eb_, p, i0, i1, out):
-    """Fill rows ``i0 <= i < i1`` of the bending tables of a closed pair: ``out[k, i, j + 1]``
+    """Fill rows ``i0 <= i < i1`` of the bending tables of a closed pair: ``out[i, j + 1, k]``
     is the bending work of vertex pair (i, j) for the direction pair of table k (see
     ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag),
-    4 (B alone, diag); column 0 repeats column n, so that ``out[k, i, j]`` is pair
+    4 (B alone, diag); column 0 repeats column n, so that ``out[i, j]`` is pair
     (i, j - 1 mod n) and the lattice search reads both neighbours of a column without
-    wrapping. A direction that does not advance a shape gives it a zero edge. Table 5 is
+    wrapping. The six numbers of one pair sit side by side: the search reads them together. A direction that does not advance a shape gives it a zero edge. Table 5 is
     not bending but the stretching work of matching A's forward edge at i with B's at j
     (a diagonal step), which the lattice search would otherwise recompute, a division a
     node, for every start. Rows may be filled by several threads.
@@ -310,7 +310,7 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     """
     m = ea.shape[1]
     n = eb_.shape[1]
-    if ea.shape[0] != 9 or eb_.shape[0] != 9 or out.shape[0] != 6 or out.shape[1] != m or out.shape[2] != n + 1:
+    if ea.shape[0] != 9 or eb_.shape[0] != 9 or out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6:
         return BAD_INPUT
     if i0 < 0 or i1 > m:
         return BAD_INPUT
@@ -371,24 +371,24 @@ def bend_tables(ea, eb_, p, i0, i1, out):
         for k in range(5):
             if eb == 2.0:
                 for j in range(n):
-                    out[k, i, j + 1] = kb * x[k, j] * x[k, j] + pb_ * f[k, j]
+                    out[i, j + 1, k] = kb * x[k, j] * x[k, j] + pb_ * f[k, j]
             else:
                 for j in range(n):
-                    out[k, i, j + 1] = kb * _power(x[k, j], eb) + pb_ * f[k, j]
+                    out[i, j + 1, k] = kb * _power(x[k, j], eb) + pb_ * f[k, j]
         # the stretching work of matching A's forward edge with B's
         lfa = ea[8, i]
         for j in range(n):
-            out[5, i, j + 1] = stretch_work(lfa, lfb[j], p)
+            out[i, j + 1, 5] = stretch_work(lfa, lfb[j], p)
         for h in range(nh):
             j = hard[h]
             dphib = _wrap(pbb[j] - pba_i)
             dphif = _wrap(pfb[j] - pfa_i)
-            out[0, i, j + 1] = _extremum_bend(
+            out[i, j + 1, 0] = _extremum_bend(
                 gs[0, h], gs[1, h], gs[2, h], b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j],
                 ia, ia + dphib - dphif, dphib == math.pi or dphif == math.pi, kb, mb, eb, pb_,
             )  # fmt: skip
         for k in range(6):
-            out[k, i, 0] = out[k, i, n]
+            out[i, 0, k] = out[i, n, k]
     return OK
 
 
@@ -400,7 +400,7 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
     zero length, which the fast tables leave to it."""
     m = ax.shape[0]
     n = bx.shape[0]
-    if out.shape[0] != 6 or out.shape[1] != m or out.shape[2] != n + 1 or rows.shape[0] != m or cols.shape[0] != n:
+    if out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6 or rows.shape[0] != m or cols.shape[0] != n:
         return BAD_INPUT
     for i in range(m):
         pa = closed or i > 0
@@ -423,13 +423,13 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
             bfx = bx[jn] - bx[j]
             bfy = by[jn] - by[j]
             c = j + 1
-            out[0, i, c] = bend_work(abx, aby, afx, afy, bbx, bby, bfx, bfy, p) if pa and na and pb and nb else 0.0
-            out[1, i, c] = bend_work(abx, aby, afx, afy, bbx, bby, 0.0, 0.0, p) if pa and na and pb else 0.0
-            out[2, i, c] = bend_work(abx, aby, 0.0, 0.0, bbx, bby, bfx, bfy, p) if pa and pb and nb else 0.0
-            out[3, i, c] = bend_work(abx, aby, afx, afy, 0.0, 0.0, bfx, bfy, p) if pa and na and nb else 0.0
-            out[4, i, c] = bend_work(0.0, 0.0, afx, afy, bbx, bby, bfx, bfy, p) if na and pb and nb else 0.0
+            out[i, c, 0] = bend_work(abx, aby, afx, afy, bbx, bby, bfx, bfy, p) if pa and na and pb and nb else 0.0
+            out[i, c, 1] = bend_work(abx, aby, afx, afy, bbx, bby, 0.0, 0.0, p) if pa and na and pb else 0.0
+            out[i, c, 2] = bend_work(abx, aby, 0.0, 0.0, bbx, bby, bfx, bfy, p) if pa and pb and nb else 0.0
+            out[i, c, 3] = bend_work(abx, aby, afx, afy, 0.0, 0.0, bfx, bfy, p) if pa and na and nb else 0.0
+            out[i, c, 4] = bend_work(0.0, 0.0, afx, afy, bbx, bby, bfx, bfy, p) if na and pb and nb else 0.0
         for k in range(5):
-            out[k, i, 0] = out[k, i, n]
+            out[i, 0, k] = out[i, n, k]
     return OK
 
 
@@ -452,7 +452,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     left out: an estimate for the start search); the bending work at the start node is
     added at the end, when the last step is known.
 
-    ``cost`` is a work buffer ``(2, 4, W)`` with W at least the last column + 2: for the
+    ``cost`` is a work buffer ``(2, W, 4)`` with W at least the last column + 2: for the
     previous and the current row, the work of the best path into each node per arriving
     state (0 diagonal, 1 A alone, 2 B alone) and the squared vertex distance, column c in
     slot c + 1. ``back`` (at least ``(rows, last column + 1)``) packs each node's three
@@ -467,20 +467,22 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     if lo[0] > c0 or hi[0] < c0 or lo[rows - 1] > c_end or hi[rows - 1] < c_end:
         return NO_PATH
     if (
-        cost.shape[0] != 2 or cost.shape[1] != 4 or cost.shape[2] < c_end + 2 or c_end > 2 * n
-        or back.shape[0] < rows or back.shape[1] <= c_end or bend.shape[0] != 6 or bend.shape[2] != n + 1 or c0 < 0
+        cost.shape[0] != 2 or cost.shape[2] != 4 or cost.shape[1] < c_end + 2 or c_end > 2 * n
+        or back.shape[0] < rows or back.shape[1] <= c_end or bend.shape[2] != 6 or bend.shape[1] != n + 1 or c0 < 0
     ):  # fmt: skip
         return BAD_INPUT
     for r in range(1, rows):
         if lo[r] < lo[r - 1] or hi[r] < hi[r - 1]:
             return BAD_INPUT
     kd = 0.25 * p[K_D]
-    # per B vertex j, the edge arriving at it (j - 1 mod n): length and collapse work
-    lbp = np.empty(n)
-    cbp = np.empty(n)
+    # per B vertex j, side by side (few base pointers keep the loop out of the stack):
+    # its position, and the length and collapse work of the edge arriving at it
+    colb = np.empty((n, 4))
     for j in range(n):
-        lbp[j] = lb[j - 1 if j > 0 else n - 1]
-        cbp[j] = stretch_work(0.0, lbp[j], p)
+        colb[j, 0] = bx[j]
+        colb[j, 1] = by[j]
+        colb[j, 2] = lb[j - 1 if j > 0 else n - 1]
+        colb[j, 3] = stretch_work(0.0, colb[j, 2], p)
     # free first steps cost nothing; a closed search may force one direction
     forced = closed and first >= 0
     s_diag = inf if forced and first != 0 else 0.0
@@ -501,15 +503,15 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
         # (and a finite distance, which the step work multiplies)
         if r > 0:
             for q in range(c_lo, min(p_lo + 1, c_hi + 2)):
-                cost[pb, 0, q] = inf
-                cost[pb, 1, q] = inf
-                cost[pb, 2, q] = inf
-                cost[pb, 3, q] = 0.0
+                cost[pb, q, 0] = inf
+                cost[pb, q, 1] = inf
+                cost[pb, q, 2] = inf
+                cost[pb, q, 3] = 0.0
             for q in range(max(p_hi + 2, c_lo), c_hi + 2):
-                cost[pb, 0, q] = inf
-                cost[pb, 1, q] = inf
-                cost[pb, 2, q] = inf
-                cost[pb, 3, q] = 0.0
+                cost[pb, q, 0] = inf
+                cost[pb, q, 1] = inf
+                cost[pb, q, 2] = inf
+                cost[pb, q, 3] = 0.0
         la_p = la[pi]
         coll_ap = stretch_work(la_p, 0.0, p)
         axi = ax[i]
@@ -521,11 +523,11 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
         j = c_lo % n
         for c in range(c_lo, c_hi + 1):
             q = c + 1
-            dx = axi - bx[j]
-            dy = ayi - by[j]
+            dx = axi - colb[j, 0]
+            dy = ayi - colb[j, 1]
             d2 = dx * dx + dy * dy
-            cost[cb, 3, q] = d2
-            l1 = lbp[j]
+            cost[cb, q, 3] = d2
+            l1 = colb[j, 2]
             if r == 0:
                 # only B-alone steps, from the start node
                 w0 = inf
@@ -533,36 +535,36 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
                 if c == c0:
                     w2 = inf
                 else:
-                    w2 = (s_b if c == c0 + 1 else h2) + cbp[j] + kd * l1 * (d2 + cost[cb, 3, q - 1])
+                    w2 = (s_b if c == c0 + 1 else h2) + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
                     back[r, c] = (3 if c == c0 + 1 else 2) << 4
             else:
                 # diagonal from (r-1, c-1): edge pi of A matches edge j-1 of B
-                step = bend[5, pi, j] + kd * (la_p + l1) * (d2 + cost[pb, 3, q - 1])
+                step = bend[pi, j, 5] + kd * (la_p + l1) * (d2 + cost[pb, q - 1, 3])
                 if r == 1 and c == c0 + 1:
                     w0 = s_diag + step
                     g0 = 3
                 else:
-                    v, g0 = _pick3(cost[pb, 0, q - 1] + bend[0, pi, j], cost[pb, 1, q - 1] + bend[3, pi, j], cost[pb, 2, q - 1] + bend[4, pi, j])
+                    v, g0 = _pick3(cost[pb, q - 1, 0] + bend[pi, j, 0], cost[pb, q - 1, 1] + bend[pi, j, 3], cost[pb, q - 1, 2] + bend[pi, j, 4])
                     w0 = v + step
                 # A alone from (r-1, c): edge pi of A collapses onto vertex j of B
-                step = coll_ap + kd * la_p * (d2 + cost[pb, 3, q])
+                step = coll_ap + kd * la_p * (d2 + cost[pb, q, 3])
                 if r == 1 and c == c0:
                     w1 = s_a + step
                     g1 = 3
                 else:
-                    v, g1 = _pick3(cost[pb, 0, q] + bend[1, pi, j + 1], cost[pb, 1, q], cost[pb, 2, q])
+                    v, g1 = _pick3(cost[pb, q, 0] + bend[pi, j + 1, 1], cost[pb, q, 1], cost[pb, q, 2])
                     w1 = v + step
                 # B alone from (r, c-1): edge j-1 of B collapses onto vertex i of A
                 if c > c_lo:
-                    v, g2 = _pick3(h0 + bend[2, i, j], h1, h2)
-                    w2 = v + cbp[j] + kd * l1 * (d2 + cost[cb, 3, q - 1])
+                    v, g2 = _pick3(h0 + bend[i, j, 2], h1, h2)
+                    w2 = v + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
                 else:
                     w2 = inf
                     g2 = 0
                 back[r, c] = g0 | (g1 << 2) | (g2 << 4)
-            cost[cb, 0, q] = w0
-            cost[cb, 1, q] = w1
-            cost[cb, 2, q] = w2
+            cost[cb, q, 0] = w0
+            cost[cb, q, 1] = w1
+            cost[cb, q, 2] = w2
             h0, h1, h2 = w0, w1, w2
             j += 1
             if j == n:
@@ -574,13 +576,13 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     sbest = -1
     last = cost[(rows - 1) & 1]
     for s in range(3):
-        v = last[s, c_end + 1]
+        v = last[c_end + 1, s]
         if v == inf:
             continue
         if forced:
             k = COMBO[s, first]
             if k >= 0:
-                v += bend[k, 0, c0 % n + 1]
+                v += bend[0, c0 % n + 1, k]
         if v < best:
             best = v
             sbest = s

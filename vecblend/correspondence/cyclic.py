@@ -49,7 +49,7 @@ class Lattice:
         self.prep = prep
         self.rows = prep.m + 1 if prep.closed else prep.m
         self.width = (2 * prep.n + 1) if doubled else (prep.n + 1 if prep.closed else prep.n)
-        self.cost = np.empty((2, 4, self.width + 1))  # two rows: work per state, distances
+        self.cost = np.empty((2, self.width + 1, 4))  # two rows: work per state, distance
         self.back = np.zeros((self.rows, self.width), dtype=np.uint8)  # packed back-pointers
         self.path = np.empty((self.rows + self.width, 2), dtype=np.int64)
         self.result = np.empty(2)

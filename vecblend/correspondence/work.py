@@ -182,7 +182,7 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     zero-length input edge from the general bend work; for open contours, the entries
     needing an edge beyond an end are zero (never used)."""
     m, n = len(ax), len(bx)
-    bend = np.empty((6, m, n + 1))  # five bending tables and the diagonal stretching work
+    bend = np.empty((m, n + 1, 6))  # five bending tables and the diagonal stretching work
     ea, eb = edge_table(ax, ay), edge_table(bx, by)
 
     def fill(i0: int, i1: int) -> int:
@@ -197,11 +197,11 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     if not closed:
         # tables needing A's backward edge (0-3) or forward edge (0, 1, 3, 4), B's backward
         # edge (0, 1, 2, 4; column 1 is B's vertex 0) or forward edge (0, 2, 3, 4)
-        bend[[0, 1, 2, 3], 0, :] = 0.0
-        bend[[0, 1, 3, 4], m - 1, :] = 0.0
-        bend[[0, 1, 2, 4], :, 1] = 0.0
-        bend[[0, 2, 3, 4], :, n] = 0.0
-        bend[:, :, 0] = bend[:, :, n]
+        bend[0, :, [0, 1, 2, 3]] = 0.0
+        bend[m - 1, :, [0, 1, 3, 4]] = 0.0
+        bend[:, 1, [0, 1, 2, 4]] = 0.0
+        bend[:, n, [0, 2, 3, 4]] = 0.0
+        bend[:, 0] = bend[:, n]
     rows, cols = _zero_edge_neighbours(la, closed), _zero_edge_neighbours(lb, closed)
     if rows.any() or cols.any():
         status = K.bend_general(ax, ay, bx, by, closed, p, rows, cols, bend)
