@@ -39,6 +39,34 @@ def write_table(name: str, title: str, header: list[str], rows: list[list[object
     return path
 
 
+class StealMeter:
+    """The share of CPU time the hypervisor took from this virtual machine ("steal" in
+    /proc/stat) between start and stop: these machines share their cores, and threaded
+    timings suffer first. None where /proc/stat is absent."""
+
+    @staticmethod
+    def _read() -> list[int] | None:
+        try:
+            return [int(v) for v in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
+        except (OSError, ValueError):
+            return None
+
+    def __enter__(self) -> StealMeter:
+        self.start, self.share = self._read(), None
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        end = self._read()
+        if self.start and end and len(end) > 7:
+            delta = [b - a for a, b in zip(self.start, end)]
+            self.share = delta[7] / max(1, sum(delta[:8]))
+
+    def note(self) -> str:
+        if self.share is None:
+            return "CPU steal during the run: not measured."
+        return f"CPU steal during the run (time the host took from this VM's cores): {100 * self.share:.0f}%."
+
+
 def prebuild(drawings, size: int = 512) -> list:
     """Each drawing's skia draws (paths, paints, layers) built ahead of time, for a raw
     skia baseline that pays only for drawing."""
