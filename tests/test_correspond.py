@@ -234,6 +234,29 @@ def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
     assert status(lo=off) == K.NO_PATH
 
 
+def _correspond_large_pair(queue) -> None:
+    rng = np.random.default_rng(2)
+    queue.put(correspond(polygon(rng, 160), polygon(rng, 150)).cost)
+
+
+def test_threads_work_in_a_forked_child() -> None:
+    """A child forked after the parent started the worker threads gets threads of its own
+    (it inherits the pool object but not its threads: without care it would wait forever)."""
+    import multiprocessing
+
+    rng = np.random.default_rng(2)
+    cost = correspond(polygon(rng, 160), polygon(rng, 150)).cost  # starts the parent's pool
+    ctx = multiprocessing.get_context("fork")
+    queue = ctx.Queue()
+    child = ctx.Process(target=_correspond_large_pair, args=(queue,))
+    child.start()
+    child.join(timeout=120)
+    if child.is_alive():
+        child.kill()
+        pytest.fail("the forked child hung on the thread pool")
+    assert child.exitcode == 0 and queue.get(timeout=5) == cost
+
+
 def test_pins_match_brute_force() -> None:
     rng = np.random.default_rng(7)
     a, b = rng.normal(size=(5, 2)), rng.normal(size=(5, 2))

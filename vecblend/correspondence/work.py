@@ -20,6 +20,7 @@ edge, and the angle at a vertex next to a zero edge is its limit from inside the
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
@@ -149,6 +150,15 @@ def _zero_edge_neighbours(lengths: NDArray[np.float64], closed: bool) -> NDArray
 
 
 _POOL = None
+
+
+def _forget_pool() -> None:
+    global _POOL
+    _POOL = None
+
+
+# a forked child inherits the pool but not its threads: work sent to it would wait forever
+os.register_at_fork(after_in_child=_forget_pool)
 
 
 def thread_pool():
