@@ -293,20 +293,22 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     """Fill rows ``i0 <= i < i1`` of the bending tables of a closed pair: ``out[i, j + 1, k]``
     is the bending work of vertex pair (i, j) for the direction pair of table k (see
     ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag),
-    4 (B alone, diag); column 0 repeats column n, so that ``out[i, j]`` is pair
-    (i, j - 1 mod n) and the lattice search reads both neighbours of a column without
-    wrapping. The six numbers of one pair sit side by side: the search reads them together. A direction that does not advance a shape gives it a zero edge. Table 5 is
-    not bending but the stretching work of matching A's forward edge at i with B's at j
-    (a diagonal step), which the lattice search would otherwise recompute, a division a
-    node, for every start. Rows may be filled by several threads.
+    4 (B alone, diag). A direction that does not advance a shape gives it a zero edge.
+    Table 5 is not bending but the stretching work of matching A's forward edge at i with
+    B's at j (a diagonal step), which the lattice search would otherwise recompute, a
+    division a node, for every start. Column 0 repeats column n, so that ``out[i, j]`` is
+    pair (i, j - 1 mod n) and the search reads both neighbours of a column without
+    wrapping; the six numbers of a pair sit side by side, as the search reads them. Rows
+    may be filled by several threads.
 
     ``ea``, ``eb_`` describe each polygon's vertices (see ``work.edge_table``): the
     directions of the backward and forward edges, those edges as vectors, their squared
-    lengths and the forward edge's length. With θ(t) = arg B(t) − arg F(t) every angle comes from these edge
-    directions; a zero edge makes its blended edge keep the partner's direction, so tables
-    1–4 are monotone, and so is table 0 unless both edges turn the same way and θ(t) has
-    an extremum inside the blend: those entries are finished one by one. Pairs next to an
-    input edge of zero length, and the ends of open contours, are the wrapper's to patch.
+    lengths and the forward edge's length. With θ(t) = arg B(t) − arg F(t) every angle
+    comes from these edge directions; a zero edge makes its blended edge keep the
+    partner's direction, so tables 1–4 are monotone, and so is table 0 unless both edges
+    turn the same way and θ(t) has an extremum inside the blend: those entries are
+    finished one by one. Pairs next to an input edge of zero length, and the ends of open
+    contours, are the wrapper's to patch.
     """
     m = ea.shape[1]
     n = eb_.shape[1]
@@ -544,7 +546,11 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
                     w0 = s_diag + step
                     g0 = 3
                 else:
-                    v, g0 = _pick3(cost[pb, q - 1, 0] + bend[pi, j, 0], cost[pb, q - 1, 1] + bend[pi, j, 3], cost[pb, q - 1, 2] + bend[pi, j, 4])
+                    v, g0 = _pick3(
+                        cost[pb, q - 1, 0] + bend[pi, j, 0],
+                        cost[pb, q - 1, 1] + bend[pi, j, 3],
+                        cost[pb, q - 1, 2] + bend[pi, j, 4],
+                    )
                     w0 = v + step
                 # A alone from (r-1, c): edge pi of A collapses onto vertex j of B
                 step = coll_ap + kd * la_p * (d2 + cost[pb, q, 3])
