@@ -83,6 +83,7 @@ def cold_start() -> list[list[object]]:
 
 
 def main() -> None:
+    from vecblend import config
     from vecblend.correspondence import correspond
     from vecblend.correspondence.cyclic import search_exhaustive, search_fast
     from vecblend.correspondence.work import DEFAULT_PARAMS, prepare
@@ -90,32 +91,29 @@ def main() -> None:
     quick = "--quick" in sys.argv
     correspond(poly(8, 0), poly(9, 1))  # compile / load the kernels
     sizes = [(50, 50), (200, 300), (500, 500), (1000, 1000)] + ([] if quick else [(2000, 2000)])
-    from vecblend import config
-
     rows = []
-    steal = StealMeter().__enter__()
-    for m, n in sizes:
-        a, b = poly(m, m), poly(n, n + 1)
-        reps = 3 if m * n > 10**6 else 7
-        t_open = best(lambda: correspond(a, b, closed=False), reps)
-        t_fast = best(lambda: correspond(a, b), reps)
-        threshold, config.THREADED_ENTRIES = config.THREADED_ENTRIES, 10**18
-        t_one = best(lambda: correspond(a, b), reps)
-        config.THREADED_ENTRIES = threshold
-        if m <= (500 if quick else 1000):
-            prep = prepare(a, b, True, DEFAULT_PARAMS)
-            t0 = time.perf_counter()
-            exact = search_exhaustive(prep)
-            t_exh = time.perf_counter() - t0
-            gap = search_fast(prep).cost / exact.cost - 1
-            exh = f"{t_exh * 1e3:.0f}"
-            ratio = f"{t_exh / t_fast:.0f}x ({t_exh / t_one:.0f}x)"
-            gap_s = f"{gap:.2e}"
-        else:
-            exh, ratio, gap_s = "—", "—", "—"
-        rows.append([f"{m}×{n}", f"{t_open * 1e3:.1f}", f"{t_fast * 1e3:.1f}", f"{t_one * 1e3:.1f}", exh, ratio,
-                     gap_s])
-    steal.__exit__()
+    with StealMeter() as steal:
+        for m, n in sizes:
+            a, b = poly(m, m), poly(n, n + 1)
+            reps = 3 if m * n > 10**6 else 7
+            t_open = best(lambda: correspond(a, b, closed=False), reps)
+            t_fast = best(lambda: correspond(a, b), reps)
+            threshold, config.THREADED_ENTRIES = config.THREADED_ENTRIES, 10**18
+            t_one = best(lambda: correspond(a, b), reps)
+            config.THREADED_ENTRIES = threshold
+            if m <= (500 if quick else 1000):
+                prep = prepare(a, b, True, DEFAULT_PARAMS)
+                t0 = time.perf_counter()
+                exact = search_exhaustive(prep)
+                t_exh = time.perf_counter() - t0
+                gap = search_fast(prep).cost / exact.cost - 1
+                exh = f"{t_exh * 1e3:.0f}"
+                ratio = f"{t_exh / t_fast:.0f}x ({t_exh / t_one:.0f}x)"
+                gap_s = f"{gap:.2e}"
+            else:
+                exh, ratio, gap_s = "—", "—", "—"
+            rows.append([f"{m}×{n}", f"{t_open * 1e3:.1f}", f"{t_fast * 1e3:.1f}", f"{t_one * 1e3:.1f}", exh, ratio,
+                         gap_s])
     notes = ["Targets (issue 3): open 1000×1000 ≤ 40 ms; closed 1000×1000 fast ≤ 400 ms and ≥ 20× faster than "
              "exhaustive; closed 200×300 ≤ 10 ms. The exhaustive search and the speed-up are single-threaded; "
              "\"1 thread\" is the fast search with threads turned off (config.THREADED_ENTRIES).", steal.note()]

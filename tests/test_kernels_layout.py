@@ -30,14 +30,14 @@ def test_kernels_have_signatures_and_cache() -> None:
     are typed from their callers and compiled into them. The few rare-path kernels in
     LAZY are the exception, and must say so."""
     text = KERNELS.read_text()
-    decorated = re.findall(r"@njit\((.*?)\)(?:\s*#[^\n]*)?\ndef (\w+)", text, flags=re.S)
+    decorated = re.findall(r"@njit\((.*?)\)(\s*#[^\n]*)?\ndef (\w+)", text, flags=re.S)
     assert decorated, "no kernels found"
     callers = "\n".join(p.read_text() for p in PACKAGE.rglob("*.py") if p != KERNELS)
     called = set(re.findall(r"\bK\.(\w+)\(", callers))
     assert called, "no kernel is called from the wrappers"
-    for args, name in decorated:
+    for args, comment, name in decorated:
         assert "cache=True" in args, name
         if name in LAZY:
-            assert name in called and "first use" in args + text.split(f"def {name}(")[0][-200:], name
+            assert name in called and "first use" in comment, f"lazy kernel {name} must say so where it is defined"
         elif name in called:
             assert args.lstrip().startswith(('"', "'")), f"kernel {name} is called from Python without a signature"
