@@ -245,6 +245,13 @@ def _fold_code(theta0, theta1, reverses):
 
 
 @njit(cache=True, nogil=True)
+def _bend_of(dtheta, fold, kb, eb, pb):
+    """k_b·|Δθ|^e_b, plus p_b when ``fold`` is 1.0."""
+    x = abs(dtheta)
+    return (kb * x * x if eb == 2.0 else kb * _power(x, eb)) + pb * fold
+
+
+@njit(cache=True, nogil=True)
 def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, theta1, fold, kb, mb, eb, pb):
     """The (diag, diag) bend when both edges turn the same way and θ(t) may have an
     extremum inside the blend: g(t) (Bernstein coefficients g0, g1, g2) is Q×Q′, whose
@@ -320,8 +327,6 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     pbb, pfb = eb_[0], eb_[1]
     vb = eb_[2:6]
     nb1, nf1, lfb = eb_[6], eb_[7], eb_[8]
-    x = np.empty((5, n))  # per row: the angle measure of each table
-    f = np.empty((5, n))  # and 1.0 where the vertex folds
     hard = np.empty(n, dtype=np.int64)  # per row: the entries to finish one by one
     gs = np.empty((3, n))  # and their extremum polynomials
     for i in range(i0, i1):
@@ -330,6 +335,7 @@ def bend_tables(ea, eb_, p, i0, i1, out):
         nf0 = ea[7, i]
         pba_i = ea[0, i]
         pfa_i = ea[1, i]
+        lfa = ea[8, i]
         ia = _wrap(pba_i - pfa_i)
         nh = 0
         for j in range(n):
@@ -339,8 +345,7 @@ def bend_tables(ea, eb_, p, i0, i1, out):
             rf = dphif == math.pi
             # (diag, diag): both edges sweep
             t1 = ia + dphib - dphif
-            x[0, j] = abs(t1 - ia)
-            f[0, j] = _fold_code(ia, t1, rb or rf)
+            out[i, j + 1, 0] = _bend_of(t1 - ia, _fold_code(ia, t1, rb or rf), kb, eb, pb_)
             # θ(t) is extremal where g(t) = (B0×B1)|F(t)|² − (F0×F1)|B(t)|² vanishes; when
             # g's Bernstein coefficients on [0, 1] share a sign it has no root there (the
             # convex hull property) and θ is monotone, the common case
@@ -357,29 +362,16 @@ def bend_tables(ea, eb_, p, i0, i1, out):
             gs[2, nh] = g2
             nh += (dphib * dphif > 0.0) & ~monotone
             # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
-            x[1, j] = abs(dphib)
-            f[1, j] = _fold_code(ia, ia + dphib, rb)
+            out[i, j + 1, 1] = _bend_of(dphib, _fold_code(ia, ia + dphib, rb), kb, eb, pb_)
             # (diag, B alone): F(t) has B's forward direction throughout
             t0 = _wrap(pba_i - pfb[j])
-            x[2, j] = abs(dphib)
-            f[2, j] = _fold_code(t0, t0 + dphib, rb)
+            out[i, j + 1, 2] = _bend_of(dphib, _fold_code(t0, t0 + dphib, rb), kb, eb, pb_)
             # (A alone, diag): B(t) keeps A's backward direction, F(t) sweeps
-            x[3, j] = abs(dphif)
-            f[3, j] = _fold_code(ia, ia - dphif, rf)
+            out[i, j + 1, 3] = _bend_of(dphif, _fold_code(ia, ia - dphif, rf), kb, eb, pb_)
             # (B alone, diag): B(t) has B's backward direction throughout
             t0 = _wrap(pbb[j] - pfa_i)
-            x[4, j] = abs(dphif)
-            f[4, j] = _fold_code(t0, t0 - dphif, rf)
-        for k in range(5):
-            if eb == 2.0:
-                for j in range(n):
-                    out[i, j + 1, k] = kb * x[k, j] * x[k, j] + pb_ * f[k, j]
-            else:
-                for j in range(n):
-                    out[i, j + 1, k] = kb * _power(x[k, j], eb) + pb_ * f[k, j]
-        # the stretching work of matching A's forward edge with B's
-        lfa = ea[8, i]
-        for j in range(n):
+            out[i, j + 1, 4] = _bend_of(dphif, _fold_code(t0, t0 - dphif, rf), kb, eb, pb_)
+            # not bending: the stretching work of matching A's forward edge with B's
             out[i, j + 1, 5] = stretch_work(lfa, lfb[j], p)
         for h in range(nh):
             j = hard[h]
