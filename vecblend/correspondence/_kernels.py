@@ -238,17 +238,10 @@ def _crosses(a, b):
 
 
 @njit(cache=True, nogil=True)
-def _fold_code(theta0, theta1, reverses):
-    """1.0 when the angle passes strictly through a multiple of 2π between theta0 and
-    theta1 (both within 3π of zero) or an edge reverses on the way, else 0.0."""
-    return 1.0 * (_crosses(theta0, theta1) | reverses)
-
-
-@njit(cache=True, nogil=True)
 def _bend_of(dtheta, fold, kb, eb, pb):
-    """k_b·|Δθ|^e_b, plus p_b when ``fold`` is 1.0."""
+    """k_b·|Δθ|^e_b, plus p_b when the vertex folds."""
     x = abs(dtheta)
-    return (kb * x * x if eb == 2.0 else kb * _power(x, eb)) + pb * fold
+    return (kb * x * x if eb == 2.0 else kb * _power(x, eb)) + (pb if fold else 0.0)
 
 
 @njit(cache=True, nogil=True)
@@ -345,7 +338,7 @@ def bend_tables(ea, eb_, p, i0, i1, out):
             rf = dphif == math.pi
             # (diag, diag): both edges sweep
             t1 = ia + dphib - dphif
-            out[i, j + 1, 0] = _bend_of(t1 - ia, _fold_code(ia, t1, rb or rf), kb, eb, pb_)
+            out[i, j + 1, 0] = _bend_of(t1 - ia, _crosses(ia, t1) | rb | rf, kb, eb, pb_)
             # θ(t) is extremal where g(t) = (B0×B1)|F(t)|² − (F0×F1)|B(t)|² vanishes; when
             # g's Bernstein coefficients on [0, 1] share a sign it has no root there (the
             # convex hull property) and θ is monotone, the common case
@@ -362,15 +355,15 @@ def bend_tables(ea, eb_, p, i0, i1, out):
             gs[2, nh] = g2
             nh += (dphib * dphif > 0.0) & ~monotone
             # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
-            out[i, j + 1, 1] = _bend_of(dphib, _fold_code(ia, ia + dphib, rb), kb, eb, pb_)
+            out[i, j + 1, 1] = _bend_of(dphib, _crosses(ia, ia + dphib) | rb, kb, eb, pb_)
             # (diag, B alone): F(t) has B's forward direction throughout
             t0 = _wrap(pba_i - pfb[j])
-            out[i, j + 1, 2] = _bend_of(dphib, _fold_code(t0, t0 + dphib, rb), kb, eb, pb_)
+            out[i, j + 1, 2] = _bend_of(dphib, _crosses(t0, t0 + dphib) | rb, kb, eb, pb_)
             # (A alone, diag): B(t) keeps A's backward direction, F(t) sweeps
-            out[i, j + 1, 3] = _bend_of(dphif, _fold_code(ia, ia - dphif, rf), kb, eb, pb_)
+            out[i, j + 1, 3] = _bend_of(dphif, _crosses(ia, ia - dphif) | rf, kb, eb, pb_)
             # (B alone, diag): B(t) has B's backward direction throughout
             t0 = _wrap(pbb[j] - pfa_i)
-            out[i, j + 1, 4] = _bend_of(dphif, _fold_code(t0, t0 - dphif, rf), kb, eb, pb_)
+            out[i, j + 1, 4] = _bend_of(dphif, _crosses(t0, t0 - dphif) | rf, kb, eb, pb_)
             # not bending: the stretching work of matching A's forward edge with B's
             out[i, j + 1, 5] = stretch_work(lfa, lfb[j], p)
         for h in range(nh):
@@ -451,8 +444,8 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     state (0 diagonal, 1 A alone, 2 B alone) and the squared vertex distance, column c in
     slot c + 1. ``back`` (at least ``(rows, last column + 1)``) packs each node's three
     back-pointers into one byte, two bits per state. Writes the path's nodes into
-    ``path`` (k, 2) and returns the status; ``result[0]`` is the work and ``result[1]``
-    the number of nodes.
+    ``path`` (k, 2), from the end node back to the start, and returns the status;
+    ``result[0]`` is the work and ``result[1]`` the number of nodes.
     """
     m = ax.shape[0]
     n = bx.shape[0]
@@ -603,11 +596,6 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
         else:
             c = c - 1
         s = sp
-    # reverse in place
-    for q in range(k // 2):
-        t0, t1 = path[q, 0], path[q, 1]
-        path[q, 0], path[q, 1] = path[k - 1 - q, 0], path[k - 1 - q, 1]
-        path[k - 1 - q, 0], path[k - 1 - q, 1] = t0, t1
     result[0] = best
     result[1] = k
     return OK

@@ -66,7 +66,7 @@ class Lattice:
         if status != K.OK:  # pragma: no cover
             raise CorrespondenceError(f"lattice_path failed with status {status}")
         k = int(self.result[1])
-        return Path(self.path[:k].copy(), float(self.result[0]))
+        return Path(self.path[:k][::-1].copy(), float(self.result[0]))  # the kernel writes it end first
 
     def full_band(self, c0: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
         cols = self.prep.n + 1 if self.prep.closed else self.prep.n
