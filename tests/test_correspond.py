@@ -232,6 +232,12 @@ def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
     off = lo.copy()
     off[0] = 4  # the start column lies outside row 0's band
     assert status(lo=off) == K.NO_PATH
+    p = prep  # a path buffer too short for the longest path
+    short = np.empty((lat.rows, 2), dtype=np.int64)
+    assert K.lattice_path(
+        p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, True, 3, lat.rows, p.n + 1,
+        lo, hi, -1, lat.cost, lat.back, short, lat.result,
+    ) == K.BAD_INPUT  # fmt: skip
 
 
 def _correspond_large_pair(queue) -> None:

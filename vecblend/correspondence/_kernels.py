@@ -314,7 +314,7 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     n = eb_.shape[1]
     if ea.shape[0] != 9 or eb_.shape[0] != 9 or out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6:
         return BAD_INPUT
-    if i0 < 0 or i1 > m:
+    if i0 < 0 or i1 > m or p.shape[0] != 8:
         return BAD_INPUT
     kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
     pbb, pfb = eb_[0], eb_[1]
@@ -453,9 +453,13 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     c_end = c0 + cols - 1
     if lo[0] > c0 or hi[0] < c0 or lo[rows - 1] > c_end or hi[rows - 1] < c_end:
         return NO_PATH
+    # numba does not check bounds: every size the loops rely on is checked here
     if (
-        cost.shape[0] != 2 or cost.shape[2] != 4 or cost.shape[1] < c_end + 2 or c_end > 2 * n
-        or back.shape[0] < rows or back.shape[1] <= c_end or bend.shape[2] != 6 or bend.shape[1] != n + 1 or c0 < 0
+        cost.shape[0] != 2 or cost.shape[2] != 4 or cost.shape[1] < c_end + 2 or c_end > 2 * n or c0 < 0
+        or back.shape[0] < rows or back.shape[1] <= c_end or path.shape[0] < rows + cols - 1 or path.shape[1] != 2
+        or bend.shape[0] != m or bend.shape[1] != n + 1 or bend.shape[2] != 6 or la.shape[0] != m
+        or lb.shape[0] != n or ay.shape[0] != m or by.shape[0] != n or lo.shape[0] < rows or hi.shape[0] < rows
+        or p.shape[0] != 8 or result.shape[0] < 2 or rows < 1 or rows > m + 1
     ):  # fmt: skip
         return BAD_INPUT
     for r in range(1, rows):
@@ -583,6 +587,8 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     k = 0
     r, c, s = rows - 1, c_end, sbest
     while True:
+        if k >= path.shape[0] or r < 0 or c < c0:  # pragma: no cover - a broken back-pointer
+            return BAD_INPUT
         path[k, 0] = r
         path[k, 1] = c
         k += 1
@@ -621,7 +627,10 @@ def start_estimates(ax, ay, bx, by, la, lb, bend, p, jl0, jh0, cost, back, path,
     m = ax.shape[0]
     n = bx.shape[0]
     rows = m + 1
-    if jl0 < 0 or jh0 > n or blo.shape[0] != n + 1 or bhi.shape[0] != n + 1 or blo.shape[1] != rows:
+    if (
+        jl0 < 0 or jh0 > n or blo.shape[0] != n + 1 or bhi.shape[0] != n + 1 or blo.shape[1] != rows
+        or bhi.shape[1] != rows or est.shape[0] != n + 1
+    ):  # fmt: skip
         return BAD_INPUT
     result = np.empty(2)
     lo = np.empty(rows, dtype=np.int64)
