@@ -485,7 +485,7 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
         i = r if r < m else r - m
         pi = i - 1 if i > 0 else m - 1
         c_lo = max(lo[r], c0)
-        c_hi = hi[r]
+        c_hi = min(hi[r], c_end)  # a column past the end node never reaches it
         # row buffers by index, not as views: a view costs two atomic reference counts,
         # which in the narrow bands of the start search is most of a row's time
         cb = r & 1
