@@ -51,3 +51,24 @@ def test_importing_submodules_keeps_the_functions() -> None:
             "assert vecblend.Morph is Morph and K.OK == 0\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+
+def test_first_morph_says_it_is_compiling(tmp_path, monkeypatch, capsys) -> None:
+    """A morph that will compile the kernels says so first; once they are cached, it does
+    not. (The check looks for numba's index files where numba keeps them.)"""
+    from vecblend import api, kernel_cache
+
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "cache"))
+    assert not kernel_cache.kernels_cached()
+    index = tmp_path / "cache" / "work" / "main" / "vecblend" / "correspondence"
+    index.mkdir(parents=True)
+    (index / "_kernels.lattice_path-412.py311.nbi").write_bytes(b"")
+    assert kernel_cache.kernels_cached()
+
+    out = tmp_path / "mid.svg"
+    args = ["frame", str(SAMPLES / "heart.svg"), str(SAMPLES / "star.svg"), "--t", "0.5", "-o", str(out)]
+    for cached in (False, True):
+        monkeypatch.setattr(api, "kernels_cached", lambda cached=cached: cached)
+        assert main(args) == 0 and out.exists()
+        err = capsys.readouterr().err
+        assert ("compiling the correspondence kernels" in err) is not cached

@@ -5,12 +5,16 @@ from __future__ import annotations
 import os
 
 from .io import atomic_write
+from .kernel_cache import kernels_cached
 from .model import Color, Drawing, LinearGradient, RadialGradient
 from .render.raster import render_png
 from .svg.read import read_svg
 from .svg.write import fmt
 
-__all__ = ["render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size", "warp_file", "write_picture"]
+__all__ = [
+    "render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size", "warp_file", "write_picture",
+    "kernels_cached",
+]
 
 
 def render_file(

@@ -130,9 +130,14 @@ def main(argv: list[str] | None = None) -> int:
     return report_errors(lambda: _run(args))
 
 
+COMPILING = "vecblend: compiling the correspondence kernels, once per install (a few seconds)..."
+
+
 def _run(args: argparse.Namespace) -> None:
     from . import api
 
+    if args.command in ("frame", "morph") and not api.kernels_cached():
+        print(COMPILING, file=sys.stderr)
     if args.command == "render":
         api.render_file(args.input, args.output, width=args.width, height=args.height, background=args.background)
     elif args.command == "info":
