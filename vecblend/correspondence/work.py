@@ -86,7 +86,7 @@ def _perimeter(p: NDArray[np.float64], closed: bool) -> float:
 @dataclass(frozen=True)
 class Prepared:
     """Two polygons scaled and centred for the kernels, with their edge lengths and the
-    bending tables."""
+    tables every start's search reads (``bend``: (m, n + 1, 6), see :func:`bend_tables`)."""
 
     ax: NDArray[np.float64]
     ay: NDArray[np.float64]
