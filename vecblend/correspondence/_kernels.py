@@ -45,6 +45,9 @@ K_S, C_S, E_S, K_B, E_B, M_B, P_B, K_D = range(8)
 
 # which table holds the bending work of (incoming, outgoing) directions; -1: always zero
 COMBO = np.array([[0, 1, 2], [3, -1, -1], [4, -1, -1]], dtype=np.int64)
+# the edges each bending table sees: A's backward, A's forward, B's backward, B's forward
+# (a direction that does not advance a shape gives it a zero edge instead)
+EDGES = np.array([[1, 1, 1, 1], [1, 1, 1, 0], [1, 0, 1, 1], [1, 1, 0, 1], [0, 1, 1, 1]], dtype=np.bool_)
 
 OK = 0
 NO_PATH = 1
@@ -379,6 +382,16 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     return OK
 
 
+@njit(cache=True, nogil=True)
+def _edges_at(x, y, i, closed):
+    """Whether vertex i has a backward and a forward edge (an open polygon's ends lack
+    one), and those edges as vectors."""
+    k = x.shape[0]
+    ip = i - 1 if i > 0 else k - 1
+    inx = i + 1 if i + 1 < k else 0
+    return closed or i > 0, closed or i < k - 1, x[ip] - x[i], y[ip] - y[i], x[inx] - x[i], y[inx] - y[i]
+
+
 @njit(cache=True, nogil=True)  # rare inputs and the tests' reference: compiled on first use
 def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
     """Every entry of the rows ``rows[i]`` and of the columns ``cols[j]`` of the bending
@@ -390,31 +403,20 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
     if out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6 or rows.shape[0] != m or cols.shape[0] != n:
         return BAD_INPUT
     for i in range(m):
-        pa = closed or i > 0
-        na = closed or i < m - 1
-        ip = (i - 1) % m
-        inx = (i + 1) % m
-        abx = ax[ip] - ax[i]
-        aby = ay[ip] - ay[i]
-        afx = ax[inx] - ax[i]
-        afy = ay[inx] - ay[i]
+        pa, na, abx, aby, afx, afy = _edges_at(ax, ay, i, closed)
         for j in range(n):
             if not (rows[i] or cols[j]):
                 continue
-            pb = closed or j > 0
-            nb = closed or j < n - 1
-            jp = (j - 1) % n
-            jn = (j + 1) % n
-            bbx = bx[jp] - bx[j]
-            bby = by[jp] - by[j]
-            bfx = bx[jn] - bx[j]
-            bfy = by[jn] - by[j]
-            c = j + 1
-            out[i, c, 0] = bend_work(abx, aby, afx, afy, bbx, bby, bfx, bfy, p) if pa and na and pb and nb else 0.0
-            out[i, c, 1] = bend_work(abx, aby, afx, afy, bbx, bby, 0.0, 0.0, p) if pa and na and pb else 0.0
-            out[i, c, 2] = bend_work(abx, aby, 0.0, 0.0, bbx, bby, bfx, bfy, p) if pa and pb and nb else 0.0
-            out[i, c, 3] = bend_work(abx, aby, afx, afy, 0.0, 0.0, bfx, bfy, p) if pa and na and nb else 0.0
-            out[i, c, 4] = bend_work(0.0, 0.0, afx, afy, bbx, bby, bfx, bfy, p) if na and pb and nb else 0.0
+            pb, nb, bbx, bby, bfx, bfy = _edges_at(bx, by, j, closed)
+            for k in range(5):
+                u0, u1, u2, u3 = EDGES[k, 0], EDGES[k, 1], EDGES[k, 2], EDGES[k, 3]
+                if (u0 and not pa) or (u1 and not na) or (u2 and not pb) or (u3 and not nb):
+                    out[i, j + 1, k] = 0.0  # an edge beyond an open contour's end: never used
+                    continue
+                out[i, j + 1, k] = bend_work(
+                    abx if u0 else 0.0, aby if u0 else 0.0, afx if u1 else 0.0, afy if u1 else 0.0,
+                    bbx if u2 else 0.0, bby if u2 else 0.0, bfx if u3 else 0.0, bfy if u3 else 0.0, p,
+                )  # fmt: skip
         for k in range(5):
             out[i, 0, k] = out[i, n, k]
     return OK

@@ -205,12 +205,13 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     if any(st != K.OK for st in statuses):  # pragma: no cover - shapes are built right above
         raise CorrespondenceError(f"bend_tables failed with status {statuses}")
     if not closed:
-        # tables needing A's backward edge (0-3) or forward edge (0, 1, 3, 4), B's backward
-        # edge (0, 1, 2, 4; column 1 is B's vertex 0) or forward edge (0, 2, 3, 4)
-        bend[0, :, [0, 1, 2, 3]] = 0.0
-        bend[m - 1, :, [0, 1, 3, 4]] = 0.0
-        bend[:, 1, [0, 1, 2, 4]] = 0.0
-        bend[:, n, [0, 2, 3, 4]] = 0.0
+        # the tables that see an edge beyond an end (K.EDGES): A's first vertex has no
+        # backward edge, its last no forward one; likewise B's (columns 1 and n)
+        a_back, a_fwd, b_back, b_fwd = (np.flatnonzero(K.EDGES[:, e]) for e in range(4))
+        bend[0, :, a_back] = 0.0
+        bend[m - 1, :, a_fwd] = 0.0
+        bend[:, 1, b_back] = 0.0
+        bend[:, n, b_fwd] = 0.0
         bend[:, 0] = bend[:, n]
     rows, cols = _zero_edge_neighbours(la, closed), _zero_edge_neighbours(lb, closed)
     if rows.any() or cols.any():
