@@ -207,7 +207,7 @@ def test_threaded_start_search_matches_the_sequential_one(n: int, monkeypatch) -
 def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
     """The kernel reports, rather than reads past, buffers too small for the band and
     bands whose edges go backwards (its sentinel scheme needs them monotone)."""
-    from vecblend.correspondence.cyclic import Lattice
+    from vecblend.correspondence.cyclic import Lattice, Record
     from vecblend.correspondence.work import prepare
 
     rng = np.random.default_rng(5)
@@ -216,11 +216,12 @@ def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
     lo, hi = lat.full_band(3)
     assert lat.run(3, lo, hi, -1) is not None
 
-    def status(cost=lat.cost, back=lat.back, lo=lo, hi=hi) -> int:
+    def status(cost=lat.cost, back=lat.back, lo=lo, hi=hi, path=lat.path, jl=3, jh=-1, rec=None, first=-1) -> int:
         p = prep
+        rec = rec or Record(np.empty(0), np.empty((0, 1), dtype=np.int64), np.empty((0, 1), dtype=np.int64))
         return K.lattice_path(
-            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, True, 3, lat.rows, p.n + 1,
-            lo, hi, -1, cost, back, lat.path, lat.result,
+            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, True, lat.rows, p.n + 1, first, jl, jh, lo, hi,
+            lat.colb, cost, back, path, rec.est, rec.blo, rec.bhi, lat.stack, lat.result,
         )  # fmt: skip
 
     assert status() == K.OK
@@ -232,12 +233,17 @@ def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
     off = lo.copy()
     off[0] = 4  # the start column lies outside row 0's band
     assert status(lo=off) == K.NO_PATH
-    p = prep  # a path buffer too short for the longest path
-    short = np.empty((lat.rows, 2), dtype=np.int64)
-    assert K.lattice_path(
-        p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, True, 3, lat.rows, p.n + 1,
-        lo, hi, -1, lat.cost, lat.back, short, lat.result,
-    ) == K.BAD_INPUT  # fmt: skip
+    # a path buffer too short for the longest path
+    assert status(path=np.empty((lat.rows, 2), dtype=np.int64)) == K.BAD_INPUT
+    # start estimates: only recorded, closed, free-start searches, inside the record
+    n = prep.n
+    rec = Record.empty(n + 1, lat.rows)
+    assert lat.run(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64), -1, rec)
+    rec.est[n], rec.blo[n], rec.bhi[n] = rec.est[0], rec.blo[0] + n, rec.bhi[0] + n
+    assert status(jl=0, jh=n, rec=rec) == K.OK and np.isfinite(rec.est).all()
+    assert status(jl=0, jh=prep.n) == K.BAD_INPUT  # nowhere to record
+    assert status(jl=0, jh=prep.n + 1, rec=rec) == K.BAD_INPUT
+    assert status(jl=0, jh=prep.n, rec=rec, first=0) == K.BAD_INPUT
 
 
 def _correspond_large_pair(queue) -> None:

@@ -288,11 +288,11 @@ def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, t
 
 
 @njit(
-    "int64(float64[:, ::1], float64[:, ::1], float64[::1], int64, int64, float64[:, :, ::1])",
+    "int64(float64[:, ::1], float64[:, ::1], float64[::1], int64, int64, float64[:, :, ::1], int64[::1], float64[:, ::1])",
     cache=True,
     nogil=True,
 )
-def bend_tables(ea, eb_, p, i0, i1, out):
+def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
     """Fill rows ``i0 <= i < i1`` of the bending tables of a closed pair: ``out[i, j + 1, k]``
     is the bending work of vertex pair (i, j) for the direction pair of table k (see
     ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag),
@@ -302,7 +302,8 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     division a node, for every start. Column 0 repeats column n, so that ``out[i, j]`` is
     pair (i, j - 1 mod n) and the search reads both neighbours of a column without
     wrapping; the six numbers of a pair sit side by side, as the search reads them. Rows
-    may be filled by several threads.
+    may be filled by several threads, each with its own scratch ``hard`` (n) and ``gs``
+    (3, n).
 
     ``ea``, ``eb_`` describe each polygon's vertices (see ``work.edge_table``): the
     directions of the backward and forward edges, those edges as vectors, their squared
@@ -317,14 +318,13 @@ def bend_tables(ea, eb_, p, i0, i1, out):
     n = eb_.shape[1]
     if ea.shape[0] != 9 or eb_.shape[0] != 9 or out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6:
         return BAD_INPUT
-    if i0 < 0 or i1 > m or p.shape[0] != 8:
+    if i0 < 0 or i1 > m or p.shape[0] != 8 or hard.shape[0] < n or gs.shape[0] != 3 or gs.shape[1] < n:
         return BAD_INPUT
     kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
     pbb, pfb = eb_[0], eb_[1]
     vb = eb_[2:6]
     nb1, nf1, lfb = eb_[6], eb_[7], eb_[8]
-    hard = np.empty(n, dtype=np.int64)  # per row: the entries to finish one by one
-    gs = np.empty((3, n))  # and their extremum polynomials
+    # per row, in hard and gs: the entries to finish one by one, and their extremum polynomials
     for i in range(i0, i1):
         b0x, b0y, f0x, f0y = ea[2, i], ea[3, i], ea[4, i], ea[5, i]
         nb0 = ea[6, i]
@@ -424,53 +424,70 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
 
 @njit(
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[::1],"
-    " float64[:, :, ::1], float64[::1], boolean, int64, int64, int64, int64[::1], int64[::1],"
-    " int64, float64[:, :, ::1], uint8[:, ::1], int64[:, ::1], float64[::1])",
+    " float64[:, :, ::1], float64[::1], boolean, int64, int64, int64, int64, int64, int64[::1], int64[::1],"
+    " float64[:, ::1], float64[:, :, ::1], uint8[:, ::1], int64[:, ::1], float64[::1], int64[:, ::1],"
+    " int64[:, ::1], int64[:, ::1], float64[::1])",
     cache=True,
     nogil=True,
 )
-def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi, first, cost, back, path, result):
-    """Least-work lattice path from node (0, c0) to (rows - 1, c0 + cols - 1).
+def lattice_path(
+    ax, ay, bx, by, la, lb, bend, p, closed, rows, cols, first, jl0, jh0, lo, hi, colb, cost, back, path, est, blo,
+    bhi, stack, result,
+):  # fmt: skip
+    """Least-work lattice paths: one search, or Maes' divide and conquer over start columns.
 
-    Row r is A vertex ``r mod m``, column c is B vertex ``c mod n`` (columns may run up to
-    2n for closed contours: the doubled grid of the cyclic search). Only columns
-    ``lo[r] <= c <= hi[r]`` are used; ``lo`` and ``hi`` must not decrease with r (every
-    band built from monotone paths or pins is so). ``bend`` is in the column-shifted
-    layout of :func:`bend_tables`. For closed contours the first step is forced to
-    direction ``first`` (0, 1, 2), or free with ``first = -1`` (the closing bend is then
-    left out: an estimate for the start search); the bending work at the start node is
-    added at the end, when the last step is known.
+    One kernel for both on purpose: the search loop is most of the compiled code, and a
+    second kernel calling it would have numba optimise it all over again (a second or more
+    of every user's first morph).
 
-    ``cost`` is a work buffer ``(2, W, 4)`` with W at least the last column + 2: for the
-    previous and the current row, the work of the best path into each node per arriving
-    state (0 diagonal, 1 A alone, 2 B alone) and the squared vertex distance, column c in
-    slot c + 1. ``back`` (at least ``(rows, last column + 1)``) packs each node's three
-    back-pointers into one byte, two bits per state. Writes the path's nodes into
-    ``path`` (k, 2), from the end node back to the start, and returns the status;
-    ``result[0]`` is the work and ``result[1]`` the number of nodes.
+    **One search** (``jh0 < 0``): the least-work path from node (0, c0) with ``c0 = jl0`` to
+    (rows - 1, c0 + cols - 1). Row r is A vertex ``r mod m``, column c is B vertex
+    ``c mod n`` (columns may run up to 2n for closed contours: the doubled grid of the
+    cyclic search). Only columns ``lo[r] <= c <= hi[r]`` are used; ``lo`` and ``hi`` must
+    not decrease with r (every band built from monotone paths or pins is so). For closed
+    contours the first step is forced to direction ``first`` (0, 1, 2), or free with
+    ``first = -1`` (the closing bend is then left out: an estimate for the start search);
+    the bending work at the start node is added at the end, when the last step is known.
+    Writes the path's nodes into ``path`` (k, 2), from the end node back to the start;
+    ``result[0]`` is the work and ``result[1]`` the number of nodes. When ``est`` is not
+    empty the search is also recorded: ``est[c0]`` its work, ``blo[c0, r]`` and
+    ``bhi[c0, r]`` the path's first and last column in each row.
+
+    **Start estimates** (``jh0 >= 0``, closed contours, ``first = -1``): every start
+    column ``jl0 < c < jh0``, recorded as above. The path from start c lies between those
+    of its neighbours (optimal paths do not cross), so start ``mid`` of an interval is
+    searched only inside the band their paths bound; needs ``blo``/``bhi`` of jl0 and jh0.
+    ``lo``, ``hi`` are then scratch, and ``stack`` (at least (n + 2, 2)) holds the
+    intervals still to do. Intervals that do not overlap may be filled by different
+    threads, each with its own buffers.
+
+    ``bend`` is in the column-shifted layout of :func:`bend_tables`; ``colb`` (n, 4) is
+    scratch. ``cost`` is a work buffer ``(2, W, 4)`` with W at least the last column + 2:
+    for the previous and the current row, the work of the best path into each node per
+    arriving state (0 diagonal, 1 A alone, 2 B alone) and the squared vertex distance,
+    column c in slot c + 1. ``back`` (at least ``(rows, last column + 1)``) packs each
+    node's three back-pointers into one byte, two bits per state.
     """
     m = ax.shape[0]
     n = bx.shape[0]
     inf = np.inf
-    c_end = c0 + cols - 1
-    if lo[0] > c0 or hi[0] < c0 or lo[rows - 1] > c_end or hi[rows - 1] < c_end:
-        return NO_PATH
+    maes = jh0 >= 0
+    record = est.shape[0] > 0
     # numba does not check bounds: every size the loops rely on is checked here
     if (
-        cost.shape[0] != 2 or cost.shape[2] != 4 or cost.shape[1] < c_end + 2 or c_end > 2 * n or c0 < 0
-        or back.shape[0] < rows or back.shape[1] <= c_end or path.shape[0] < rows + cols - 1 or path.shape[1] != 2
-        or bend.shape[0] != m or bend.shape[1] != n + 1 or bend.shape[2] != 6 or la.shape[0] != m
-        or lb.shape[0] != n or ay.shape[0] != m or by.shape[0] != n or lo.shape[0] < rows or hi.shape[0] < rows
-        or p.shape[0] != 8 or result.shape[0] < 2 or rows < 1 or rows > m + 1
+        cost.shape[0] != 2 or cost.shape[2] != 4 or back.shape[0] < rows or path.shape[0] < rows + cols - 1
+        or path.shape[1] != 2 or bend.shape[0] != m or bend.shape[1] != n + 1 or bend.shape[2] != 6
+        or la.shape[0] != m or lb.shape[0] != n or ay.shape[0] != m or by.shape[0] != n or lo.shape[0] < rows
+        or hi.shape[0] < rows or p.shape[0] != 8 or result.shape[0] < 2 or rows < 1 or rows > m + 1
+        or colb.shape[0] != n or colb.shape[1] != 4 or cols < 1 or jl0 < 0
+        or (record and (blo.shape[0] != est.shape[0] or bhi.shape[0] != est.shape[0] or blo.shape[1] < rows
+                        or bhi.shape[1] < rows))
+        or (maes and (not closed or first >= 0 or not record or jh0 >= est.shape[0] or stack.shape[1] != 2))
     ):  # fmt: skip
         return BAD_INPUT
-    for r in range(1, rows):
-        if lo[r] < lo[r - 1] or hi[r] < hi[r - 1]:
-            return BAD_INPUT
     kd = 0.25 * p[K_D]
     # per B vertex j, side by side (few base pointers keep the loop out of the stack):
     # its position, and the length and collapse work of the edge arriving at it
-    colb = np.empty((n, 4))
     for j in range(n):
         colb[j, 0] = bx[j]
         colb[j, 1] = by[j]
@@ -481,192 +498,175 @@ def lattice_path(ax, ay, bx, by, la, lb, bend, p, closed, c0, rows, cols, lo, hi
     s_diag = inf if forced and first != 0 else 0.0
     s_a = inf if forced and first != 1 else 0.0
     s_b = inf if forced and first != 2 else 0.0
-    p_lo = 0
-    p_hi = -1
-    for r in range(rows):
-        i = r if r < m else r - m
-        pi = i - 1 if i > 0 else m - 1
-        c_lo = max(lo[r], c0)
-        c_hi = min(hi[r], c_end)  # a column past the end node never reaches it
-        # row buffers by index, not as views: a view costs two atomic reference counts,
-        # which in the narrow bands of the start search is most of a row's time
-        cb = r & 1
-        pb = 1 - cb
-        # the previous row holds no path outside [p_lo, p_hi]: read as infinite work
-        # (and a finite distance, which the step work multiplies)
-        if r > 0:
-            for q in range(c_lo, min(p_lo + 1, c_hi + 2)):
-                cost[pb, q, 0] = inf
-                cost[pb, q, 1] = inf
-                cost[pb, q, 2] = inf
-                cost[pb, q, 3] = 0.0
-            for q in range(max(p_hi + 2, c_lo), c_hi + 2):
-                cost[pb, q, 0] = inf
-                cost[pb, q, 1] = inf
-                cost[pb, q, 2] = inf
-                cost[pb, q, 3] = 0.0
-        la_p = la[pi]
-        coll_ap = stretch_work(la_p, 0.0, p)
-        axi = ax[i]
-        ayi = ay[i]
-        # the node left of the band: no path
-        h0 = inf
-        h1 = inf
-        h2 = inf
-        j = c_lo % n
-        for c in range(c_lo, c_hi + 1):
-            q = c + 1
-            dx = axi - colb[j, 0]
-            dy = ayi - colb[j, 1]
-            d2 = dx * dx + dy * dy
-            cost[cb, q, 3] = d2
-            l1 = colb[j, 2]
-            if r == 0:
-                # only B-alone steps, from the start node
-                w0 = inf
-                w1 = inf
-                if c == c0:
-                    w2 = inf
-                else:
-                    w2 = (s_b if c == c0 + 1 else h2) + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
-                    back[r, c] = (3 if c == c0 + 1 else 2) << 4
-            else:
-                # diagonal from (r-1, c-1): edge pi of A matches edge j-1 of B
-                step = bend[pi, j, 5] + kd * (la_p + l1) * (d2 + cost[pb, q - 1, 3])
-                if r == 1 and c == c0 + 1:
-                    w0 = s_diag + step
-                    g0 = 3
-                else:
-                    v, g0 = _pick3(
-                        cost[pb, q - 1, 0] + bend[pi, j, 0],
-                        cost[pb, q - 1, 1] + bend[pi, j, 3],
-                        cost[pb, q - 1, 2] + bend[pi, j, 4],
-                    )
-                    w0 = v + step
-                # A alone from (r-1, c): edge pi of A collapses onto vertex j of B
-                step = coll_ap + kd * la_p * (d2 + cost[pb, q, 3])
-                if r == 1 and c == c0:
-                    w1 = s_a + step
-                    g1 = 3
-                else:
-                    v, g1 = _pick3(cost[pb, q, 0] + bend[pi, j + 1, 1], cost[pb, q, 1], cost[pb, q, 2])
-                    w1 = v + step
-                # B alone from (r, c-1): edge j-1 of B collapses onto vertex i of A
-                if c > c_lo:
-                    v, g2 = _pick3(h0 + bend[i, j, 2], h1, h2)
-                    w2 = v + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
-                else:
-                    w2 = inf
-                    g2 = 0
-                back[r, c] = g0 | (g1 << 2) | (g2 << 4)
-            cost[cb, q, 0] = w0
-            cost[cb, q, 1] = w1
-            cost[cb, q, 2] = w2
-            h0, h1, h2 = w0, w1, w2
-            j += 1
-            if j == n:
-                j = 0
-        p_lo = c_lo
-        p_hi = c_hi
-    # the end node
-    best = inf
-    sbest = -1
-    last = cost[(rows - 1) & 1]
-    for s in range(3):
-        v = last[c_end + 1, s]
-        if v == inf:
-            continue
-        if forced:
-            k = COMBO[s, first]
-            if k >= 0:
-                v += bend[0, c0 % n + 1, k]
-        if v < best:
-            best = v
-            sbest = s
-    if sbest < 0:
-        return NO_PATH
-    # trace back
-    k = 0
-    r, c, s = rows - 1, c_end, sbest
+    top = 0
+    jl = jh = 0
+    if maes:
+        stack[0, 0] = jl0
+        stack[0, 1] = jh0
+        top = 1
     while True:
-        if k >= path.shape[0] or r < 0 or c < c0:  # pragma: no cover - a broken back-pointer
-            return BAD_INPUT
-        path[k, 0] = r
-        path[k, 1] = c
-        k += 1
-        if r == 0 and c == c0:
-            break
-        sp = (back[r, c] >> (2 * s)) & 3
-        if s == 0:
-            r, c = r - 1, c - 1
-        elif s == 1:
-            r = r - 1
+        if maes:
+            if top == 0:
+                break
+            top -= 1
+            jl = stack[top, 0]
+            jh = stack[top, 1]
+            if jh - jl <= 1:
+                continue
+            c0 = (jl + jh) // 2
+            for r in range(rows):
+                lo[r] = blo[jl, r]
+                hi[r] = bhi[jh, r]
         else:
-            c = c - 1
-        s = sp
-    result[0] = best
-    result[1] = k
-    return OK
-
-
-@njit(
-    "int64(float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[::1],"
-    " float64[:, :, ::1], float64[::1], int64, int64, float64[:, :, ::1], uint8[:, ::1], int64[:, ::1],"
-    " float64[::1], int64[:, ::1], int64[:, ::1])",
-    cache=True,
-    nogil=True,
-)
-def start_estimates(ax, ay, bx, by, la, lb, bend, p, jl0, jh0, cost, back, path, est, blo, bhi):
-    """Maes' divide and conquer over the start columns ``jl0 < c < jh0`` of a closed search.
-
-    The path from start c lies between those of its neighbours (optimal paths do not
-    cross), so start ``mid`` of an interval is searched only inside the band their paths
-    bound. Needs ``blo[c]``, ``bhi[c]`` (a path's column range per row) for c = jl0 and
-    jh0; fills ``est[c]`` with each start's work (closing bend left out) and ``blo[c]``,
-    ``bhi[c]`` for the starts between. Intervals that do not overlap may be filled by
-    different threads, each with its own ``cost``, ``back`` and ``path`` buffers.
-    """
-    m = ax.shape[0]
-    n = bx.shape[0]
-    rows = m + 1
-    if (
-        jl0 < 0 or jh0 > n or blo.shape[0] != n + 1 or bhi.shape[0] != n + 1 or blo.shape[1] != rows
-        or bhi.shape[1] != rows or est.shape[0] != n + 1
-    ):  # fmt: skip
-        return BAD_INPUT
-    result = np.empty(2)
-    lo = np.empty(rows, dtype=np.int64)
-    hi = np.empty(rows, dtype=np.int64)
-    stack = np.empty((2 * n + 4, 2), dtype=np.int64)
-    stack[0, 0] = jl0
-    stack[0, 1] = jh0
-    top = 1
-    while top > 0:
-        top -= 1
-        jl = stack[top, 0]
-        jh = stack[top, 1]
-        if jh - jl <= 1:
-            continue
-        mid = (jl + jh) // 2
+            c0 = jl0
+        c_end = c0 + cols - 1
+        if c_end > 2 * n or cost.shape[1] < c_end + 2 or back.shape[1] <= c_end or (record and c0 >= est.shape[0]):
+            return BAD_INPUT
+        if lo[0] > c0 or hi[0] < c0 or lo[rows - 1] > c_end or hi[rows - 1] < c_end:
+            return NO_PATH
+        for r in range(1, rows):
+            if lo[r] < lo[r - 1] or hi[r] < hi[r - 1]:
+                return BAD_INPUT
+        p_lo = 0
+        p_hi = -1
         for r in range(rows):
-            lo[r] = blo[jl, r]
-            hi[r] = bhi[jh, r]
-        status = lattice_path(ax, ay, bx, by, la, lb, bend, p, True, mid, rows, n + 1, lo, hi, -1, cost, back, path, result)
-        if status != OK:
-            return status
-        est[mid] = result[0]
-        k = int(result[1])
-        for r in range(rows):
-            blo[mid, r] = 2 * n + 1
-            bhi[mid, r] = -1
-        for q in range(k):
-            r = path[q, 0]
-            c = path[q, 1]
-            blo[mid, r] = min(blo[mid, r], c)
-            bhi[mid, r] = max(bhi[mid, r], c)
+            i = r if r < m else r - m
+            pi = i - 1 if i > 0 else m - 1
+            c_lo = max(lo[r], c0)
+            c_hi = min(hi[r], c_end)  # a column past the end node never reaches it
+            # row buffers by index, not as views: a view costs two atomic reference counts,
+            # which in the narrow bands of the start search is most of a row's time
+            cb = r & 1
+            pb = 1 - cb
+            # the previous row holds no path outside [p_lo, p_hi]: read as infinite work
+            # (and a finite distance, which the step work multiplies)
+            if r > 0:
+                for q in range(c_lo, min(p_lo + 1, c_hi + 2)):
+                    cost[pb, q, 0] = inf
+                    cost[pb, q, 1] = inf
+                    cost[pb, q, 2] = inf
+                    cost[pb, q, 3] = 0.0
+                for q in range(max(p_hi + 2, c_lo), c_hi + 2):
+                    cost[pb, q, 0] = inf
+                    cost[pb, q, 1] = inf
+                    cost[pb, q, 2] = inf
+                    cost[pb, q, 3] = 0.0
+            la_p = la[pi]
+            coll_ap = stretch_work(la_p, 0.0, p)
+            axi = ax[i]
+            ayi = ay[i]
+            # the node left of the band: no path
+            h0 = inf
+            h1 = inf
+            h2 = inf
+            j = c_lo % n
+            for c in range(c_lo, c_hi + 1):
+                q = c + 1
+                dx = axi - colb[j, 0]
+                dy = ayi - colb[j, 1]
+                d2 = dx * dx + dy * dy
+                cost[cb, q, 3] = d2
+                l1 = colb[j, 2]
+                if r == 0:
+                    # only B-alone steps, from the start node
+                    w0 = inf
+                    w1 = inf
+                    if c == c0:
+                        w2 = inf
+                    else:
+                        w2 = (s_b if c == c0 + 1 else h2) + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
+                        back[r, c] = (3 if c == c0 + 1 else 2) << 4
+                else:
+                    # diagonal from (r-1, c-1): edge pi of A matches edge j-1 of B
+                    step = bend[pi, j, 5] + kd * (la_p + l1) * (d2 + cost[pb, q - 1, 3])
+                    if r == 1 and c == c0 + 1:
+                        w0 = s_diag + step
+                        g0 = 3
+                    else:
+                        v, g0 = _pick3(
+                            cost[pb, q - 1, 0] + bend[pi, j, 0],
+                            cost[pb, q - 1, 1] + bend[pi, j, 3],
+                            cost[pb, q - 1, 2] + bend[pi, j, 4],
+                        )
+                        w0 = v + step
+                    # A alone from (r-1, c): edge pi of A collapses onto vertex j of B
+                    step = coll_ap + kd * la_p * (d2 + cost[pb, q, 3])
+                    if r == 1 and c == c0:
+                        w1 = s_a + step
+                        g1 = 3
+                    else:
+                        v, g1 = _pick3(cost[pb, q, 0] + bend[pi, j + 1, 1], cost[pb, q, 1], cost[pb, q, 2])
+                        w1 = v + step
+                    # B alone from (r, c-1): edge j-1 of B collapses onto vertex i of A
+                    if c > c_lo:
+                        v, g2 = _pick3(h0 + bend[i, j, 2], h1, h2)
+                        w2 = v + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
+                    else:
+                        w2 = inf
+                        g2 = 0
+                    back[r, c] = g0 | (g1 << 2) | (g2 << 4)
+                cost[cb, q, 0] = w0
+                cost[cb, q, 1] = w1
+                cost[cb, q, 2] = w2
+                h0, h1, h2 = w0, w1, w2
+                j += 1
+                if j == n:
+                    j = 0
+            p_lo = c_lo
+            p_hi = c_hi
+        # the end node
+        best = inf
+        sbest = -1
+        last = (rows - 1) & 1
+        for s in range(3):
+            v = cost[last, c_end + 1, s]
+            if v == inf:
+                continue
+            if forced:
+                k = COMBO[s, first]
+                if k >= 0:
+                    v += bend[0, c0 % n + 1, k]
+            if v < best:
+                best = v
+                sbest = s
+        if sbest < 0:
+            return NO_PATH
+        # trace back (within a row the columns come largest first)
+        k = 0
+        r, c, s = rows - 1, c_end, sbest
+        prev_r = -1
+        while True:
+            if k >= path.shape[0] or r < 0 or c < c0:  # pragma: no cover - a broken back-pointer
+                return BAD_INPUT
+            path[k, 0] = r
+            path[k, 1] = c
+            k += 1
+            if record:
+                if r != prev_r:
+                    bhi[c0, r] = c
+                    prev_r = r
+                blo[c0, r] = c
+            if r == 0 and c == c0:
+                break
+            sp = (back[r, c] >> (2 * s)) & 3
+            if s == 0:
+                r, c = r - 1, c - 1
+            elif s == 1:
+                r = r - 1
+            else:
+                c = c - 1
+            s = sp
+        result[0] = best
+        result[1] = k
+        if record:
+            est[c0] = best
+        if not maes:
+            break
+        if top + 2 > stack.shape[0]:
+            return BAD_INPUT
         stack[top, 0] = jl
-        stack[top, 1] = mid
-        stack[top + 1, 0] = mid
+        stack[top, 1] = c0
+        stack[top + 1, 0] = c0
         stack[top + 1, 1] = jh
         top += 2
     return OK

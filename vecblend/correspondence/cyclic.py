@@ -34,12 +34,20 @@ class Path:
     nodes: NDArray[np.int64]  # (k, 2) rows and (doubled-grid) columns
     cost: float
 
-    def row_bounds(self, rows: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
-        lo = np.full(rows, np.iinfo(np.int64).max, dtype=np.int64)
-        hi = np.full(rows, -1, dtype=np.int64)
-        np.minimum.at(lo, self.nodes[:, 0], self.nodes[:, 1])
-        np.maximum.at(hi, self.nodes[:, 0], self.nodes[:, 1])
-        return lo, hi
+
+@dataclass
+class Record:
+    """Per start column of a closed search: the estimated work (``est``) and the first and
+    last column of each row on its path (``blo``, ``bhi``), the band its neighbours'
+    searches stay in."""
+
+    est: NDArray[np.float64]
+    blo: NDArray[np.int64]
+    bhi: NDArray[np.int64]
+
+    @classmethod
+    def empty(cls, starts: int, rows: int) -> Record:
+        return cls(np.empty(starts), np.empty((starts, rows), dtype=np.int64), np.empty((starts, rows), dtype=np.int64))
 
 
 class Lattice:
@@ -48,19 +56,29 @@ class Lattice:
     def __init__(self, prep: Prepared, doubled: bool):
         self.prep = prep
         self.rows = prep.m + 1 if prep.closed else prep.m
-        self.width = (2 * prep.n + 1) if doubled else (prep.n + 1 if prep.closed else prep.n)
+        self.cols = prep.n + 1 if prep.closed else prep.n  # columns a path spans
+        self.width = (2 * prep.n + 1) if doubled else self.cols
         self.cost = np.empty((2, self.width + 1, 4))  # two rows: work per state, distance
         self.back = np.zeros((self.rows, self.width), dtype=np.uint8)  # packed back-pointers
         self.path = np.empty((self.rows + self.width, 2), dtype=np.int64)
         self.result = np.empty(2)
+        self.colb = np.empty((prep.n, 4))
+        self.lo = np.empty(self.rows, dtype=np.int64)  # bands, for the start estimates
+        self.hi = np.empty(self.rows, dtype=np.int64)
+        self.stack = np.empty((prep.n + 2, 2), dtype=np.int64)
 
-    def run(self, c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64], first: int) -> Path | None:
+    def _kernel(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None) -> int:
         p = self.prep
-        cols = p.n + 1 if p.closed else p.n
-        status = K.lattice_path(
-            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, p.closed, c0, self.rows, cols,
-            lo, hi, first, self.cost, self.back, self.path, self.result,
+        rec = rec or _NO_RECORD
+        return K.lattice_path(
+            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, p.closed, self.rows, self.cols, first, jl, jh, lo, hi,
+            self.colb, self.cost, self.back, self.path, rec.est, rec.blo, rec.bhi, self.stack, self.result,
         )  # fmt: skip
+
+    def run(self, c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64], first: int, rec: Record | None = None) -> Path | None:
+        """The best path from start column c0 inside the band ``lo``..``hi``; recorded in
+        ``rec`` when given."""
+        status = self._kernel(first, c0, -1, lo, hi, rec)
         if status == K.NO_PATH:
             return None
         if status != K.OK:  # pragma: no cover
@@ -68,9 +86,13 @@ class Lattice:
         k = int(self.result[1])
         return Path(self.path[:k][::-1].copy(), float(self.result[0]))  # the kernel writes it end first
 
+    def estimates(self, jl: int, jh: int, rec: Record) -> int:
+        """Maes' divide and conquer over the start columns strictly between jl and jh
+        (both recorded already); returns the kernel's status."""
+        return self._kernel(-1, jl, jh, self.lo, self.hi, rec)
+
     def full_band(self, c0: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
-        cols = self.prep.n + 1 if self.prep.closed else self.prep.n
-        return (np.full(self.rows, c0, dtype=np.int64), np.full(self.rows, c0 + cols - 1, dtype=np.int64))
+        return (np.full(self.rows, c0, dtype=np.int64), np.full(self.rows, c0 + self.cols - 1, dtype=np.int64))
 
     def exact_closed(self, c0: int, lo=None, hi=None) -> Path | None:
         """The best closed path from start column c0, the closing bend included."""
@@ -82,6 +104,9 @@ class Lattice:
             if path is not None and (best is None or path.cost < best.cost):
                 best = path
         return best
+
+
+_NO_RECORD = Record(np.empty(0), np.empty((0, 1), dtype=np.int64), np.empty((0, 1), dtype=np.int64))
 
 
 def search_open(prep: Prepared, lo=None, hi=None) -> Path:
@@ -112,44 +137,34 @@ def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) 
     the first two levels the two halves are independent: large ones run in two threads."""
     n = prep.n
     lat = Lattice(prep, doubled=True)
-    est = np.empty(n + 1)
-    blo = np.empty((n + 1, lat.rows), dtype=np.int64)
-    bhi = np.empty((n + 1, lat.rows), dtype=np.int64)
+    rec = Record.empty(n + 1, lat.rows)
 
-    def record(c0: int, path: Path | None) -> None:
-        if path is None:  # pragma: no cover - the band always holds a path
+    def search(c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64]) -> None:
+        if lat.run(c0, lo, hi, -1, rec) is None:  # pragma: no cover - the band always holds a path
             raise CorrespondenceError(f"no lattice path from start column {c0}")
-        est[c0] = path.cost
-        blo[c0], bhi[c0] = path.row_bounds(lat.rows)
 
     # start 0 over the whole doubled grid; start n is the same path shifted by n
-    record(0, lat.run(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64), -1))
-    est[n], blo[n], bhi[n] = est[0], blo[0] + n, bhi[0] + n
+    search(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64))
+    rec.est[n], rec.blo[n], rec.bhi[n] = rec.est[0], rec.blo[0] + n, rec.bhi[0] + n
     halves = [(0, n)]
     if n >= 4:
         mid = n // 2
-        record(mid, lat.run(mid, blo[0].copy(), bhi[n].copy(), -1))
+        search(mid, rec.blo[0], rec.bhi[n])
         halves = [(0, mid), (mid, n)]
-
-    def fill(jl: int, jh: int, buf: Lattice) -> int:
-        p = prep
-        return K.start_estimates(
-            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, jl, jh, buf.cost, buf.back, buf.path, est, blo, bhi
-        )
-
     if len(halves) == 2 and prep.m * n >= config.THREADED_ENTRIES:
-        statuses = list(thread_pool().map(fill, *zip(*halves), (lat, Lattice(prep, doubled=True))))
+        work = (lat, Lattice(prep, doubled=True))
+        statuses = list(thread_pool().map(lambda h, buf: buf.estimates(*h, rec), halves, work))
     else:
-        statuses = [fill(jl, jh, lat) for jl, jh in halves]
+        statuses = [lat.estimates(jl, jh, rec) for jl, jh in halves]
     if any(st != K.OK for st in statuses):  # pragma: no cover - the band always holds a path
-        raise CorrespondenceError(f"start_estimates failed with status {statuses}")
+        raise CorrespondenceError(f"start estimates failed with status {statuses}")
     best = None
-    for c0 in np.argsort(est[:n], kind="stable")[: max(1, candidates)]:
+    for c0 in np.argsort(rec.est[:n], kind="stable")[: max(1, candidates)]:
         c0 = int(c0)
         if c0 == 0:
             c0 = n  # start column n is B's vertex 0 too, and has neighbours on both sides
-        right = bhi[c0 + 1] if c0 + 1 <= n else np.minimum(bhi[1] + n, 2 * n)
-        path = lat.exact_closed(c0, blo[c0 - 1].copy(), np.ascontiguousarray(right))
+        right = rec.bhi[c0 + 1] if c0 + 1 <= n else np.minimum(rec.bhi[1] + n, 2 * n)
+        path = lat.exact_closed(c0, rec.blo[c0 - 1], np.ascontiguousarray(right))
         if path is not None and (best is None or path.cost < best.cost):
             best = path
     assert best is not None

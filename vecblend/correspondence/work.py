@@ -195,8 +195,8 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     bend = np.empty((m, n + 1, 6))  # five bending tables and the diagonal stretching work
     ea, eb = edge_table(ax, ay), edge_table(bx, by)
 
-    def fill(i0: int, i1: int) -> int:
-        return K.bend_tables(ea, eb, p, i0, i1, bend)
+    def fill(i0: int, i1: int) -> int:  # scratch of its own: rows may be filled by two threads
+        return K.bend_tables(ea, eb, p, i0, i1, bend, np.empty(n, dtype=np.int64), np.empty((3, n)))
 
     if m * n >= config.THREADED_ENTRIES and m >= 2:
         statuses = list(thread_pool().map(fill, (0, m // 2), (m // 2, m)))
