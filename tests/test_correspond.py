@@ -117,6 +117,54 @@ def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, threa
                 assert fast[i, j + 1, 5] == pytest.approx(naive.stretch(la[i], lb[j], params), rel=1e-12, abs=1e-15)
 
 
+finite = st.floats(allow_nan=False, allow_infinity=False, min_value=-1e150, max_value=1e150)
+
+
+def _ulps_apart(got: float, want: float) -> float:
+    return abs(got - want) / math.ulp(abs(want)) if want != 0.0 else (0.0 if got == 0.0 else math.inf)
+
+
+@given(finite, finite)
+@settings(max_examples=2000, deadline=None)
+def test_own_arctangent_matches_the_c_library(y: float, x: float) -> None:
+    """The bend tables' arctangent against math.atan2: within 4 ulp, signed zeros alike."""
+    got, want = K._atan2(y, x), math.atan2(y, x)
+    assert _ulps_apart(got, want) <= 4, (y, x, got, want)
+    assert math.copysign(1.0, got) == math.copysign(1.0, want)
+
+
+def test_own_arctangent_on_every_octant_and_its_edges() -> None:
+    rng = np.random.default_rng(3)
+    angles = np.concatenate([rng.uniform(-math.pi, math.pi, 20000), np.arange(-8, 9) * math.pi / 8])
+    radii = 10.0 ** rng.uniform(-30, 30, angles.size)
+    worst = max(_ulps_apart(K._atan2(r * math.sin(a), r * math.cos(a)), math.atan2(r * math.sin(a), r * math.cos(a)))
+                for a, r in zip(angles, radii))  # fmt: skip
+    assert worst <= 4
+    for y, x in ((0.0, 0.0), (-0.0, 0.0), (0.0, -0.0), (-0.0, -0.0), (1.0, 0.0), (-1.0, -0.0), (0.0, -2.0)):
+        got = K._atan2(y, x)
+        assert got == math.atan2(y, x) and math.copysign(1.0, got) == math.copysign(1.0, math.atan2(y, x))
+
+
+@given(finite, finite, finite)
+@settings(max_examples=1000, deadline=None)
+def test_bernstein_roots_are_the_roots_inside_the_unit_interval(g0: float, g1: float, g2: float) -> None:
+    """Every root reported lies in (0, 1) and zeroes the polynomial (relative to its
+    coefficients); where numpy finds a root well inside (0, 1), it is reported."""
+    scale = max(abs(g0), abs(g1), abs(g2))
+    if scale == 0.0 or scale < 1e-100:
+        return
+    g0, g1, g2 = g0 / scale, g1 / scale, g2 / scale
+    r1, r2 = K._bernstein_roots(g0, g1, g2)
+    found = [r for r in (r1, r2) if r <= 1.0]
+    for t in found:
+        assert 0.0 < t < 1.0
+        assert abs(g0 * (1 - t) ** 2 + 2 * g1 * t * (1 - t) + g2 * t * t) <= 1e-9
+    a, h = g0 - 2 * g1 + g2, g0 - g1
+    for t in np.roots([a, -2 * h, g0]) if abs(a) > 1e-6 else ([g0 / (2 * h)] if abs(h) > 1e-6 else []):
+        if abs(np.imag(t)) < 1e-12 and 1e-6 < np.real(t) < 1 - 1e-6 and abs(g1 * g1 - g0 * g2) > 1e-9:
+            assert any(abs(f - np.real(t)) < 1e-6 for f in found), (g0, g1, g2, t, found)
+
+
 def test_bend_examples() -> None:
     p = PURE_1992.vector()  # k_b = 1, the paper's constants
     # the same right angle in both shapes: no work

@@ -30,7 +30,11 @@ for every start pair.
 
 Speed notes: the lattice loop indexes its buffers instead of taking per-row views (a view
 costs two atomic reference counts, most of a row's time in the narrow bands of the start
-search); minima are taken with selects (``_pick3``), since the branches mispredict.
+search), and carries along a row what the next node reads again (the previous row's values
+left of it, the distance of the node to its left); minima are taken with selects
+(``_pick3``), since the branches mispredict. The bend tables' one transcendental, the
+angle at an extremum, uses its own arctangent (``_atan2``): the C library's took a quarter
+of the tables' time.
 """
 
 from __future__ import annotations
@@ -247,13 +251,79 @@ def _bend_of(dtheta, fold, kb, eb, pb):
     return (kb * x * x if eb == 2.0 else kb * _power(x, eb)) + (pb if fold else 0.0)
 
 
+# atan(z) / z as a polynomial in w = z² on [0, tan²(π/8)]: interpolation at the Chebyshev
+# nodes of degree 10, fitted in long double; within 1 ulp of the true arctangent there
+_ATAN_COEFFS = (
+    1.0,
+    -0.33333333333328435,
+    0.19999999998854917,
+    -0.1428571418096795,
+    0.11111106180300058,
+    -0.09090773074263561,
+    0.07689953519624158,
+    -0.0664023432943869,
+    0.05688352075947686,
+    -0.043480620901657205,
+    0.021135509201543855,
+)
+_TAN_PI_8 = math.sqrt(2.0) - 1.0
+
+
+@njit(cache=True, nogil=True)
+def _atan2(y, x):
+    """``math.atan2`` for finite arguments, within 4 ulp (tests/test_correspond.py), and
+    free of the C library's call (three times faster here): the arctangent of the smaller
+    of |x|, |y| over the larger, reduced once by π/4, then put in its octant. Zeros and
+    signed zeros come out as ``math.atan2`` gives them."""
+    ax = abs(x)
+    ay = abs(y)
+    big = max(ax, ay)
+    small = min(ax, ay)
+    mid = small > _TAN_PI_8 * big
+    den = small + big if mid else big
+    z = (small - big if mid else small) / (den if den > 0.0 else 1.0)
+    w = z * z
+    c = _ATAN_COEFFS
+    a = z * (c[0] + w * (c[1] + w * (c[2] + w * (c[3] + w * (c[4] + w * (c[5] + w * (c[6] + w * (c[7] + w * (c[8] + w * (c[9] + w * (c[10]))))))))))) + (0.25 * math.pi if mid else 0.0)
+    a = 0.5 * math.pi - a if ay > ax else a
+    a = math.pi - a if math.copysign(1.0, x) < 0.0 else a
+    return math.copysign(a, y)
+
+
+@njit(cache=True, nogil=True)
+def _bernstein_roots(g0, g1, g2):
+    """The roots strictly inside (0, 1) of g0·(1 − t)² + 2·g1·t(1 − t) + g2·t², 2.0 where
+    there is none. In power form a·t² − 2h·t + g0 with a = g0 − 2g1 + g2, h = g0 − g1, whose
+    discriminant is 4·(g1² − g0·g2); the stable pair of quotients also gives the root of
+    the linear case (a ≈ 0) as g0 / 2h."""
+    r1 = 2.0
+    r2 = 2.0
+    eps = 1e-12
+    a = g0 - 2.0 * g1 + g2
+    h = g0 - g1
+    disc = g1 * g1 - g0 * g2
+    if disc < 0.0:
+        return r1, r2
+    q = h + math.copysign(math.sqrt(disc), h)
+    if q == 0.0:
+        return r1, r2
+    t2 = g0 / q
+    if eps < t2 < 1.0 - eps:
+        r2 = t2
+    if abs(a) > eps * max(abs(g0), abs(g1), abs(g2)):
+        t1 = q / a
+        if t1 != t2 and eps < t1 < 1.0 - eps:
+            r1 = t1
+    return r1, r2
+
+
 @njit(cache=True, nogil=True)
 def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, theta1, fold, kb, mb, eb, pb):
     """The (diag, diag) bend when both edges turn the same way and θ(t) may have an
     extremum inside the blend: g(t) (Bernstein coefficients g0, g1, g2) is Q×Q′, whose
     roots in (0, 1) are the extrema. θ(t) − θ0 is the angle from Q(0) to Q(t): both edge
     sweeps turn the same way by less than π. ``fold`` says whether an edge reverses."""
-    r1, r2 = _roots01(g0 - 2.0 * g1 + g2, 2.0 * (g1 - g0), g0)
+    r1, r2 = _bernstein_roots(g0, g1, g2)
     lo = min(theta0, theta1)
     hi = max(theta0, theta1)
     over = 0.0
@@ -273,7 +343,7 @@ def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, t
             fy_ = f0y + t * (f1y - f0y)
             qx = fx_ * bx_ + fy_ * by_
             qy = fx_ * by_ - fy_ * bx_
-            th = theta0 + math.atan2(q0x * qy - q0y * qx, q0x * qx + q0y * qy)
+            th = theta0 + _atan2(q0x * qy - q0y * qx, q0x * qx + q0y * qy)
             fold = fold or _crosses(prev, th)
             prev = th
             ext_lo = min(ext_lo, th)
@@ -560,6 +630,13 @@ def lattice_path(
             h1 = inf
             h2 = inf
             j = c_lo % n
+            # carried along the row: the previous row's values left of this node (its
+            # diagonal predecessor) and the squared distance of the node to the left
+            g0w = cost[pb, c_lo, 0]
+            g1w = cost[pb, c_lo, 1]
+            g2w = cost[pb, c_lo, 2]
+            gdw = cost[pb, c_lo, 3]
+            ld2 = 0.0
             for c in range(c_lo, c_hi + 1):
                 q = c + 1
                 dx = axi - colb[j, 0]
@@ -574,41 +651,43 @@ def lattice_path(
                     if c == c0:
                         w2 = inf
                     else:
-                        w2 = (s_b if c == c0 + 1 else h2) + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
+                        w2 = (s_b if c == c0 + 1 else h2) + colb[j, 3] + kd * l1 * (d2 + ld2)
                         back[r, c] = (3 if c == c0 + 1 else 2) << 4
                 else:
+                    u0 = cost[pb, q, 0]
+                    u1 = cost[pb, q, 1]
+                    u2 = cost[pb, q, 2]
+                    ud = cost[pb, q, 3]
                     # diagonal from (r-1, c-1): edge pi of A matches edge j-1 of B
-                    step = bend[pi, j, 5] + kd * (la_p + l1) * (d2 + cost[pb, q - 1, 3])
+                    step = bend[pi, j, 5] + kd * (la_p + l1) * (d2 + gdw)
                     if r == 1 and c == c0 + 1:
                         w0 = s_diag + step
                         g0 = 3
                     else:
-                        v, g0 = _pick3(
-                            cost[pb, q - 1, 0] + bend[pi, j, 0],
-                            cost[pb, q - 1, 1] + bend[pi, j, 3],
-                            cost[pb, q - 1, 2] + bend[pi, j, 4],
-                        )
+                        v, g0 = _pick3(g0w + bend[pi, j, 0], g1w + bend[pi, j, 3], g2w + bend[pi, j, 4])
                         w0 = v + step
                     # A alone from (r-1, c): edge pi of A collapses onto vertex j of B
-                    step = coll_ap + kd * la_p * (d2 + cost[pb, q, 3])
+                    step = coll_ap + kd * la_p * (d2 + ud)
                     if r == 1 and c == c0:
                         w1 = s_a + step
                         g1 = 3
                     else:
-                        v, g1 = _pick3(cost[pb, q, 0] + bend[pi, j + 1, 1], cost[pb, q, 1], cost[pb, q, 2])
+                        v, g1 = _pick3(u0 + bend[pi, j + 1, 1], u1, u2)
                         w1 = v + step
                     # B alone from (r, c-1): edge j-1 of B collapses onto vertex i of A
                     if c > c_lo:
                         v, g2 = _pick3(h0 + bend[i, j, 2], h1, h2)
-                        w2 = v + colb[j, 3] + kd * l1 * (d2 + cost[cb, q - 1, 3])
+                        w2 = v + colb[j, 3] + kd * l1 * (d2 + ld2)
                     else:
                         w2 = inf
                         g2 = 0
                     back[r, c] = g0 | (g1 << 2) | (g2 << 4)
+                    g0w, g1w, g2w, gdw = u0, u1, u2, ud
                 cost[cb, q, 0] = w0
                 cost[cb, q, 1] = w1
                 cost[cb, q, 2] = w2
                 h0, h1, h2 = w0, w1, w2
+                ld2 = d2
                 j += 1
                 if j == n:
                     j = 0
