@@ -252,46 +252,46 @@ def test_threaded_start_search_matches_the_sequential_one(n: int, monkeypatch) -
     assert found[0].cost >= search_exhaustive(prep).cost * (1 - 1e-12)
 
 
-def test_lattice_kernel_refuses_bad_buffers_and_bands() -> None:
-    """The kernel reports, rather than reads past, buffers too small for the band and
-    bands whose edges go backwards (its sentinel scheme needs them monotone)."""
+def test_lattice_search_refuses_bad_buffers_and_bands() -> None:
+    """numba does not check bounds: the wrapper refuses, before the kernel runs, buffers too
+    small for the band and calls the kernel cannot serve; the kernel itself reports bands
+    whose edges go backwards (its sentinel scheme needs them monotone) and starts outside
+    the band."""
     from vecblend.correspondence.cyclic import Lattice, Record
     from vecblend.correspondence.work import prepare
 
     rng = np.random.default_rng(5)
     prep = prepare(polygon(rng, 9), polygon(rng, 7), True, DEFAULT_PARAMS)
+    n = prep.n
     lat = Lattice(prep, doubled=True)
     lo, hi = lat.full_band(3)
     assert lat.run(3, lo, hi, -1) is not None
 
-    def status(cost=lat.cost, back=lat.back, lo=lo, hi=hi, path=lat.path, jl=3, jh=-1, rec=None, first=-1) -> int:
-        p = prep
-        rec = rec or Record(np.empty(0), np.empty((0, 1), dtype=np.int64), np.empty((0, 1), dtype=np.int64))
-        return K.lattice_path(
-            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, True, lat.rows, p.n + 1, first, jl, jh, lo, hi,
-            lat.colb, cost, back, path, rec.est, rec.blo, rec.bhi, lat.stack, lat.result,
-        )  # fmt: skip
+    def refused(what: str, c0=3, lo=lo, hi=hi, first=-1, rec=None, buf=lat) -> None:
+        with pytest.raises(ValueError, match=what):
+            buf.run(c0, lo, hi, first, rec)
 
-    assert status() == K.OK
-    assert status(cost=np.empty((2, 5, 4))) == K.BAD_INPUT
-    assert status(back=np.zeros((lat.rows, 4), dtype=np.uint8)) == K.BAD_INPUT
+    refused("band shorter", lo=lo[:-1])
+    refused("not a direction", first=3)
+    refused("out of range", c0=-1)
+    refused("out of range", c0=n + 1)
+    narrow = Lattice(prep, doubled=False)  # one period of columns: no room for a start past 0
+    refused("too narrow", c0=1, lo=np.full(lat.rows, 1), hi=np.full(lat.rows, n + 1), buf=narrow)
+    refused("record of the wrong size", rec=Record.empty(3, lat.rows))
+    with pytest.raises(ValueError, match="need a record"):
+        lat.estimates(0, n, None)
     backwards = hi.copy()
     backwards[4] = backwards[3] - 1
-    assert status(hi=backwards) == K.BAD_INPUT
+    with pytest.raises(CorrespondenceError, match="status"):
+        lat.run(3, lo, backwards, -1)  # K.BAD_INPUT from the kernel
     off = lo.copy()
     off[0] = 4  # the start column lies outside row 0's band
-    assert status(lo=off) == K.NO_PATH
-    # a path buffer too short for the longest path
-    assert status(path=np.empty((lat.rows, 2), dtype=np.int64)) == K.BAD_INPUT
-    # start estimates: only recorded, closed, free-start searches, inside the record
-    n = prep.n
+    assert lat.run(3, off, hi, -1) is None  # K.NO_PATH
+    # start estimates fill every start between two recorded ones
     rec = Record.empty(n + 1, lat.rows)
     assert lat.run(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64), -1, rec)
     rec.est[n], rec.blo[n], rec.bhi[n] = rec.est[0], rec.blo[0] + n, rec.bhi[0] + n
-    assert status(jl=0, jh=n, rec=rec) == K.OK and np.isfinite(rec.est).all()
-    assert status(jl=0, jh=prep.n) == K.BAD_INPUT  # nowhere to record
-    assert status(jl=0, jh=prep.n + 1, rec=rec) == K.BAD_INPUT
-    assert status(jl=0, jh=prep.n, rec=rec, first=0) == K.BAD_INPUT
+    assert lat.estimates(0, n, rec) == K.OK and np.isfinite(rec.est).all()
 
 
 def _correspond_large_pair(queue) -> None:

@@ -1,7 +1,10 @@
 """numba kernels of the least-work correspondence (Sederberg & Greenwood 1992).
 
 Private: arrays and scalars in and out, status codes instead of exceptions; the wrappers in
-:mod:`.work` and :mod:`.cyclic` validate and raise. Every kernel on the morph path has an
+:mod:`.work` and :mod:`.cyclic` validate and raise. numba does not check bounds: the wrappers
+check every size the loops rely on (kept out of the kernels, where those checks cost half a
+second of every first compile); the kernels check only what the data can get wrong (a band
+that goes backwards, a broken back-pointer). Every kernel on the morph path has an
 explicit signature and ``cache=True``, so compilation happens once per machine (see README,
 "numba cache"); ``bend_general``, needed only next to zero-length edges and as the tests'
 reference, compiles on first use. Code kept out of the kernels on purpose, because every
@@ -386,10 +389,6 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
     """
     m = ea.shape[1]
     n = eb_.shape[1]
-    if ea.shape[0] != 9 or eb_.shape[0] != 9 or out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6:
-        return BAD_INPUT
-    if i0 < 0 or i1 > m or p.shape[0] != 8 or hard.shape[0] < n or gs.shape[0] != 3 or gs.shape[1] < n:
-        return BAD_INPUT
     kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
     pbb, pfb = eb_[0], eb_[1]
     vb = eb_[2:6]
@@ -543,18 +542,6 @@ def lattice_path(
     inf = np.inf
     maes = jh0 >= 0
     record = est.shape[0] > 0
-    # numba does not check bounds: every size the loops rely on is checked here
-    if (
-        cost.shape[0] != 2 or cost.shape[2] != 4 or back.shape[0] < rows or path.shape[0] < rows + cols - 1
-        or path.shape[1] != 2 or bend.shape[0] != m or bend.shape[1] != n + 1 or bend.shape[2] != 6
-        or la.shape[0] != m or lb.shape[0] != n or ay.shape[0] != m or by.shape[0] != n or lo.shape[0] < rows
-        or hi.shape[0] < rows or p.shape[0] != 8 or result.shape[0] < 2 or rows < 1 or rows > m + 1
-        or colb.shape[0] != n or colb.shape[1] != 4 or cols < 1 or jl0 < 0
-        or (record and (blo.shape[0] != est.shape[0] or bhi.shape[0] != est.shape[0] or blo.shape[1] < rows
-                        or bhi.shape[1] < rows))
-        or (maes and (not closed or first >= 0 or not record or jh0 >= est.shape[0] or stack.shape[1] != 2))
-    ):  # fmt: skip
-        return BAD_INPUT
     kd = 0.25 * p[K_D]
     # per B vertex j, side by side (few base pointers keep the loop out of the stack):
     # its position, and the length and collapse work of the edge arriving at it
@@ -590,8 +577,6 @@ def lattice_path(
         else:
             c0 = jl0
         c_end = c0 + cols - 1
-        if c_end > 2 * n or cost.shape[1] < c_end + 2 or back.shape[1] <= c_end or (record and c0 >= est.shape[0]):
-            return BAD_INPUT
         if lo[0] > c0 or hi[0] < c0 or lo[rows - 1] > c_end or hi[rows - 1] < c_end:
             return NO_PATH
         for r in range(1, rows):

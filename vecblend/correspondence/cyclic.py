@@ -66,8 +66,33 @@ class Lattice:
         self.lo = np.empty(self.rows, dtype=np.int64)  # bands, for the start estimates
         self.hi = np.empty(self.rows, dtype=np.int64)
         self.stack = np.empty((prep.n + 2, 2), dtype=np.int64)
+        m, n = prep.m, prep.n
+        if (
+            prep.bend.shape != (m, n + 1, 6) or len(prep.ay) != m or len(prep.by) != n or len(prep.la) != m
+            or len(prep.lb) != n or len(prep.p) != 8
+        ):  # fmt: skip
+            raise ValueError("lattice search: a prepared pair of inconsistent sizes")
+
+    def _check(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None) -> None:
+        """The sizes the kernel's loops rely on, which it does not check (nor does numba)."""
+        c_top = jl if jh < 0 else jh  # the highest start column the call searches or reads
+        c_last = c_top + self.cols - 1  # bounds the last column it reaches
+        problems = [
+            (len(lo) < self.rows or len(hi) < self.rows, "a band shorter than the rows"),
+            (first not in (-1, 0, 1, 2), f"first step {first} is not a direction"),
+            (jl < 0 or c_last > 2 * self.prep.n, f"start column {c_top} out of range"),
+            (self.cost.shape[1] < c_last + 2 or self.back.shape[1] <= c_last, "work buffers too narrow for the band"),
+            (rec is not None and (rec.blo.shape != (len(rec.est), self.rows) or rec.bhi.shape != rec.blo.shape
+                                  or len(rec.est) <= c_top), "a record of the wrong size"),
+            (jh >= 0 and (rec is None or not self.prep.closed or first >= 0),
+             "start estimates need a record and a closed pair with a free first step"),
+        ]  # fmt: skip
+        for bad, what in problems:
+            if bad:
+                raise ValueError(f"lattice search: {what}")
 
     def _kernel(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None) -> int:
+        self._check(first, jl, jh, lo, hi, rec)
         p = self.prep
         rec = rec or _NO_RECORD
         return K.lattice_path(
@@ -81,7 +106,7 @@ class Lattice:
         status = self._kernel(first, c0, -1, lo, hi, rec)
         if status == K.NO_PATH:
             return None
-        if status != K.OK:  # pragma: no cover
+        if status != K.OK:
             raise CorrespondenceError(f"lattice_path failed with status {status}")
         k = int(self.result[1])
         return Path(self.path[:k][::-1].copy(), float(self.result[0]))  # the kernel writes it end first

@@ -192,8 +192,10 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     zero-length input edge from the general bend work; for open contours, the entries
     needing an edge beyond an end are zero (never used)."""
     m, n = len(ax), len(bx)
+    if len(p) != 8 or len(ay) != m or len(by) != n:  # numba does not check bounds
+        raise ValueError(f"bend tables: sizes do not agree (params {len(p)}, A {m}/{len(ay)}, B {n}/{len(by)})")
     bend = np.empty((m, n + 1, 6))  # five bending tables and the diagonal stretching work
-    ea, eb = edge_table(ax, ay), edge_table(bx, by)
+    ea, eb = edge_table(ax, ay), edge_table(bx, by)  # (9, m) and (9, n), as the kernel reads them
 
     def fill(i0: int, i1: int) -> int:  # scratch of its own: rows may be filled by two threads
         return K.bend_tables(ea, eb, p, i0, i1, bend, np.empty(n, dtype=np.int64), np.empty((3, n)))
