@@ -79,19 +79,22 @@ def test_bend_work_matches_both_oracles(seed: int) -> None:
 
 
 @pytest.mark.parametrize("closed", [True, False])
-@pytest.mark.parametrize("e_b", [2.0, 1.5])
+@pytest.mark.parametrize("e_b, e_s", [(2.0, 2.0), (1.5, 2.0), (2.0, 1.5)])
 @pytest.mark.parametrize("threaded", [False, True])
-def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, threaded: bool, monkeypatch) -> None:
+def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, e_s: float, threaded: bool,
+                                                 monkeypatch) -> None:  # fmt: skip
     """bend_tables (edge angles computed once; zero-edge pairs patched by bend_general)
     against bend_general on every entry, on random polygons with repeated vertices
-    (zero-length edges) and straight runs, for the default exponent and another, in one
-    thread or split over two. (A vertex whose edges lie exactly on each other, a spike,
-    sits on the fold boundary: there the two may differ by p_b.)"""
+    (zero-length edges) and straight runs, for the default exponents (the fast kernel's)
+    and others (taken from the general kernel), in one thread or split over two. (A vertex
+    whose edges lie exactly on each other, a spike, sits on the fold boundary: there the
+    two may differ by p_b.)"""
     from vecblend import config
     from vecblend.correspondence.work import WorkParams, bend_tables
 
     monkeypatch.setattr(config, "THREADED_ENTRIES", 1 if threaded else 10**12)
-    p = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b).vector()
+    params = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b, e_s=e_s)
+    p = params.vector()
     rng = np.random.default_rng(11)
     for m, n in ((7, 9), (13, 6), (30, 30)):
         a = rng.normal(size=(m, 2))
@@ -110,8 +113,8 @@ def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, threa
         np.testing.assert_allclose(fast[..., :5], ref[..., :5], rtol=1e-9, atol=1e-9)
         # column 0 repeats column n: pair (i, j) sits in column j + 1
         np.testing.assert_array_equal(fast[:, 0], fast[:, n])
+        np.testing.assert_allclose(fast[..., 5], ref[..., 5], rtol=1e-12, atol=1e-15)
         # table 5: the stretching work of matching A's forward edge i with B's edge j
-        params = WorkParams.from_kwargs(DEFAULT_PARAMS, e_b=e_b)
         for i in range(m - (0 if closed else 1)):
             for j in range(n - (0 if closed else 1)):
                 assert fast[i, j + 1, 5] == pytest.approx(naive.stretch(la[i], lb[j], params), rel=1e-12, abs=1e-15)
@@ -174,6 +177,14 @@ def test_bend_examples() -> None:
     # turning one way round into the mirror image: the angle passes through zero: a fold
     w = K.bend_work(1, 0, 0.2, 1, 1, 0, 0.2, -1, p)
     assert w > 1000
+
+
+@given(st.floats(0, 1e6), st.floats(0, 1e6), st.floats(0.01, 1.0), st.floats(0, 100))
+def test_square_stretch_is_stretch_work_for_exponent_two(l0: float, l1: float, c_s: float, k_s: float) -> None:
+    """The fast tables' branch-free stretching work against the general one at e_s = 2,
+    to the last bit."""
+    p = WorkParams.from_kwargs(DEFAULT_PARAMS, c_s=c_s, k_s=k_s).vector()
+    assert K._square_stretch(l0, l1, p[K.K_S], p[K.C_S]) == K.stretch_work(l0, l1, p)
 
 
 def test_stretch_work() -> None:

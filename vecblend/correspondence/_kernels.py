@@ -248,10 +248,21 @@ def _crosses(a, b):
 
 
 @njit(cache=True, nogil=True)
-def _bend_of(dtheta, fold, kb, eb, pb):
-    """k_b·|Δθ|^e_b, plus p_b when the vertex folds."""
-    x = abs(dtheta)
-    return (kb * x * x if eb == 2.0 else kb * _power(x, eb)) + (pb if fold else 0.0)
+def _square_bend(dtheta, fold, kb, pb):
+    """k_b·Δθ², plus p_b when the vertex folds: the bend work for e_b = 2."""
+    return kb * dtheta * dtheta + (pb if fold else 0.0)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _square_stretch(l0, l1, ks, cs):
+    """:func:`stretch_work` for e_s = 2, with no branch that could reach a power: inside
+    a loop the compiler vectorises, a power on a branch not taken is computed anyway, for
+    every entry."""
+    lo = min(l0, l1)
+    hi = max(l0, l1)
+    den = (1.0 - cs) * lo + cs * hi
+    d = l1 - l0
+    return ks * (d * d) / den if den > 0.0 else 0.0  # as stretch_work rounds it
 
 
 # atan(z) / z as a polynomial in w = z² on [0, tan²(π/8)]: interpolation at the Chebyshev
@@ -321,7 +332,7 @@ def _bernstein_roots(g0, g1, g2):
 
 
 @njit(cache=True, nogil=True)
-def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, theta1, fold, kb, mb, eb, pb):
+def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, theta1, fold, kb, mb, pb):
     """The (diag, diag) bend when both edges turn the same way and θ(t) may have an
     extremum inside the blend: g(t) (Bernstein coefficients g0, g1, g2) is Q×Q′, whose
     roots in (0, 1) are the extrema. θ(t) − θ0 is the angle from Q(0) to Q(t): both edge
@@ -355,9 +366,7 @@ def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, t
         over = (ext_hi - hi) + (lo - ext_lo)
     else:
         fold = fold or _crosses(theta0, theta1)
-    x = (hi - lo) + mb * over
-    w = kb * x * x if eb == 2.0 else kb * _power(x, eb)
-    return w + (pb if fold else 0.0)
+    return _square_bend((hi - lo) + mb * over, fold, kb, pb)
 
 
 @njit(
@@ -365,7 +374,7 @@ def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, t
     cache=True,
     nogil=True,
 )
-def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
+def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
     """Fill rows ``i0 <= i < i1`` of the bending tables of a closed pair: ``out[i, j + 1, k]``
     is the bending work of vertex pair (i, j) for the direction pair of table k (see
     ``COMBO``): 0 (diag, diag), 1 (diag, A alone), 2 (diag, B alone), 3 (A alone, diag),
@@ -375,8 +384,8 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
     division a node, for every start. Column 0 repeats column n, so that ``out[i, j]`` is
     pair (i, j - 1 mod n) and the search reads both neighbours of a column without
     wrapping; the six numbers of a pair sit side by side, as the search reads them. Rows
-    may be filled by several threads, each with its own scratch ``hard`` (n) and ``gs``
-    (3, n).
+    may be filled by several threads, each with its own scratch ``hard`` (n) and ``row``
+    (10, n).
 
     ``ea``, ``eb_`` describe each polygon's vertices (see ``work.edge_table``): the
     directions of the backward and forward edges, those edges as vectors, their squared
@@ -385,15 +394,21 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
     partner's direction, so tables 1–4 are monotone, and so is table 0 unless both edges
     turn the same way and θ(t) has an extremum inside the blend: those entries are
     finished one by one. Pairs next to an input edge of zero length, and the ends of open
-    contours, are the wrapper's to patch.
+    contours, are the wrapper's to patch. The exponents are taken as 2 (e_b = e_s = 2, the
+    defaults): the wrapper takes tables for other exponents from :func:`bend_general`.
+
+    A row is filled in passes that the compiler turns into vector code (four pairs at a
+    time): the six numbers of each pair into ``row[0:6]``, then whether its table 0 entry
+    needs finishing and that entry's extremum polynomial into ``row[6:10]`` (one pass
+    writing all ten does not vectorise: too many arrays to prove apart), then the entries
+    to finish are listed, the row is copied into place and those entries finished.
     """
-    m = ea.shape[1]
     n = eb_.shape[1]
-    kb, mb, eb, pb_ = p[K_B], p[M_B], p[E_B], p[P_B]
+    kb, mb, pb_ = p[K_B], p[M_B], p[P_B]
+    ks, cs = p[K_S], p[C_S]
     pbb, pfb = eb_[0], eb_[1]
     vb = eb_[2:6]
     nb1, nf1, lfb = eb_[6], eb_[7], eb_[8]
-    # per row, in hard and gs: the entries to finish one by one, and their extremum polynomials
     for i in range(i0, i1):
         b0x, b0y, f0x, f0y = ea[2, i], ea[3, i], ea[4, i], ea[5, i]
         nb0 = ea[6, i]
@@ -402,7 +417,6 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
         pfa_i = ea[1, i]
         lfa = ea[8, i]
         ia = _wrap(pba_i - pfa_i)
-        nh = 0
         for j in range(n):
             dphib = _wrap(pbb[j] - pba_i)
             dphif = _wrap(pfb[j] - pfa_i)
@@ -410,7 +424,20 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
             rf = dphif == math.pi
             # (diag, diag): both edges sweep
             t1 = ia + dphib - dphif
-            out[i, j + 1, 0] = _bend_of(t1 - ia, _crosses(ia, t1) | rb | rf, kb, eb, pb_)
+            row[0, j] = _square_bend(t1 - ia, _crosses(ia, t1) | rb | rf, kb, pb_)
+            # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
+            row[1, j] = _square_bend(dphib, _crosses(ia, ia + dphib) | rb, kb, pb_)
+            # (diag, B alone): F(t) has B's forward direction throughout
+            t0 = _wrap(pba_i - pfb[j])
+            row[2, j] = _square_bend(dphib, _crosses(t0, t0 + dphib) | rb, kb, pb_)
+            # (A alone, diag): B(t) keeps A's backward direction, F(t) sweeps
+            row[3, j] = _square_bend(dphif, _crosses(ia, ia - dphif) | rf, kb, pb_)
+            # (B alone, diag): B(t) has B's backward direction throughout
+            t0 = _wrap(pbb[j] - pfa_i)
+            row[4, j] = _square_bend(dphif, _crosses(t0, t0 - dphif) | rf, kb, pb_)
+            # not bending: the stretching work of matching A's forward edge with B's
+            row[5, j] = _square_stretch(lfa, lfb[j], ks, cs)
+        for j in range(n):
             # θ(t) is extremal where g(t) = (B0×B1)|F(t)|² − (F0×F1)|B(t)|² vanishes; when
             # g's Bernstein coefficients on [0, 1] share a sign it has no root there (the
             # convex hull property) and θ is monotone, the common case
@@ -420,31 +447,24 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, gs):
             g1 = cb * (f0x * vb[2, j] + f0y * vb[3, j]) - cf * (b0x * vb[0, j] + b0y * vb[1, j])
             g2 = cb * nf1[j] - cf * nb1[j]
             monotone = ((g0 > 0.0) & (g1 > 0.0) & (g2 > 0.0)) | ((g0 < 0.0) & (g1 < 0.0) & (g2 < 0.0))
-            # kept without a branch: the index is written always, counted when hard
-            hard[nh] = j
-            gs[0, nh] = g0
-            gs[1, nh] = g1
-            gs[2, nh] = g2
-            nh += (dphib * dphif > 0.0) & ~monotone
-            # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
-            out[i, j + 1, 1] = _bend_of(dphib, _crosses(ia, ia + dphib) | rb, kb, eb, pb_)
-            # (diag, B alone): F(t) has B's forward direction throughout
-            t0 = _wrap(pba_i - pfb[j])
-            out[i, j + 1, 2] = _bend_of(dphib, _crosses(t0, t0 + dphib) | rb, kb, eb, pb_)
-            # (A alone, diag): B(t) keeps A's backward direction, F(t) sweeps
-            out[i, j + 1, 3] = _bend_of(dphif, _crosses(ia, ia - dphif) | rf, kb, eb, pb_)
-            # (B alone, diag): B(t) has B's backward direction throughout
-            t0 = _wrap(pbb[j] - pfa_i)
-            out[i, j + 1, 4] = _bend_of(dphif, _crosses(t0, t0 - dphif) | rf, kb, eb, pb_)
-            # not bending: the stretching work of matching A's forward edge with B's
-            out[i, j + 1, 5] = stretch_work(lfa, lfb[j], p)
+            row[6, j] = (_wrap(pbb[j] - pba_i) * _wrap(pfb[j] - pfa_i) > 0.0) & ~monotone
+            row[7, j] = g0
+            row[8, j] = g1
+            row[9, j] = g2
+        nh = 0
+        for j in range(n):
+            hard[nh] = j  # written always, counted when the entry needs finishing
+            nh += row[6, j] != 0.0
+        for j in range(n):
+            for k in range(6):
+                out[i, j + 1, k] = row[k, j]
         for h in range(nh):
             j = hard[h]
             dphib = _wrap(pbb[j] - pba_i)
             dphif = _wrap(pfb[j] - pfa_i)
             out[i, j + 1, 0] = _extremum_bend(
-                gs[0, h], gs[1, h], gs[2, h], b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j],
-                ia, ia + dphib - dphif, dphib == math.pi or dphif == math.pi, kb, mb, eb, pb_,
+                row[7, j], row[8, j], row[9, j], b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j],
+                ia, ia + dphib - dphif, dphib == math.pi or dphif == math.pi, kb, mb, pb_,
             )  # fmt: skip
         for k in range(6):
             out[i, 0, k] = out[i, n, k]
@@ -463,10 +483,10 @@ def _edges_at(x, y, i, closed):
 
 @njit(cache=True, nogil=True)  # rare inputs and the tests' reference: compiled on first use
 def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
-    """Every entry of the rows ``rows[i]`` and of the columns ``cols[j]`` of the bending
-    tables (layout of :func:`bend_tables`) from the general :func:`bend_work`: the
-    reference the fast tables are tested against, and the pairs next to an input edge of
-    zero length, which the fast tables leave to it."""
+    """Every entry of the rows ``rows[i]`` and of the columns ``cols[j]`` of the tables of
+    :func:`bend_tables`, from the general :func:`bend_work` and :func:`stretch_work`: the
+    reference the fast tables are tested against, the pairs next to an input edge of zero
+    length, which the fast tables leave to it, and the tables for exponents other than 2."""
     m = ax.shape[0]
     n = bx.shape[0]
     if out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6 or rows.shape[0] != m or cols.shape[0] != n:
@@ -486,7 +506,8 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
                     abx if u0 else 0.0, aby if u0 else 0.0, afx if u1 else 0.0, afy if u1 else 0.0,
                     bbx if u2 else 0.0, bby if u2 else 0.0, bfx if u3 else 0.0, bfy if u3 else 0.0, p,
                 )  # fmt: skip
-        for k in range(5):
+            out[i, j + 1, 5] = stretch_work(math.hypot(afx, afy), math.hypot(bfx, bfy), p)
+        for k in range(6):
             out[i, 0, k] = out[i, n, k]
     return OK
 
@@ -614,7 +635,8 @@ def lattice_path(
             h0 = inf
             h1 = inf
             h2 = inf
-            j = c_lo % n
+            j = c_lo - n if c_lo >= n else c_lo  # c_lo mod n (columns run to 2n) without a division
+            j = j - n if j >= n else j
             # carried along the row: the previous row's values left of this node (its
             # diagonal predecessor) and the squared distance of the node to the left
             g0w = cost[pb, c_lo, 0]

@@ -189,8 +189,9 @@ def edge_table(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.flo
 def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) -> NDArray[np.float64]:
     """The bending tables (layout of ``_kernels.bend_tables``): rows split over two
     threads when the table is large (the kernel releases the GIL); the pairs next to a
-    zero-length input edge from the general bend work; for open contours, the entries
-    needing an edge beyond an end are zero (never used)."""
+    zero-length input edge from the general bend work, and every entry when an exponent
+    is not 2 (the fast kernel's; the general one is slower and compiles on first use);
+    for open contours, the entries needing an edge beyond an end are zero (never used)."""
     m, n = len(ax), len(bx)
     if len(p) != 8 or len(ay) != m or len(by) != n:  # numba does not check bounds
         raise ValueError(f"bend tables: sizes do not agree (params {len(p)}, A {m}/{len(ay)}, B {n}/{len(by)})")
@@ -198,9 +199,12 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     ea, eb = edge_table(ax, ay), edge_table(bx, by)  # (9, m) and (9, n), as the kernel reads them
 
     def fill(i0: int, i1: int) -> int:  # scratch of its own: rows may be filled by two threads
-        return K.bend_tables(ea, eb, p, i0, i1, bend, np.empty(n, dtype=np.int64), np.empty((3, n)))
+        return K.bend_tables(ea, eb, p, i0, i1, bend, np.empty(n, dtype=np.int64), np.empty((10, n)))
 
-    if m * n >= config.THREADED_ENTRIES and m >= 2:
+    square = p[K.E_B] == 2.0 and p[K.E_S] == 2.0  # the fast tables' exponents
+    if not square:
+        statuses = []  # every entry from the general kernel, below
+    elif m * n >= config.THREADED_ENTRIES and m >= 2:
         statuses = list(thread_pool().map(fill, (0, m // 2), (m // 2, m)))
     else:
         statuses = [fill(0, m)]
@@ -216,6 +220,8 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
         bend[:, n, b_fwd] = 0.0
         bend[:, 0] = bend[:, n]
     rows, cols = _zero_edge_neighbours(la, closed), _zero_edge_neighbours(lb, closed)
+    if not square:
+        rows[:] = True
     if rows.any() or cols.any():
         status = K.bend_general(ax, ay, bx, by, closed, p, rows, cols, bend)
         if status != K.OK:  # pragma: no cover
