@@ -304,69 +304,37 @@ def _atan2(y, x):
     return math.copysign(a, y)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _bernstein_roots(g0, g1, g2):
     """The roots strictly inside (0, 1) of g0·(1 − t)² + 2·g1·t(1 − t) + g2·t², 2.0 where
     there is none. In power form a·t² − 2h·t + g0 with a = g0 − 2g1 + g2, h = g0 − g1, whose
     discriminant is 4·(g1² − g0·g2); the stable pair of quotients also gives the root of
-    the linear case (a ≈ 0) as g0 / 2h."""
-    r1 = 2.0
-    r2 = 2.0
+    the linear case (a ≈ 0) as g0 / 2h. Branch-free, for the vector loop of the bend
+    tables (a division by zero gives an infinity or a NaN, which no test lets through)."""
     eps = 1e-12
     a = g0 - 2.0 * g1 + g2
     h = g0 - g1
     disc = g1 * g1 - g0 * g2
-    if disc < 0.0:
-        return r1, r2
-    q = h + math.copysign(math.sqrt(disc), h)
-    if q == 0.0:
-        return r1, r2
+    q = h + math.copysign(math.sqrt(max(disc, 0.0)), h)
+    real = (disc >= 0.0) & (q != 0.0)
     t2 = g0 / q
-    if eps < t2 < 1.0 - eps:
-        r2 = t2
-    if abs(a) > eps * max(abs(g0), abs(g1), abs(g2)):
-        t1 = q / a
-        if t1 != t2 and eps < t1 < 1.0 - eps:
-            r1 = t1
+    t1 = q / a
+    quadratic = abs(a) > eps * max(abs(g0), abs(g1), abs(g2))
+    r2 = t2 if real & (t2 > eps) & (t2 < 1.0 - eps) else 2.0
+    r1 = t1 if real & quadratic & (t1 != t2) & (t1 > eps) & (t1 < 1.0 - eps) else 2.0
     return r1, r2
 
 
 @njit(cache=True, nogil=True)
-def _extremum_bend(g0, g1, g2, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, theta0, theta1, fold, kb, mb, pb):
-    """The (diag, diag) bend when both edges turn the same way and θ(t) may have an
-    extremum inside the blend: g(t) (Bernstein coefficients g0, g1, g2) is Q×Q′, whose
-    roots in (0, 1) are the extrema. θ(t) − θ0 is the angle from Q(0) to Q(t): both edge
-    sweeps turn the same way by less than π. ``fold`` says whether an edge reverses."""
-    r1, r2 = _bernstein_roots(g0, g1, g2)
-    lo = min(theta0, theta1)
-    hi = max(theta0, theta1)
-    over = 0.0
-    if r1 <= 1.0 or r2 <= 1.0:
-        q0x = f0x * b0x + f0y * b0y
-        q0y = f0x * b0y - f0y * b0x
-        ext_lo = lo
-        ext_hi = hi
-        prev = theta0
-        for q in range(2):
-            t = min(r1, r2) if q == 0 else max(r1, r2)
-            if t > 1.0:
-                continue
-            bx_ = b0x + t * (b1x - b0x)
-            by_ = b0y + t * (b1y - b0y)
-            fx_ = f0x + t * (f1x - f0x)
-            fy_ = f0y + t * (f1y - f0y)
-            qx = fx_ * bx_ + fy_ * by_
-            qy = fx_ * by_ - fy_ * bx_
-            th = theta0 + _atan2(q0x * qy - q0y * qx, q0x * qx + q0y * qy)
-            fold = fold or _crosses(prev, th)
-            prev = th
-            ext_lo = min(ext_lo, th)
-            ext_hi = max(ext_hi, th)
-        fold = fold or _crosses(prev, theta1)
-        over = (ext_hi - hi) + (lo - ext_lo)
-    else:
-        fold = fold or _crosses(theta0, theta1)
-    return _square_bend((hi - lo) + mb * over, fold, kb, pb)
+def _turn_at(t, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, q0x, q0y):
+    """θ(t) − θ(0): the angle from Q(0) = (q0x, q0y) to Q(t) of the blended edges."""
+    bx_ = b0x + t * (b1x - b0x)
+    by_ = b0y + t * (b1y - b0y)
+    fx_ = f0x + t * (f1x - f0x)
+    fy_ = f0y + t * (f1y - f0y)
+    qx = fx_ * bx_ + fy_ * by_
+    qy = fx_ * by_ - fy_ * bx_
+    return _atan2(q0x * qy - q0y * qx, q0x * qx + q0y * qy)
 
 
 @njit(
@@ -451,21 +419,52 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
             row[7, j] = g0
             row[8, j] = g1
             row[9, j] = g2
-        nh = 0
-        for j in range(n):
-            hard[nh] = j  # written always, counted when the entry needs finishing
-            nh += row[6, j] != 0.0
         for j in range(n):
             for k in range(6):
                 out[i, j + 1, k] = row[k, j]
+        # the entries to finish, and what finishing reads, gathered to the front of the
+        # rows (rows 0-5 are free now): written always, counted when needed
+        nh = 0
+        for j in range(n):
+            hard[nh] = j
+            row[0, nh] = vb[0, j]
+            row[1, nh] = vb[1, j]
+            row[2, nh] = vb[2, j]
+            row[3, nh] = vb[3, j]
+            row[4, nh] = _wrap(pbb[j] - pba_i)
+            row[5, nh] = _wrap(pfb[j] - pfa_i)
+            row[7, nh] = row[7, j]
+            row[8, nh] = row[8, j]
+            row[9, nh] = row[9, j]
+            nh += row[6, j] != 0.0
+        # the (diag, diag) entries where both edges turn the same way and θ(t) may have an
+        # extremum inside the blend: the roots of g in (0, 1). θ(t) − θ0 is the angle from
+        # Q(0) to Q(t) (both edge sweeps turn the same way by less than π). Branch-free and
+        # written out here, not called, so that it too becomes vector code: an absent root
+        # is evaluated at t = 0 and then stands in as the angle before it, which changes
+        # neither the range nor the folds.
+        q0x = f0x * b0x + f0y * b0y
+        q0y = f0x * b0y - f0y * b0x
         for h in range(nh):
-            j = hard[h]
-            dphib = _wrap(pbb[j] - pba_i)
-            dphif = _wrap(pfb[j] - pfa_i)
-            out[i, j + 1, 0] = _extremum_bend(
-                row[7, j], row[8, j], row[9, j], b0x, b0y, f0x, f0y, vb[0, j], vb[1, j], vb[2, j], vb[3, j],
-                ia, ia + dphib - dphif, dphib == math.pi or dphif == math.pi, kb, mb, pb_,
-            )  # fmt: skip
+            b1x, b1y, f1x, f1y = row[0, h], row[1, h], row[2, h], row[3, h]
+            dphib = row[4, h]
+            dphif = row[5, h]
+            theta1 = ia + dphib - dphif
+            r1, r2 = _bernstein_roots(row[7, h], row[8, h], row[9, h])
+            ta = min(r1, r2)
+            tb = max(r1, r2)
+            tha = ia + _turn_at(ta if ta <= 1.0 else 0.0, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, q0x, q0y)
+            thb = ia + _turn_at(tb if tb <= 1.0 else 0.0, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, q0x, q0y)
+            tha = tha if ta <= 1.0 else ia
+            thb = thb if tb <= 1.0 else tha
+            fold = (dphib == math.pi) | (dphif == math.pi)  # an edge reverses
+            fold = fold | _crosses(ia, tha) | _crosses(tha, thb) | _crosses(thb, theta1)
+            lo = min(ia, theta1)
+            hi = max(ia, theta1)
+            over = (max(hi, max(tha, thb)) - hi) + (lo - min(lo, min(tha, thb)))
+            row[6, h] = _square_bend((hi - lo) + mb * over, fold, kb, pb_)
+        for h in range(nh):
+            out[i, hard[h] + 1, 0] = row[6, h]
         for k in range(6):
             out[i, 0, k] = out[i, n, k]
     return OK
