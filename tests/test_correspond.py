@@ -106,7 +106,7 @@ def test_fast_bend_tables_match_the_general_ones(closed: bool, e_b: float, e_s: 
         lb = np.hypot(np.roll(bx, -1) - bx, np.roll(by, -1) - by)
         if not closed:
             la[-1] = lb[-1] = 0.0
-        fast = bend_tables(ax, ay, bx, by, la, lb, closed, p)
+        fast, _ = bend_tables(ax, ay, bx, by, la, lb, closed, p)
         ref = np.full((m, n + 1, 6), np.nan)
         everything = np.ones(m, bool), np.ones(n, bool)
         assert K.bend_general(ax, ay, bx, by, closed, p, *everything, ref) == K.OK
@@ -303,6 +303,57 @@ def test_lattice_search_refuses_bad_buffers_and_bands() -> None:
     assert lat.run(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64), -1, rec)
     rec.est[n], rec.blo[n], rec.bhi[n] = rec.est[0], rec.blo[0] + n, rec.bhi[0] + n
     assert lat.estimates(0, n, rec) == K.OK and np.isfinite(rec.est).all()
+
+
+@pytest.mark.parametrize("closed", [False, True])
+def test_a_search_in_pieces_is_the_search_in_one(closed: bool) -> None:
+    """Run in pieces of rows (each starting from what the last left), a search finds the
+    same path and work as in one; pieces that do not end at the last row are refused."""
+    from vecblend.correspondence.cyclic import Lattice
+    from vecblend.correspondence.work import prepare
+
+    rng = np.random.default_rng(8)
+    prep = prepare(polygon(rng, 37), polygon(rng, 29), closed, DEFAULT_PARAMS)
+    lat = Lattice(prep, doubled=False)
+    lo, hi = lat.full_band(0)
+    first = 0 if closed else -1
+    whole = lat.run(0, lo, hi, first)
+    for pieces in ([1, lat.rows], [5, 6, 20, lat.rows], list(range(1, lat.rows + 1))):
+        part = lat.run(0, lo, hi, first, pieces=iter(pieces))
+        assert part.cost == whole.cost
+        np.testing.assert_array_equal(part.nodes, whole.nodes)
+    with pytest.raises(ValueError, match="pieces end"):
+        lat.run(0, lo, hi, first, pieces=[5])
+    with pytest.raises(ValueError, match="not a piece"):
+        lat.run(0, lo, hi, first, pieces=[5, 5, lat.rows])
+
+
+def test_open_search_behind_the_tables_is_the_search_after_them(monkeypatch) -> None:
+    """An open pair large enough for two threads: the search that runs behind the filling
+    of the tables finds what the search after them finds, with and without pins."""
+    from vecblend import config
+    from vecblend.correspondence import work
+
+    rng = np.random.default_rng(4)
+    a, b = polygon(rng, 300), polygon(rng, 260)
+    monkeypatch.setattr(config, "THREADED_ENTRIES", 1000)
+    monkeypatch.setattr(work, "BLOCK_ROWS", 7)
+    prep = work.prepare(a, b, False, DEFAULT_PARAMS, background=True)
+    assert prep.filling is not None and len(prep.filling) > 40
+    behind = correspond(a, b, closed=False)
+    pinned = correspond(a, b, closed=False, pins=[(100, 90), (200, 170)])
+    monkeypatch.setattr(config, "THREADED_ENTRIES", 10**12)
+    after = correspond(a, b, closed=False)
+    assert behind.cost == after.cost
+    np.testing.assert_array_equal(behind.pairs, after.pairs)
+    again = correspond(a, b, closed=False, pins=[(100, 90), (200, 170)])
+    assert pinned.cost == again.cost
+    np.testing.assert_array_equal(pinned.pairs, again.pairs)
+    # every search on a pair whose tables are still filling waits for what it reads
+    prep = work.prepare(a, b, False, DEFAULT_PARAMS, background=True)
+    from vecblend.correspondence.cyclic import search_open
+
+    assert search_open(prep).cost == after.cost and search_open(prep).cost == after.cost
 
 
 def _correspond_large_pair(queue) -> None:

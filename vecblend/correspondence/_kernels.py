@@ -2,8 +2,9 @@
 
 Private: arrays and scalars in and out, status codes instead of exceptions; the wrappers in
 :mod:`.work` and :mod:`.cyclic` validate and raise. numba does not check bounds: the wrappers
-check every size the loops rely on (kept out of the kernels, where those checks cost half a
-second of every first compile); the kernels check only what the data can get wrong (a band
+check every size the loops rely on. ``bend_tables`` checks its few sizes again itself;
+``lattice_path`` leaves its many to its wrapper (``cyclic.Lattice``: in the kernel they cost
+half a second of every first compile) and checks only what the data can get wrong (a band
 that goes backwards, a broken back-pointer). Every kernel on the morph path has an
 explicit signature and ``cache=True``, so compilation happens once per machine (see README,
 "numba cache"); ``bend_general``, needed only next to zero-length edges and as the tests'
@@ -371,7 +372,13 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
     writing all ten does not vectorise: too many arrays to prove apart), then the entries
     to finish are listed, the row is copied into place and those entries finished.
     """
+    m = ea.shape[1]
     n = eb_.shape[1]
+    if (
+        ea.shape[0] != 9 or eb_.shape[0] != 9 or out.shape[0] != m or out.shape[1] != n + 1 or out.shape[2] != 6
+        or i0 < 0 or i1 > m or p.shape[0] != 8 or hard.shape[0] < n or row.shape[0] != 10 or row.shape[1] < n
+    ):  # fmt: skip
+        return BAD_INPUT
     kb, mb, pb_ = p[K_B], p[M_B], p[P_B]
     ks, cs = p[K_S], p[C_S]
     pbb, pfb = eb_[0], eb_[1]
@@ -513,15 +520,16 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
 
 @njit(
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[::1],"
-    " float64[:, :, ::1], float64[::1], boolean, int64, int64, int64, int64, int64, int64[::1], int64[::1],"
+    " float64[:, :, ::1], float64[::1], boolean, int64, int64, int64, int64, int64, int64, int64, int64[::1],"
+    " int64[::1],"
     " float64[:, ::1], float64[:, :, ::1], uint8[:, ::1], int64[:, ::1], float64[::1], int64[:, ::1],"
     " int64[:, ::1], int64[:, ::1], float64[::1])",
     cache=True,
     nogil=True,
 )
 def lattice_path(
-    ax, ay, bx, by, la, lb, bend, p, closed, rows, cols, first, jl0, jh0, lo, hi, colb, cost, back, path, est, blo,
-    bhi, stack, result,
+    ax, ay, bx, by, la, lb, bend, p, closed, rows, cols, r0, r1, first, jl0, jh0, lo, hi, colb, cost, back, path,
+    est, blo, bhi, stack, result,
 ):  # fmt: skip
     """Least-work lattice paths: one search, or Maes' divide and conquer over start columns.
 
@@ -540,7 +548,11 @@ def lattice_path(
     Writes the path's nodes into ``path`` (k, 2), from the end node back to the start;
     ``result[0]`` is the work and ``result[1]`` the number of nodes. When ``est`` is not
     empty the search is also recorded: ``est[c0]`` its work, ``blo[c0, r]`` and
-    ``bhi[c0, r]`` the path's first and last column in each row.
+    ``bhi[c0, r]`` the path's first and last column in each row. A search may be run in
+    pieces of rows, ``r0 <= r < r1`` each (0 and ``rows`` for all at once), with the same
+    buffers: a piece that stops short of the last row leaves in ``cost`` and in
+    ``result[2:4]`` what the next one starts from, so that the rows of the tables can be
+    filled while the search runs behind them.
 
     **Start estimates** (``jh0 >= 0``, closed contours, ``first = -1``): every start
     column ``jl0 < c < jh0``, recorded as above. The path from start c lies between those
@@ -602,9 +614,9 @@ def lattice_path(
         for r in range(1, rows):
             if lo[r] < lo[r - 1] or hi[r] < hi[r - 1]:
                 return BAD_INPUT
-        p_lo = 0
-        p_hi = -1
-        for r in range(rows):
+        p_lo = 0 if r0 == 0 else int(result[2])  # the previous row's band
+        p_hi = -1 if r0 == 0 else int(result[3])
+        for r in range(r0, r1):
             i = r if r < m else r - m
             pi = i - 1 if i > 0 else m - 1
             c_lo = max(lo[r], c0)
@@ -699,6 +711,10 @@ def lattice_path(
                     j = 0
             p_lo = c_lo
             p_hi = c_hi
+        if r1 < rows:  # a piece of a search: the next piece starts from here
+            result[2] = p_lo
+            result[3] = p_hi
+            return OK
         # the end node
         best = inf
         sbest = -1

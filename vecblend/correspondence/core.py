@@ -194,7 +194,7 @@ def _work(
 
 
 def _work_open(a, b, pins, wp: WorkParams) -> Correspondence:
-    prep = prepare(a, b, False, wp)
+    prep = prepare(a, b, False, wp, background=True)  # one search: it runs behind the tables
     lo = hi = None
     if pins is not None and len(pins):
         lo, hi = pin_band(pins[np.argsort(pins[:, 0], kind="stable")], len(a), len(b))

@@ -18,6 +18,7 @@ no start search at all.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,7 +62,7 @@ class Lattice:
         self.cost = np.empty((2, self.width + 1, 4))  # two rows: work per state, distance
         self.back = np.zeros((self.rows, self.width), dtype=np.uint8)  # packed back-pointers
         self.path = np.empty((self.rows + self.width, 2), dtype=np.int64)
-        self.result = np.empty(2)
+        self.result = np.empty(4)  # work, nodes; between pieces of a search, the band reached
         self.colb = np.empty((prep.n, 4))
         self.lo = np.empty(self.rows, dtype=np.int64)  # bands, for the start estimates
         self.hi = np.empty(self.rows, dtype=np.int64)
@@ -73,7 +74,7 @@ class Lattice:
         ):  # fmt: skip
             raise ValueError("lattice search: a prepared pair of inconsistent sizes")
 
-    def _check(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None) -> None:
+    def _check(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None, r0: int, r1: int) -> None:
         """The sizes the kernel's loops rely on, which it does not check (nor does numba)."""
         c_top = jl if jh < 0 else jh  # the highest start column the call searches or reads
         c_last = c_top + self.cols - 1  # bounds the last column it reaches
@@ -84,26 +85,42 @@ class Lattice:
             (self.cost.shape[1] < c_last + 2 or self.back.shape[1] <= c_last, "work buffers too narrow for the band"),
             (rec is not None and (rec.blo.shape != (len(rec.est), self.rows) or rec.bhi.shape != rec.blo.shape
                                   or len(rec.est) <= c_top), "a record of the wrong size"),
-            (jh >= 0 and (rec is None or not self.prep.closed or first >= 0),
-             "start estimates need a record and a closed pair with a free first step"),
+            (jh >= 0 and (rec is None or not self.prep.closed or first >= 0 or (r0, r1) != (0, self.rows)),
+             "start estimates need a record, a closed pair with a free first step and every row"),
+            (not 0 <= r0 < r1 <= self.rows, f"rows {r0}..{r1} are not a piece of 0..{self.rows}"),
         ]  # fmt: skip
         for bad, what in problems:
             if bad:
                 raise ValueError(f"lattice search: {what}")
 
-    def _kernel(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None) -> int:
-        self._check(first, jl, jh, lo, hi, rec)
+    def _kernel(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None, r0: int = 0, r1: int = -1) -> int:
+        r1 = self.rows if r1 < 0 else r1
+        self._check(first, jl, jh, lo, hi, rec, r0, r1)
         p = self.prep
         rec = rec or _NO_RECORD
         return K.lattice_path(
-            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, p.closed, self.rows, self.cols, first, jl, jh, lo, hi,
-            self.colb, self.cost, self.back, self.path, rec.est, rec.blo, rec.bhi, self.stack, self.result,
+            p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, p.closed, self.rows, self.cols, r0, r1, first, jl, jh,
+            lo, hi, self.colb, self.cost, self.back, self.path, rec.est, rec.blo, rec.bhi, self.stack, self.result,
         )  # fmt: skip
 
-    def run(self, c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64], first: int, rec: Record | None = None) -> Path | None:
+    def run(
+        self, c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64], first: int, rec: Record | None = None,
+        pieces: Iterable[int] | None = None,
+    ) -> Path | None:  # fmt: skip
         """The best path from start column c0 inside the band ``lo``..``hi``; recorded in
-        ``rec`` when given."""
-        status = self._kernel(first, c0, -1, lo, hi, rec)
+        ``rec`` when given. ``pieces``: rising row numbers ending with ``rows``, the search
+        run in pieces ending there (an iterator may wait, before giving r, until the rows
+        of the tables a piece ending at r reads are ready)."""
+        if pieces is None:
+            self._wait_for_tables()
+        status, r0 = K.OK, 0
+        for r1 in (self.rows,) if pieces is None else pieces:
+            status = self._kernel(first, c0, -1, lo, hi, rec, r0, r1)
+            r0 = r1
+            if status != K.OK:
+                break
+        if status == K.OK and r0 != self.rows:
+            raise ValueError(f"lattice search: the pieces end at row {r0}, not {self.rows}")
         if status == K.NO_PATH:
             return None
         if status != K.OK:
@@ -114,7 +131,13 @@ class Lattice:
     def estimates(self, jl: int, jh: int, rec: Record) -> int:
         """Maes' divide and conquer over the start columns strictly between jl and jh
         (both recorded already); returns the kernel's status."""
+        self._wait_for_tables()
         return self._kernel(-1, jl, jh, self.lo, self.hi, rec)
+
+    def _wait_for_tables(self) -> None:
+        """Searches that read every row need every row of tables still filling."""
+        for _ in self.prep.pieces() or ():
+            pass
 
     def full_band(self, c0: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
         return (np.full(self.rows, c0, dtype=np.int64), np.full(self.rows, c0 + self.cols - 1, dtype=np.int64))
@@ -135,10 +158,12 @@ _NO_RECORD = Record(np.empty(0), np.empty((0, 1), dtype=np.int64), np.empty((0, 
 
 
 def search_open(prep: Prepared, lo=None, hi=None) -> Path:
+    """The best path of an open pair (ends to ends); behind the filling of the tables when
+    they are still filling (``prep.pieces``)."""
     lat = Lattice(prep, doubled=False)
     if lo is None:
         lo, hi = lat.full_band(0)
-    path = lat.run(0, lo, hi, -1)
+    path = lat.run(0, lo, hi, -1, pieces=prep.pieces())
     if path is None:
         raise CorrespondenceError("no monotone path satisfies the pins")
     return path

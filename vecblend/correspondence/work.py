@@ -21,7 +21,9 @@ edge, and the angle at a vertex next to a zero edge is its limit from inside the
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, fields, replace
+from collections.abc import Iterator
+from concurrent.futures import Future
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -97,6 +99,21 @@ class Prepared:
     bend: NDArray[np.float64]
     p: NDArray[np.float64]
     closed: bool
+    #: while the tables fill in the background: blocks of rows (the row each ends before, its future)
+    filling: tuple[tuple[int, Future], ...] | None = field(default=None, repr=False, compare=False)
+
+    def pieces(self) -> Iterator[int] | None:
+        """None when the tables are complete; else, block by block as each is filled
+        (waiting for it), the row below which every row is, ending with the last."""
+        if self.filling is None:
+            return None
+
+        def ready() -> Iterator[int]:
+            for i1, block in self.filling:
+                _table_status(block.result())
+                yield i1
+
+        return ready()
 
     @property
     def m(self) -> int:
@@ -118,8 +135,13 @@ def as_points(a: object, name: str) -> NDArray[np.float64]:
     return arr
 
 
-def prepare(a: NDArray[np.float64], b: NDArray[np.float64], closed: bool, params: WorkParams) -> Prepared:
-    """Centre, scale and tabulate: the per-pair work of every start shares this."""
+def prepare(
+    a: NDArray[np.float64], b: NDArray[np.float64], closed: bool, params: WorkParams, background: bool = False
+) -> Prepared:
+    """Centre, scale and tabulate: the per-pair work of every start shares this. With
+    ``background`` the tables of a large pair may still be filling on return (see
+    :func:`bend_tables`): ``Prepared.pieces`` then gives the rows as they get ready, for a
+    search to run behind the filling."""
     per = 0.5 * (_perimeter(a, closed) + _perimeter(b, closed))
     if per <= 0:
         raise CorrespondenceError("both contours have zero length")
@@ -138,7 +160,8 @@ def prepare(a: NDArray[np.float64], b: NDArray[np.float64], closed: bool, params
 
     p = params.vector()
     la, lb = lengths(ax, ay), lengths(bx, by)
-    return Prepared(ax, ay, bx, by, la, lb, bend_tables(ax, ay, bx, by, la, lb, closed, p), p, closed)
+    bend, filling = bend_tables(ax, ay, bx, by, la, lb, closed, p, background)
+    return Prepared(ax, ay, bx, by, la, lb, bend, p, closed, filling)
 
 
 def _zero_edge_neighbours(lengths: NDArray[np.float64], closed: bool) -> NDArray[np.bool_]:
@@ -186,12 +209,45 @@ def edge_table(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.flo
     )
 
 
-def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) -> NDArray[np.float64]:
-    """The bending tables (layout of ``_kernels.bend_tables``): rows split over two
-    threads when the table is large (the kernel releases the GIL); the pairs next to a
-    zero-length input edge from the general bend work, and every entry when an exponent
-    is not 2 (the fast kernel's; the general one is slower and compiles on first use);
-    for open contours, the entries needing an edge beyond an end are zero (never used)."""
+def _open_ends(bend: NDArray[np.float64], i0: int, i1: int) -> None:
+    """Rows i0..i1 of an open pair's tables: the entries that see an edge beyond an end
+    (K.EDGES) are zero, never used: A's first vertex has no backward edge, its last no
+    forward one; likewise B's (columns 1 and n)."""
+    m, n = bend.shape[0], bend.shape[1] - 1
+    a_back, a_fwd, b_back, b_fwd = (np.flatnonzero(K.EDGES[:, e]) for e in range(4))
+    if i0 == 0:
+        bend[0, :, a_back] = 0.0
+    if i1 == m:
+        bend[m - 1, :, a_fwd] = 0.0
+    rows = bend[i0:i1]
+    rows[:, 1, b_back] = 0.0
+    rows[:, n, b_fwd] = 0.0
+    rows[:, 0] = rows[:, n]
+
+
+# rows of the tables filled at a time, when a search runs behind the filling
+BLOCK_ROWS = 64
+
+
+def _table_status(status: int) -> None:
+    if status != K.OK:  # pragma: no cover - shapes are built by the wrapper
+        raise CorrespondenceError(f"bend_tables failed with status {status}")
+
+
+def bend_tables(
+    ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64], background: bool = False
+) -> tuple[NDArray[np.float64], tuple[tuple[int, Future], ...] | None]:
+    """The bending tables (layout of ``_kernels.bend_tables``), and, with ``background``,
+    the rows as they get ready. Rows are split over two threads when the table is large
+    (the kernel releases the GIL); the pairs next to a zero-length input edge come from
+    the general bend work, and every entry when an exponent is not 2 (the fast kernel's;
+    the general one is slower and compiles on first use); for open contours, the entries
+    needing an edge beyond an end are zero (never used).
+
+    ``background`` (large tables of the fast kernel only): the rows are filled in blocks
+    by the two threads while the caller goes on, and the blocks are returned, each as the
+    row it ends before and its future (see :meth:`Prepared.pieces`). Otherwise the tables
+    are complete on return, and the blocks None."""
     m, n = len(ax), len(bx)
     if len(p) != 8 or len(ay) != m or len(by) != n:  # numba does not check bounds
         raise ValueError(f"bend tables: sizes do not agree (params {len(p)}, A {m}/{len(ay)}, B {n}/{len(by)})")
@@ -199,31 +255,26 @@ def bend_tables(ax, ay, bx, by, la, lb, closed: bool, p: NDArray[np.float64]) ->
     ea, eb = edge_table(ax, ay), edge_table(bx, by)  # (9, m) and (9, n), as the kernel reads them
 
     def fill(i0: int, i1: int) -> int:  # scratch of its own: rows may be filled by two threads
-        return K.bend_tables(ea, eb, p, i0, i1, bend, np.empty(n, dtype=np.int64), np.empty((10, n)))
+        status = K.bend_tables(ea, eb, p, i0, i1, bend, np.empty(n, dtype=np.int64), np.empty((10, n)))
+        if not closed:
+            _open_ends(bend, i0, i1)
+        return status
 
     square = p[K.E_B] == 2.0 and p[K.E_S] == 2.0  # the fast tables' exponents
-    if not square:
-        statuses = []  # every entry from the general kernel, below
-    elif m * n >= config.THREADED_ENTRIES and m >= 2:
-        statuses = list(thread_pool().map(fill, (0, m // 2), (m // 2, m)))
-    else:
-        statuses = [fill(0, m)]
-    if any(st != K.OK for st in statuses):  # pragma: no cover - shapes are built right above
-        raise CorrespondenceError(f"bend_tables failed with status {statuses}")
-    if not closed:
-        # the tables that see an edge beyond an end (K.EDGES): A's first vertex has no
-        # backward edge, its last no forward one; likewise B's (columns 1 and n)
-        a_back, a_fwd, b_back, b_fwd = (np.flatnonzero(K.EDGES[:, e]) for e in range(4))
-        bend[0, :, a_back] = 0.0
-        bend[m - 1, :, a_fwd] = 0.0
-        bend[:, 1, b_back] = 0.0
-        bend[:, n, b_fwd] = 0.0
-        bend[:, 0] = bend[:, n]
     rows, cols = _zero_edge_neighbours(la, closed), _zero_edge_neighbours(lb, closed)
+    threaded = m * n >= config.THREADED_ENTRIES and m >= 2
+    if background and square and threaded and not (rows.any() or cols.any()):
+        starts = list(range(0, m, BLOCK_ROWS)) + [m]
+        return bend, tuple((i1, thread_pool().submit(fill, i0, i1)) for i0, i1 in zip(starts, starts[1:]))
     if not square:
-        rows[:] = True
+        rows[:] = True  # every entry from the general kernel, below
+    elif threaded:
+        for status in thread_pool().map(fill, (0, m // 2), (m // 2, m)):
+            _table_status(status)
+    else:
+        _table_status(fill(0, m))
     if rows.any() or cols.any():
         status = K.bend_general(ax, ay, bx, by, closed, p, rows, cols, bend)
         if status != K.OK:  # pragma: no cover
             raise CorrespondenceError(f"bend_general failed with status {status}")
-    return bend
+    return bend, None
