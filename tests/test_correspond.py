@@ -305,6 +305,21 @@ def test_lattice_search_refuses_bad_buffers_and_bands() -> None:
     assert lat.estimates(0, n, rec) == K.OK and np.isfinite(rec.est).all()
 
 
+def test_bend_tables_kernel_refuses_scratch_too_small() -> None:
+    """numba does not check bounds: the table kernel checks its own sizes (a scratch
+    buffer too small once corrupted the heap of a script calling it directly)."""
+    rng = np.random.default_rng(1)
+    ea = rng.normal(size=(9, 6))
+    out = np.empty((6, 7, 6))
+    p = DEFAULT_PARAMS.vector()
+    hard, row = np.empty(6, dtype=np.int64), np.empty((10, 6))
+    assert K.bend_tables(ea, ea, p, 0, 6, out, hard, row) == K.OK
+    assert K.bend_tables(ea, ea, p, 0, 6, out, hard, np.empty((3, 6))) == K.BAD_INPUT
+    assert K.bend_tables(ea, ea, p, 0, 6, out, np.empty(2, dtype=np.int64), row) == K.BAD_INPUT
+    assert K.bend_tables(ea, ea, p, 0, 7, out, hard, row) == K.BAD_INPUT
+    assert K.bend_tables(ea, ea, p, 0, 6, np.empty((6, 6, 6)), hard, row) == K.BAD_INPUT
+
+
 @pytest.mark.parametrize("closed", [False, True])
 def test_a_search_in_pieces_is_the_search_in_one(closed: bool) -> None:
     """Run in pieces of rows (each starting from what the last left), a search finds the

@@ -367,10 +367,10 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
     defaults): the wrapper takes tables for other exponents from :func:`bend_general`.
 
     A row is filled in passes that the compiler turns into vector code (four pairs at a
-    time): the six numbers of each pair into ``row[0:6]``, then whether its table 0 entry
-    needs finishing and that entry's extremum polynomial into ``row[6:10]`` (one pass
-    writing all ten does not vectorise: too many arrays to prove apart), then the entries
-    to finish are listed, the row is copied into place and those entries finished.
+    time): the six numbers of each pair, then whether its table 0 entry needs finishing
+    and that entry's extremum polynomial, into ``row[6:10]`` (one pass writing all ten does
+    not vectorise: too many arrays to prove apart); then the entries to finish and what
+    finishing reads are gathered to the front of the scratch rows, and finished.
     """
     m = ea.shape[1]
     n = eb_.shape[1]
@@ -399,19 +399,19 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
             rf = dphif == math.pi
             # (diag, diag): both edges sweep
             t1 = ia + dphib - dphif
-            row[0, j] = _square_bend(t1 - ia, _crosses(ia, t1) | rb | rf, kb, pb_)
+            out[i, j + 1, 0] = _square_bend(t1 - ia, _crosses(ia, t1) | rb | rf, kb, pb_)
             # (diag, A alone): F(t) keeps A's forward direction, B(t) sweeps
-            row[1, j] = _square_bend(dphib, _crosses(ia, ia + dphib) | rb, kb, pb_)
+            out[i, j + 1, 1] = _square_bend(dphib, _crosses(ia, ia + dphib) | rb, kb, pb_)
             # (diag, B alone): F(t) has B's forward direction throughout
             t0 = _wrap(pba_i - pfb[j])
-            row[2, j] = _square_bend(dphib, _crosses(t0, t0 + dphib) | rb, kb, pb_)
+            out[i, j + 1, 2] = _square_bend(dphib, _crosses(t0, t0 + dphib) | rb, kb, pb_)
             # (A alone, diag): B(t) keeps A's backward direction, F(t) sweeps
-            row[3, j] = _square_bend(dphif, _crosses(ia, ia - dphif) | rf, kb, pb_)
+            out[i, j + 1, 3] = _square_bend(dphif, _crosses(ia, ia - dphif) | rf, kb, pb_)
             # (B alone, diag): B(t) has B's backward direction throughout
             t0 = _wrap(pbb[j] - pfa_i)
-            row[4, j] = _square_bend(dphif, _crosses(t0, t0 - dphif) | rf, kb, pb_)
+            out[i, j + 1, 4] = _square_bend(dphif, _crosses(t0, t0 - dphif) | rf, kb, pb_)
             # not bending: the stretching work of matching A's forward edge with B's
-            row[5, j] = _square_stretch(lfa, lfb[j], ks, cs)
+            out[i, j + 1, 5] = _square_stretch(lfa, lfb[j], ks, cs)
         for j in range(n):
             # θ(t) is extremal where g(t) = (B0×B1)|F(t)|² − (F0×F1)|B(t)|² vanishes; when
             # g's Bernstein coefficients on [0, 1] share a sign it has no root there (the
@@ -426,11 +426,8 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
             row[7, j] = g0
             row[8, j] = g1
             row[9, j] = g2
-        for j in range(n):
-            for k in range(6):
-                out[i, j + 1, k] = row[k, j]
         # the entries to finish, and what finishing reads, gathered to the front of the
-        # rows (rows 0-5 are free now): written always, counted when needed
+        # scratch rows: written always, counted when needed
         nh = 0
         for j in range(n):
             hard[nh] = j
