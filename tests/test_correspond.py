@@ -323,7 +323,7 @@ def test_bend_tables_kernel_refuses_scratch_too_small() -> None:
 @pytest.mark.parametrize("closed", [False, True])
 def test_a_search_in_pieces_is_the_search_in_one(closed: bool) -> None:
     """Run in pieces of rows (each starting from what the last left), a search finds the
-    same path and work as in one; pieces that do not end at the last row are refused."""
+    same path and work as in one; pieces must rise."""
     from vecblend.correspondence.cyclic import Lattice
     from vecblend.correspondence.work import prepare
 
@@ -333,12 +333,10 @@ def test_a_search_in_pieces_is_the_search_in_one(closed: bool) -> None:
     lo, hi = lat.full_band(0)
     first = 0 if closed else -1
     whole = lat.run(0, lo, hi, first)
-    for pieces in ([1, lat.rows], [5, 6, 20, lat.rows], list(range(1, lat.rows + 1))):
+    for pieces in ([1, lat.rows], [5, 6, 20], list(range(1, lat.rows + 1)), [lat.rows - 1]):
         part = lat.run(0, lo, hi, first, pieces=iter(pieces))
         assert part.cost == whole.cost
         np.testing.assert_array_equal(part.nodes, whole.nodes)
-    with pytest.raises(ValueError, match="pieces end"):
-        lat.run(0, lo, hi, first, pieces=[5])
     with pytest.raises(ValueError, match="not a piece"):
         lat.run(0, lo, hi, first, pieces=[5, 5, lat.rows])
 

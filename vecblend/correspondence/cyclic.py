@@ -108,19 +108,21 @@ class Lattice:
         pieces: Iterable[int] | None = None,
     ) -> Path | None:  # fmt: skip
         """The best path from start column c0 inside the band ``lo``..``hi``; recorded in
-        ``rec`` when given. ``pieces``: rising row numbers ending with ``rows``, the search
-        run in pieces ending there (an iterator may wait, before giving r, until the rows
-        of the tables a piece ending at r reads are ready)."""
-        if pieces is None:
-            self._wait_for_tables()
+        ``rec`` when given. ``pieces``: rising row numbers, the search run in pieces ending
+        there, then in one more to the last row once the tables are complete (an iterator
+        may wait, before giving r, until the rows of the tables a piece ending at r reads
+        are ready: see :meth:`Prepared.pieces`)."""
         status, r0 = K.OK, 0
-        for r1 in (self.rows,) if pieces is None else pieces:
+        for r1 in pieces or ():
+            if r1 >= self.rows:
+                break
             status = self._kernel(first, c0, -1, lo, hi, rec, r0, r1)
             r0 = r1
             if status != K.OK:
                 break
-        if status == K.OK and r0 != self.rows:
-            raise ValueError(f"lattice search: the pieces end at row {r0}, not {self.rows}")
+        if status == K.OK:
+            self._wait_for_tables()
+            status = self._kernel(first, c0, -1, lo, hi, rec, r0, self.rows)
         if status == K.NO_PATH:
             return None
         if status != K.OK:
