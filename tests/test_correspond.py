@@ -341,9 +341,10 @@ def test_a_search_in_pieces_is_the_search_in_one(closed: bool) -> None:
         lat.run(0, lo, hi, first, pieces=[5, 5, lat.rows])
 
 
-def test_open_search_behind_the_tables_is_the_search_after_them(monkeypatch) -> None:
-    """An open pair large enough for two threads: the search that runs behind the filling
-    of the tables finds what the search after them finds, with and without pins."""
+def test_search_behind_the_tables_is_the_search_after_them(monkeypatch) -> None:
+    """Pairs large enough for two threads: the search that runs behind the filling of the
+    tables finds what the search after them finds, open (with and without pins) and
+    closed (the start search's first path)."""
     from vecblend import config
     from vecblend.correspondence import work
 
@@ -363,10 +364,19 @@ def test_open_search_behind_the_tables_is_the_search_after_them(monkeypatch) -> 
     assert pinned.cost == again.cost
     np.testing.assert_array_equal(pinned.pairs, again.pairs)
     # every search on a pair whose tables are still filling waits for what it reads
+    monkeypatch.setattr(config, "THREADED_ENTRIES", 1000)
     prep = work.prepare(a, b, False, DEFAULT_PARAMS, background=True)
-    from vecblend.correspondence.cyclic import search_open
+    from vecblend.correspondence.cyclic import search_exhaustive, search_fast, search_open
 
     assert search_open(prep).cost == after.cost and search_open(prep).cost == after.cost
+    # closed: the start search's first path runs behind the tables
+    a, b = polygon(rng, 120), polygon(rng, 90)
+    still = work.prepare(a, b, True, DEFAULT_PARAMS, background=True)
+    assert still.filling is not None
+    fast = search_fast(still)
+    complete = work.prepare(a, b, True, DEFAULT_PARAMS)
+    assert complete.filling is None
+    assert fast.cost == search_fast(complete).cost and search_exhaustive(still).cost == search_exhaustive(complete).cost
 
 
 def _correspond_large_pair(queue) -> None:

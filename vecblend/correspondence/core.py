@@ -186,7 +186,7 @@ def _work(
         nodes = path.nodes[:-1]
         pairs = np.column_stack([(nodes[:, 0] + i0) % m, (nodes[:, 1] + j0) % n])
         return Correspondence(pairs, path.cost, "work", True)
-    prep = prepare(a, b, True, wp)
+    prep = prepare(a, b, True, wp, background=start == "fast")  # its first search runs behind the tables
     path = search_exhaustive(prep) if start == "exact" else search_fast(prep)
     nodes = path.nodes[:-1]
     pairs = np.column_stack([nodes[:, 0] % m, nodes[:, 1] % n])

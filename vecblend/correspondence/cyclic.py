@@ -191,12 +191,13 @@ def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) 
     lat = Lattice(prep, doubled=True)
     rec = Record.empty(n + 1, lat.rows)
 
-    def search(c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64]) -> None:
-        if lat.run(c0, lo, hi, -1, rec) is None:  # pragma: no cover - the band always holds a path
+    def search(c0: int, lo: NDArray[np.int64], hi: NDArray[np.int64], pieces=None) -> None:
+        if lat.run(c0, lo, hi, -1, rec, pieces) is None:  # pragma: no cover - the band always holds a path
             raise CorrespondenceError(f"no lattice path from start column {c0}")
 
-    # start 0 over the whole doubled grid; start n is the same path shifted by n
-    search(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64))
+    # start 0 over the whole doubled grid (behind the tables, if they are still filling);
+    # start n is the same path shifted by n
+    search(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64), prep.pieces())
     rec.est[n], rec.blo[n], rec.bhi[n] = rec.est[0], rec.blo[0] + n, rec.bhi[0] + n
     halves = [(0, n)]
     if n >= 4:
