@@ -320,7 +320,7 @@ def _bernstein_roots(g0, g1, g2):
     real = (disc >= 0.0) & (q != 0.0)
     t2 = g0 / q
     t1 = q / a
-    quadratic = abs(a) > eps * max(abs(g0), abs(g1), abs(g2))
+    quadratic = abs(a) > eps * max(abs(g0), max(abs(g1), abs(g2)))  # 2-argument max: one overload fewer to compile
     r2 = t2 if real & (t2 > eps) & (t2 < 1.0 - eps) else 2.0
     r1 = t1 if real & quadratic & (t1 != t2) & (t1 > eps) & (t1 < 1.0 - eps) else 2.0
     return r1, r2
