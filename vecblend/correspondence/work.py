@@ -79,8 +79,18 @@ DEFAULT_PARAMS = WorkParams()
 PURE_1992 = WorkParams(k_b=1.0, k_d=0.0, perimeter=1.0)
 
 
+def _next(x: NDArray) -> NDArray:
+    """x shifted cyclically by one: element i + 1 at i (np.roll, without its overhead)."""
+    return np.concatenate((x[1:], x[:1]))
+
+
+def _prev(x: NDArray) -> NDArray:
+    """x shifted cyclically the other way: element i - 1 at i."""
+    return np.concatenate((x[-1:], x[:-1]))
+
+
 def _perimeter(p: NDArray[np.float64], closed: bool) -> float:
-    q = np.roll(p, -1, axis=0) if closed else p[1:]
+    q = _next(p) if closed else p[1:]
     base = p if closed else p[:-1]
     return float(np.hypot(*(q - base).T).sum())
 
@@ -153,7 +163,7 @@ def prepare(
     bx, by = np.ascontiguousarray(b2[:, 0]), np.ascontiguousarray(b2[:, 1])
 
     def lengths(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
-        d = np.hypot(np.roll(x, -1) - x, np.roll(y, -1) - y)
+        d = np.hypot(_next(x) - x, _next(y) - y)
         if not closed:
             d[-1] = 0.0
         return np.ascontiguousarray(d)
@@ -169,7 +179,7 @@ def _zero_edge_neighbours(lengths: NDArray[np.float64], closed: bool) -> NDArray
     zero = lengths == 0.0
     if not closed:
         zero[-1] = False  # the open end's missing edge is not an edge
-    return zero | np.roll(zero, 1) if closed else zero | np.concatenate([[False], zero[:-1]])
+    return zero | _prev(zero) if closed else zero | np.concatenate([[False], zero[:-1]])
 
 
 _POOL = None
@@ -199,11 +209,11 @@ def edge_table(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.flo
     """Per vertex of a polygon (taken as closed): the direction of its backward and of its
     forward edge, those edges as vectors (x, y each), their squared lengths and the
     forward edge's length; (9, k), the layout ``_kernels.bend_tables`` reads."""
-    fx, fy = np.roll(x, -1) - x, np.roll(y, -1) - y
+    fx, fy = _next(x) - x, _next(y) - y
     fwd = np.arctan2(fy, fx)
-    back = np.roll(fwd, 1) + np.pi
+    back = _prev(fwd) + np.pi
     back = np.where(back > np.pi, back - 2 * np.pi, back)
-    bx, by = -np.roll(fx, 1), -np.roll(fy, 1)
+    bx, by = -_prev(fx), -_prev(fy)
     return np.ascontiguousarray(
         np.stack([back, fwd, bx, by, fx, fy, bx * bx + by * by, fx * fx + fy * fy, np.hypot(fx, fy)])
     )
