@@ -305,6 +305,44 @@ def test_lattice_search_refuses_bad_buffers_and_bands() -> None:
     assert lat.estimates(0, n, rec) == K.OK and np.isfinite(rec.est).all()
 
 
+def test_pruned_start_search_leaves_out_only_poor_intervals() -> None:
+    """Without pruning every start is estimated (Maes' algorithm); pruned, the starts left
+    out all lie in intervals whose ends both estimate more than the factor times the best,
+    and on these pairs the answer is the one of the unpruned search and of the exhaustive
+    one. A factor below 1 would prune the best interval itself: refused."""
+    from vecblend.correspondence.cyclic import Lattice, Record, search_exhaustive, search_fast
+    from vecblend.correspondence.work import prepare
+
+    rng = np.random.default_rng(21)
+    left_out = 0
+    for _ in range(8):
+        prep = prepare(polygon(rng, 60), polygon(rng, 45), True, DEFAULT_PARAMS)
+        n = prep.n
+        lat = Lattice(prep, doubled=True)
+        records = {}
+        for prune in (np.inf, 1.5):
+            rec = Record.empty(n + 1, lat.rows)
+            lat.run(0, np.zeros(lat.rows, dtype=np.int64), np.full(lat.rows, n, dtype=np.int64), -1, rec)
+            rec.est[n], rec.blo[n], rec.bhi[n] = rec.est[0], rec.blo[0] + n, rec.bhi[0] + n
+            assert lat.estimates(0, n, rec, prune) == K.OK
+            records[prune] = rec.est.copy()
+        full, pruned = records[np.inf], records[1.5]
+        assert np.isfinite(full).all()
+        known = np.isfinite(pruned)
+        np.testing.assert_array_equal(pruned[known], full[known])  # what is estimated is the same
+        best = full.min()
+        for c in np.flatnonzero(~known):  # each start left out: both nearest estimated ends are poor
+            lo_end = np.flatnonzero(known[:c]).max()
+            hi_end = c + 1 + np.flatnonzero(known[c + 1 :]).min()
+            assert min(pruned[lo_end], pruned[hi_end]) > 1.5 * best
+        left_out += int((~known).sum())
+        fast = search_fast(prep)
+        assert fast.cost == search_fast(prep, prune=np.inf).cost == search_exhaustive(prep).cost
+    assert left_out > 0  # the pruning did prune
+    with pytest.raises(ValueError, match="prune"):
+        lat.estimates(0, n, Record.empty(n + 1, lat.rows), 0.9)
+
+
 def test_bend_tables_kernel_refuses_scratch_too_small() -> None:
     """numba does not check bounds: the table kernel checks its own sizes (a scratch
     buffer too small once corrupted the heap of a script calling it directly)."""

@@ -42,6 +42,13 @@ WORK_TRAVEL = 1.0e4
 WORK_BENDING = 10.0
 #: Start columns rescored exactly after the divide-and-conquer start search.
 WORK_START_CANDIDATES = 4
+#: The start search does not divide an interval of start columns whose two ends both
+#: estimate more than this times the best estimate so far (inf: every start is estimated,
+#: Maes' algorithm itself). 1.5 left the answer unchanged on all 110 closed icon pairs
+#: checked against the exhaustive search (the first 260 of the corpus' pairs) and cut the
+#: nodes searched by a quarter there, and by two thirds on the random polygons of
+#: benchmarks/correspond.py.
+WORK_START_PRUNE = 1.5
 #: Contour pairs with at least this many vertex pairs fill their bending tables, and run
 #: the start search's two halves, in two threads (below it a thread costs more than it saves)
 THREADED_ENTRIES = 20_000

@@ -517,16 +517,16 @@ def bend_general(ax, ay, bx, by, closed, p, rows, cols, out):
 
 @njit(
     "int64(float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[::1],"
-    " float64[:, :, ::1], float64[::1], boolean, int64, int64, int64, int64, int64, int64, int64, int64[::1],"
-    " int64[::1],"
+    " float64[:, :, ::1], float64[::1], boolean, int64, int64, int64, int64, int64, int64, int64, float64,"
+    " int64[::1], int64[::1],"
     " float64[:, ::1], float64[:, :, ::1], uint8[:, ::1], int64[:, ::1], float64[::1], int64[:, ::1],"
     " int64[:, ::1], int64[:, ::1], float64[::1])",
     cache=True,
     nogil=True,
 )
 def lattice_path(
-    ax, ay, bx, by, la, lb, bend, p, closed, rows, cols, r0, r1, first, jl0, jh0, lo, hi, colb, cost, back, path,
-    est, blo, bhi, stack, result,
+    ax, ay, bx, by, la, lb, bend, p, closed, rows, cols, r0, r1, first, jl0, jh0, prune, lo, hi, colb, cost, back,
+    path, est, blo, bhi, queue, result,
 ):  # fmt: skip
     """Least-work lattice paths: one search, or Maes' divide and conquer over start columns.
 
@@ -555,9 +555,12 @@ def lattice_path(
     column ``jl0 < c < jh0``, recorded as above. The path from start c lies between those
     of its neighbours (optimal paths do not cross), so start ``mid`` of an interval is
     searched only inside the band their paths bound; needs ``blo``/``bhi`` of jl0 and jh0.
-    ``lo``, ``hi`` are then scratch, and ``stack`` (at least (n + 2, 2)) holds the
-    intervals still to do. Intervals that do not overlap may be filled by different
-    threads, each with its own buffers.
+    Intervals are taken level by level (``queue``, at least (2n + 4, 2), holds those still
+    to do), and one whose two ends both estimate more than ``prune`` times the best
+    estimate so far is left out: its starts keep the estimate they had (callers set
+    ``inf``). ``prune = inf`` searches every start (Maes' algorithm itself). ``lo``, ``hi``
+    are scratch. Intervals that do not overlap may be filled by different threads, each
+    with its own buffers.
 
     ``bend`` is in the column-shifted layout of :func:`bend_tables`; ``colb`` (n, 4) is
     scratch. ``cost`` is a work buffer ``(2, W, 4)`` with W at least the last column + 2:
@@ -584,20 +587,23 @@ def lattice_path(
     s_diag = inf if forced and first != 0 else 0.0
     s_a = inf if forced and first != 1 else 0.0
     s_b = inf if forced and first != 2 else 0.0
-    top = 0
+    head = 0
+    tail = 0
     jl = jh = 0
+    lowest = inf  # the best estimate so far
     if maes:
-        stack[0, 0] = jl0
-        stack[0, 1] = jh0
-        top = 1
+        queue[0, 0] = jl0
+        queue[0, 1] = jh0
+        tail = 1
+        lowest = min(est[jl0], est[jh0])
     while True:
         if maes:
-            if top == 0:
+            if head == tail:
                 break
-            top -= 1
-            jl = stack[top, 0]
-            jh = stack[top, 1]
-            if jh - jl <= 1:
+            jl = queue[head, 0]
+            jh = queue[head, 1]
+            head += 1
+            if jh - jl <= 1 or min(est[jl], est[jh]) > prune * lowest:
                 continue
             c0 = (jl + jh) // 2
             for r in range(rows):
@@ -760,11 +766,12 @@ def lattice_path(
             est[c0] = best
         if not maes:
             break
-        if top + 2 > stack.shape[0]:
+        lowest = min(lowest, best)
+        if tail + 2 > queue.shape[0]:
             return BAD_INPUT
-        stack[top, 0] = jl
-        stack[top, 1] = c0
-        stack[top + 1, 0] = c0
-        stack[top + 1, 1] = jh
-        top += 2
+        queue[tail, 0] = jl
+        queue[tail, 1] = c0
+        queue[tail + 1, 0] = c0
+        queue[tail + 1, 1] = jh
+        tail += 2
     return OK

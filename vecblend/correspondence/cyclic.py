@@ -48,7 +48,9 @@ class Record:
 
     @classmethod
     def empty(cls, starts: int, rows: int) -> Record:
-        return cls(np.empty(starts), np.empty((starts, rows), dtype=np.int64), np.empty((starts, rows), dtype=np.int64))
+        """Nothing estimated yet (``inf``)."""
+        return cls(np.full(starts, np.inf), np.empty((starts, rows), dtype=np.int64),
+                   np.empty((starts, rows), dtype=np.int64))  # fmt: skip
 
 
 class Lattice:
@@ -66,7 +68,7 @@ class Lattice:
         self.colb = np.empty((prep.n, 4))
         self.lo = np.empty(self.rows, dtype=np.int64)  # bands, for the start estimates
         self.hi = np.empty(self.rows, dtype=np.int64)
-        self.stack = np.empty((prep.n + 2, 2), dtype=np.int64)
+        self.queue = np.empty((2 * prep.n + 4, 2), dtype=np.int64)  # intervals, for the start estimates
         m, n = prep.m, prep.n
         if (
             prep.bend.shape != (m, n + 1, 6) or len(prep.ay) != m or len(prep.by) != n or len(prep.la) != m
@@ -93,14 +95,18 @@ class Lattice:
             if bad:
                 raise ValueError(f"lattice search: {what}")
 
-    def _kernel(self, first: int, jl: int, jh: int, lo, hi, rec: Record | None, r0: int = 0, r1: int = -1) -> int:
+    def _kernel(
+        self, first: int, jl: int, jh: int, lo, hi, rec: Record | None, r0: int = 0, r1: int = -1,
+        prune: float = np.inf,
+    ) -> int:  # fmt: skip
         r1 = self.rows if r1 < 0 else r1
         self._check(first, jl, jh, lo, hi, rec, r0, r1)
         p = self.prep
         rec = rec or _NO_RECORD
         return K.lattice_path(
             p.ax, p.ay, p.bx, p.by, p.la, p.lb, p.bend, p.p, p.closed, self.rows, self.cols, r0, r1, first, jl, jh,
-            lo, hi, self.colb, self.cost, self.back, self.path, rec.est, rec.blo, rec.bhi, self.stack, self.result,
+            prune, lo, hi, self.colb, self.cost, self.back, self.path, rec.est, rec.blo, rec.bhi, self.queue,
+            self.result,
         )  # fmt: skip
 
     def run(
@@ -130,11 +136,14 @@ class Lattice:
         k = int(self.result[1])
         return Path(self.path[:k][::-1].copy(), float(self.result[0]))  # the kernel writes it end first
 
-    def estimates(self, jl: int, jh: int, rec: Record) -> int:
+    def estimates(self, jl: int, jh: int, rec: Record, prune: float = np.inf) -> int:
         """Maes' divide and conquer over the start columns strictly between jl and jh
-        (both recorded already); returns the kernel's status."""
+        (both recorded already), pruned by ``prune`` (see :func:`search_fast`); returns
+        the kernel's status."""
+        if not prune >= 1.0:
+            raise ValueError(f"prune must be at least 1 (inf: no pruning), got {prune!r}")
         self._wait_for_tables()
-        return self._kernel(-1, jl, jh, self.lo, self.hi, rec)
+        return self._kernel(-1, jl, jh, self.lo, self.hi, rec, prune=prune)
 
     def _wait_for_tables(self) -> None:
         """Searches that read every row need every row of tables still filling."""
@@ -183,10 +192,15 @@ def search_exhaustive(prep: Prepared) -> Path:
     return best
 
 
-def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) -> Path:
-    """Maes' divide and conquer (in the kernel) to estimate every start, then exact
-    rescoring of the best few, each inside the band between its neighbours' paths. After
-    the first two levels the two halves are independent: large ones run in two threads."""
+def search_fast(
+    prep: Prepared, candidates: int = config.WORK_START_CANDIDATES, prune: float = config.WORK_START_PRUNE
+) -> Path:
+    """Maes' divide and conquer (in the kernel) to estimate the starts, then exact
+    rescoring of the best few, each inside the band between the paths of its nearest
+    estimated neighbours. Intervals are taken level by level, and one whose two ends both
+    estimate more than ``prune`` times the best estimate so far is not divided further
+    (``prune=inf``: every start is estimated). After the first two levels the two halves
+    are independent: large ones run in two threads."""
     n = prep.n
     lat = Lattice(prep, doubled=True)
     rec = Record.empty(n + 1, lat.rows)
@@ -206,18 +220,25 @@ def search_fast(prep: Prepared, candidates: int = config.WORK_START_CANDIDATES) 
         halves = [(0, mid), (mid, n)]
     if len(halves) == 2 and prep.m * n >= config.THREADED_ENTRIES:
         work = (lat, Lattice(prep, doubled=True))
-        statuses = list(thread_pool().map(lambda h, buf: buf.estimates(*h, rec), halves, work))
+        statuses = list(thread_pool().map(lambda h, buf: buf.estimates(*h, rec, prune), halves, work))
     else:
-        statuses = [lat.estimates(jl, jh, rec) for jl, jh in halves]
+        statuses = [lat.estimates(jl, jh, rec, prune) for jl, jh in halves]
     if any(st != K.OK for st in statuses):  # pragma: no cover - the band always holds a path
         raise CorrespondenceError(f"start estimates failed with status {statuses}")
+    known = np.flatnonzero(np.isfinite(rec.est))  # the starts estimated (0 and n among them)
     best = None
     for c0 in np.argsort(rec.est[:n], kind="stable")[: max(1, candidates)]:
         c0 = int(c0)
+        if not np.isfinite(rec.est[c0]):
+            break  # fewer starts estimated than candidates asked for
         if c0 == 0:
             c0 = n  # start column n is B's vertex 0 too, and has neighbours on both sides
-        right = rec.bhi[c0 + 1] if c0 + 1 <= n else np.minimum(rec.bhi[1] + n, 2 * n)
-        path = lat.exact_closed(c0, rec.blo[c0 - 1], np.ascontiguousarray(right))
+        left = known[np.searchsorted(known, c0) - 1]
+        if c0 < n:
+            right = rec.bhi[known[np.searchsorted(known, c0, side="right")]]
+        else:  # past n: the first estimated start after 0, one period on
+            right = np.minimum(rec.bhi[known[1]] + n, 2 * n)
+        path = lat.exact_closed(c0, rec.blo[left], np.ascontiguousarray(right))
         if path is not None and (best is None or path.cost < best.cost):
             best = path
     assert best is not None
