@@ -44,10 +44,10 @@ WORK_BENDING = 10.0
 WORK_START_CANDIDATES = 4
 #: The start search does not divide an interval of start columns whose two ends both
 #: estimate more than this times the best estimate so far (inf: every start is estimated,
-#: Maes' algorithm itself). 1.5 left the answer unchanged on all 110 closed icon pairs
-#: checked against the exhaustive search (the first 260 of the corpus' pairs) and cut the
-#: nodes searched by a quarter there, and by two thirds on the random polygons of
-#: benchmarks/correspond.py.
+#: Maes' algorithm itself). With 1.5, on the 110 closed pairs among the first 260 icon
+#: pairs of the corpus, the answer is as good as without pruning (worse than the exhaustive
+#: search's in 2 either way, by at most 0.06%), and the nodes searched fall by a quarter;
+#: on the random polygons of benchmarks/correspond.py by two thirds.
 WORK_START_PRUNE = 1.5
 #: Contour pairs with at least this many vertex pairs fill their bending tables, and run
 #: the start search's two halves, in two threads (below it a thread costs more than it saves)

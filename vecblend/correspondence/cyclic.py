@@ -8,8 +8,12 @@ start pairs ``(0, j)`` (:func:`search_exhaustive`, the oracle). The fast default
 the middle start lies in the band between the paths of its neighbours, giving all n
 estimates in O(mn log n). The work model is not exactly additive (the bend at the start
 node depends on the last step), so the estimates only *propose* starts; the best few are
-rescored exactly. ``benchmarks/correspond.py`` reports how often that differs from the
-exhaustive answer.
+rescored exactly. Intervals of starts are divided level by level, and one whose two ends
+both estimate far worse than the best so far (``config.WORK_START_PRUNE``) is left
+undivided: the starts between two poor ones are rarely the best, and the bands there,
+where the optimal paths switch from one way round to the other, are the widest. This
+divides the search's nodes by up to three. ``benchmarks/correspond.py`` reports how often
+the fast answer differs from the exhaustive one.
 
 Pins (fixed correspondences) are exclusive: pin ``(i, j)`` makes vertex i of A go to
 vertex j of B and to no other vertex. A closed search starts at the first pin, so it needs
