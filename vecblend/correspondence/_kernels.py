@@ -7,10 +7,11 @@ check every size the loops rely on. ``bend_tables`` checks its few sizes again i
 half a second of every first compile) and checks only what the data can get wrong (a band
 that goes backwards, a broken back-pointer). Every kernel on the morph path has an
 explicit signature and ``cache=True``, so compilation happens once per machine (see README,
-"numba cache"); ``bend_general``, needed only next to zero-length edges and as the tests'
-reference, compiles on first use. Code kept out of the kernels on purpose, because every
-line here costs compile time on a user's first morph: per-vertex edge tables and the ends
-of open contours are numpy work in the wrappers.
+"numba cache"); ``bend_general``, needed only next to zero-length edges, for work
+exponents other than 2 and as the tests' reference, compiles on first use. Code kept out
+of the kernels on purpose, because every line here costs compile time on a user's first
+morph: per-vertex edge tables and the ends of open contours are numpy work in the
+wrappers.
 
 Conventions
 -----------
@@ -299,7 +300,10 @@ def _atan2(y, x):
     z = (small - big if mid else small) / (den if den > 0.0 else 1.0)
     w = z * z
     c = _ATAN_COEFFS
-    a = z * (c[0] + w * (c[1] + w * (c[2] + w * (c[3] + w * (c[4] + w * (c[5] + w * (c[6] + w * (c[7] + w * (c[8] + w * (c[9] + w * (c[10]))))))))))) + (0.25 * math.pi if mid else 0.0)
+    poly = c[8] + w * (c[9] + w * c[10])  # Horner, from the top
+    poly = c[4] + w * (c[5] + w * (c[6] + w * (c[7] + w * poly)))
+    poly = c[0] + w * (c[1] + w * (c[2] + w * (c[3] + w * poly)))
+    a = z * poly + (0.25 * math.pi if mid else 0.0)
     a = 0.5 * math.pi - a if ay > ax else a
     a = math.pi - a if math.copysign(1.0, x) < 0.0 else a
     return math.copysign(a, y)
@@ -320,7 +324,8 @@ def _bernstein_roots(g0, g1, g2):
     real = (disc >= 0.0) & (q != 0.0)
     t2 = g0 / q
     t1 = q / a
-    quadratic = abs(a) > eps * max(abs(g0), max(abs(g1), abs(g2)))  # 2-argument max: one overload fewer to compile
+    # (two-argument max: numba compiles one overload per max signature)
+    quadratic = abs(a) > eps * max(abs(g0), max(abs(g1), abs(g2)))
     r2 = t2 if real & (t2 > eps) & (t2 < 1.0 - eps) else 2.0
     r1 = t1 if real & quadratic & (t1 != t2) & (t1 > eps) & (t1 < 1.0 - eps) else 2.0
     return r1, r2
@@ -339,7 +344,8 @@ def _turn_at(t, b0x, b0y, f0x, f0y, b1x, b1y, f1x, f1y, q0x, q0y):
 
 
 @njit(
-    "int64(float64[:, ::1], float64[:, ::1], float64[::1], int64, int64, float64[:, :, ::1], int64[::1], float64[:, ::1])",
+    "int64(float64[:, ::1], float64[:, ::1], float64[::1], int64, int64, float64[:, :, ::1], int64[::1],"
+    " float64[:, ::1])",
     cache=True,
     nogil=True,
 )
