@@ -125,8 +125,8 @@ def main() -> None:
         import vecblend
         from vecblend.geometry.bezier import sample_contour
 
-        pairs = json.load(open(SHARED / "corpus" / "simple-icons" / "pairs.json"))["single"][: 10 if quick else 40]
-        worse, gaps = 0, []
+        pairs = json.load(open(SHARED / "corpus" / "simple-icons" / "pairs.json"))["single"][: 10 if quick else 260]
+        worse, worse_unpruned, gaps = 0, 0, []
         for an, bn in pairs:
             ca = vecblend.read_svg(icons / an).shapes[0].contours[0]
             cb = vecblend.read_svg(icons / bn).shapes[0].contours[0]
@@ -136,8 +136,10 @@ def main() -> None:
             e, f = search_exhaustive(prep).cost, search_fast(prep).cost
             gaps.append(f / e - 1)
             worse += f > e * (1 + 1e-12)
+            worse_unpruned += search_fast(prep, prune=np.inf).cost > e * (1 + 1e-12)
         if gaps:
-            notes.append(f"Fast against exhaustive on {len(gaps)} sampled icon contour pairs: worse in {worse}, "
+            notes.append(f"Fast against exhaustive on the {len(gaps)} closed pairs among the first {len(pairs)} icon "
+                         f"pairs: worse in {worse} (without the start search's pruning: {worse_unpruned}), "
                          f"mean excess {np.mean(gaps):.2e}, worst {max(gaps):.2e}.")
     rows_cold = cold_start()
     write_table("correspond", "Least-work correspondence", ["m×n", "open (ms)", "closed fast (ms)",

@@ -44,8 +44,8 @@ WORK_BENDING = 10.0
 WORK_START_CANDIDATES = 4
 #: The start search does not divide an interval of start columns whose two ends both
 #: estimate more than this times the best estimate so far (inf: every start is estimated,
-#: Maes' algorithm itself). With 1.5, on the 110 closed pairs among the first 260 icon
-#: pairs of the corpus, the answer is as good as without pruning (worse than the exhaustive
+#: Maes' algorithm itself). With 1.5, on the 110 closed pairs among the 160 single-contour
+#: icon pairs of the shared corpus, the answer is as good as without pruning (worse than the exhaustive
 #: search's in 2 either way, by at most 0.06%), and the nodes searched fall by a quarter;
 #: on the random polygons of benchmarks/correspond.py by two thirds.
 WORK_START_PRUNE = 1.5
