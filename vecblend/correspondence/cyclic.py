@@ -169,7 +169,7 @@ class Lattice:
         return best
 
 
-_NO_RECORD = Record(np.empty(0), np.empty((0, 1), dtype=np.int64), np.empty((0, 1), dtype=np.int64))
+_NO_RECORD = Record.empty(0, 1)  # the kernel records nothing into an empty record
 
 
 def search_open(prep: Prepared, lo=None, hi=None) -> Path:

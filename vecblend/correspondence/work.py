@@ -239,9 +239,9 @@ def _open_ends(bend: NDArray[np.float64], i0: int, i1: int) -> None:
 BLOCK_ROWS = 64
 
 
-def _table_status(status: int) -> None:
+def _table_status(status: int, kernel: str = "bend_tables") -> None:
     if status != K.OK:  # pragma: no cover - shapes are built by the wrapper
-        raise CorrespondenceError(f"bend_tables failed with status {status}")
+        raise CorrespondenceError(f"{kernel} failed with status {status}")
 
 
 def bend_tables(
@@ -284,7 +284,5 @@ def bend_tables(
     else:
         _table_status(fill(0, m))
     if rows.any() or cols.any():
-        status = K.bend_general(ax, ay, bx, by, closed, p, rows, cols, bend)
-        if status != K.OK:  # pragma: no cover
-            raise CorrespondenceError(f"bend_general failed with status {status}")
+        _table_status(K.bend_general(ax, ay, bx, by, closed, p, rows, cols, bend), "bend_general")
     return bend, None
