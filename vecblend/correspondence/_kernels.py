@@ -373,10 +373,11 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
     defaults): the wrapper takes tables for other exponents from :func:`bend_general`.
 
     A row is filled in passes that the compiler turns into vector code (four pairs at a
-    time): the six numbers of each pair, then whether its table 0 entry needs finishing
-    and that entry's extremum polynomial, into ``row[6:10]`` (one pass writing all ten does
-    not vectorise: too many arrays to prove apart); then the entries to finish and what
-    finishing reads are gathered to the front of the scratch rows, and finished.
+    time): the six numbers of each pair, then the two edge sweeps, whether its table 0
+    entry needs finishing and that entry's extremum polynomial, into ``row[4:10]`` (one
+    pass writing all twelve does not vectorise: too many arrays to prove apart); then the
+    entries to finish and what finishing reads are gathered to the front of the scratch
+    rows, and finished.
     """
     m = ea.shape[1]
     n = eb_.shape[1]
@@ -428,7 +429,11 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
             g1 = cb * (f0x * vb[2, j] + f0y * vb[3, j]) - cf * (b0x * vb[0, j] + b0y * vb[1, j])
             g2 = cb * nf1[j] - cf * nb1[j]
             monotone = ((g0 > 0.0) & (g1 > 0.0) & (g2 > 0.0)) | ((g0 < 0.0) & (g1 < 0.0) & (g2 < 0.0))
-            row[6, j] = (_wrap(pbb[j] - pba_i) * _wrap(pfb[j] - pfa_i) > 0.0) & ~monotone
+            dphib = _wrap(pbb[j] - pba_i)
+            dphif = _wrap(pfb[j] - pfa_i)
+            row[4, j] = dphib
+            row[5, j] = dphif
+            row[6, j] = (dphib * dphif > 0.0) & ~monotone
             row[7, j] = g0
             row[8, j] = g1
             row[9, j] = g2
@@ -441,8 +446,8 @@ def bend_tables(ea, eb_, p, i0, i1, out, hard, row):
             row[1, nh] = vb[1, j]
             row[2, nh] = vb[2, j]
             row[3, nh] = vb[3, j]
-            row[4, nh] = _wrap(pbb[j] - pba_i)
-            row[5, nh] = _wrap(pfb[j] - pfa_i)
+            row[4, nh] = row[4, j]
+            row[5, nh] = row[5, j]
             row[7, nh] = row[7, j]
             row[8, nh] = row[8, j]
             row[9, nh] = row[9, j]
