@@ -1,0 +1,51 @@
+"""The morph's behaviour against frames saved before the morph plan replaced the old code
+(``tests/golden_frames.py`` lists the cases and rewrites the file): every frame, every
+compatible-shapes rebuild and every font master transfer must come out the same."""
+
+from __future__ import annotations
+
+import pickle
+
+import pytest
+
+from vecblend.model import Drawing
+from vecblend.testing import assert_drawings_equal
+
+from . import golden_frames
+
+ATOL = 1e-9
+
+
+@pytest.fixture(scope="module")
+def saved() -> dict:
+    if not golden_frames.GOLDEN.exists():
+        pytest.fail(f"{golden_frames.GOLDEN} is missing: run python tests/golden_frames.py")
+    return pickle.loads(golden_frames.GOLDEN.read_bytes())
+
+
+@pytest.fixture(scope="module")
+def now() -> dict:
+    return golden_frames.snapshot()
+
+
+def _shapes(shapes: tuple) -> Drawing:
+    return Drawing(tuple(shapes), width=1, height=1)
+
+
+def test_every_case_is_kept(saved: dict, now: dict) -> None:
+    assert sorted(saved) == sorted(now)
+
+
+@pytest.mark.parametrize("name", [n for n, _ in golden_frames.cases()] + [n for n, _ in golden_frames.font_cases()])
+def test_frames_unchanged(name: str, saved: dict, now: dict) -> None:
+    old, new = saved[name], now[name]
+    assert len(old["frames"]) == len(new["frames"])
+    for t, x, y in zip(golden_frames.TIMES, old["frames"], new["frames"]):
+        try:
+            assert_drawings_equal(y, x, atol=ATOL)
+        except AssertionError as e:
+            raise AssertionError(f"{name} at t={t}: {e}") from None
+    for side in (0, 1):
+        assert_drawings_equal(_shapes(new["compatible"][side]), _shapes(old["compatible"][side]), atol=ATOL)
+    for x, y in zip(old.get("masters", ()), new.get("masters", ())):
+        assert_drawings_equal(y, x, atol=ATOL)
