@@ -42,7 +42,7 @@ def main() -> None:
     t0 = time.perf_counter()
     m = vecblend.morph(a, b)
     setup = time.perf_counter() - t0
-    compat = sum(len(c.a) for tr in m.tracks for c in tr.contours)
+    compat = len(m.plan.segments_a)
     ts = np.linspace(0, 1, 60)[1:-1]
 
     def ours() -> None:

@@ -44,10 +44,13 @@ def test_importing_submodules_keeps_the_functions() -> None:
     import subprocess
     import sys
 
-    code = ("import vecblend.morphing, vecblend.correspondence.core, vecblend\n"
+    code = ("import vecblend.morph.sample, vecblend.morph.plan, vecblend.correspondence.core, vecblend\n"
             "import vecblend.correspondence._kernels as K\n"
             "assert callable(vecblend.morph) and callable(vecblend.correspond), (vecblend.morph, vecblend.correspond)\n"
-            "from vecblend.morphing import Morph\n"
+            "from vecblend.morph.sample import Morph\n"
+            "from vecblend.morph import MorphPlan\n"
+            "import vecblend.morph.transfer\n"
+            "assert callable(vecblend.morph) and vecblend.MorphPlan is MorphPlan\n"
             "assert vecblend.Morph is Morph and K.OK == 0\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

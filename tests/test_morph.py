@@ -287,14 +287,14 @@ def test_contour_pairing_override() -> None:
     two = '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 50"><path d="M5 5h30v30h-30z M60 5h30v30h-30z"/></svg>'
     a = parse_svg(two)
     b = parse_svg(two)
-    auto = [c.pair for t in morph(a, b).tracks for c in t.contours]
+    auto = [c.pair for t in morph(a, b).plan.shapes for c in t.contours]
     assert sorted(auto) == [(0, 0), (1, 1)]
     swapped = morph(a, b, contour_pairing={(0, 0): [(0, 1), (1, 0)]})
-    assert sorted(c.pair for t in swapped.tracks for c in t.contours) == [(0, 1), (1, 0)]
+    assert sorted(c.pair for t in swapped.plan.shapes for c in t.contours) == [(0, 1), (1, 0)]
     mid = swapped.at(0.5).shapes[0].contours
     assert all(abs(c.bounds()[0] - 32.5) < 1e-9 for c in mid)  # both squares meet in the middle
     partial = morph(a, b, contour_pairing={(0, 0): [(0, 0), (1, None)]})
-    kinds = sorted((c.kind, c.pair) for t in partial.tracks for c in t.contours)
+    kinds = sorted((c.kind, c.pair) for t in partial.plan.shapes for c in t.contours)
     assert kinds == [("grows", (None, 1)), ("matched", (0, 0)), ("shrinks", (1, None))]
     with pytest.raises(ValueError, match="not paired"):
         morph(a, b, contour_pairing={(0, 1): [(0, 0)]})

@@ -221,9 +221,9 @@ def test_feature_morph_ends_and_keeps_features_together() -> None:
     m = morph(a, b, features=feats)
     assert m.at(0) is a and m.at(1) is b
     ids = lambda d, k: None if k is None else d.shapes[k].id  # noqa: E731
-    pairs = {(ids(a, t.a_index), ids(b, t.b_index)) for t in m.tracks}
+    pairs = {(ids(a, t.a), ids(b, t.b)) for t in m.plan.shapes}
     assert pairs == {("head", "head"), ("left-eye", "left-eye"), ("right-eye", "right-eye"), ("mouth", "mouth")}
-    plain = {(ids(a, t.a_index), ids(b, t.b_index)) for t in morph(a, b).tracks}
+    plain = {(ids(a, t.a), ids(b, t.b)) for t in morph(a, b).plan.shapes}
     assert plain != pairs  # the worked example's point: without features the eyes go astray
     # continuity at the ends: just after 0 the frame is A, just before 1 it is B
     for t, ref in ((1e-7, a), (1 - 1e-7, b)):

@@ -35,14 +35,24 @@ from .svg.write import to_svg, write_svg
 
 __version__ = "0.1.0"
 
+# The morph package (vecblend/morph/) is loaded here, before anything else can import it:
+# importing a submodule binds it on its parent package, and a package named like the
+# function ``vecblend.morph`` would otherwise replace the function as soon as anything
+# imported one of its stages. Loaded now, its name is dropped again and ``morph`` below
+# resolves to the function; the package itself is light (its stages load on first use).
+from . import morph as _morph_package  # noqa: E402,F401
+
+del morph  # noqa: F821
+
 # Correspondence and morphing need numba; they load on first use, so that reading and
 # rendering (``vecblend render``) never pay for it.
 _LAZY = {
     "correspond": ("vecblend.correspondence.core", "correspond"),
-    "Correspondence": ("vecblend.correspondence.core", "Correspondence"),
+    "Correspondence": ("vecblend.correspondence.result", "Correspondence"),
     "make_compatible": ("vecblend.correspondence.compatible", "make_compatible"),
-    "morph": ("vecblend.morphing", "morph"),
-    "Morph": ("vecblend.morphing", "Morph"),
+    "morph": ("vecblend.morph.sample", "morph"),
+    "Morph": ("vecblend.morph.sample", "Morph"),
+    "MorphPlan": ("vecblend.morph.plan", "MorphPlan"),
     "Schedule": ("vecblend.interpolate.schedule", "Schedule"),
 }
 
@@ -75,6 +85,7 @@ __all__ = [
     "IncompatibleError",
     "LinearGradient",
     "Morph",
+    "MorphPlan",
     "OutputError",
     "Paint",
     "RadialGradient",

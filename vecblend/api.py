@@ -89,7 +89,7 @@ def parse_size(text: str | None) -> tuple[int | None, int | None] | None:
 def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease: str | None, features=None,
            warp_ease: str | None = None):
     from .interpolate.schedule import TEMPLATE, Schedule
-    from .morphing import morph
+    from .morph.sample import morph
 
     if paint_ease == "template":
         schedule = Schedule(shape=ease or TEMPLATE.shape, paint=TEMPLATE.paint, warp=warp_ease)
@@ -147,12 +147,16 @@ def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None,
                 size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
                 progress=False, features=None, warp_ease=None) -> str:
     """Morph two SVG files and write the animation; returns the kind of output written."""
+    from .progress import Progress
     from .render.animation import output_kind, write_animation
 
     output_kind(os.fspath(out))  # refuse an unknown extension before any work
-    m = _morph(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
-    return write_animation(m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop, pingpong=pingpong,
-                           background=background, frame_format=frame_format, progress=progress)
+    with Progress(1, progress) as bar:  # one bar: planning, then each frame, then the end
+        bar.stage("planning")
+        m = _morph(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
+        bar.advance()
+        return write_animation(m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop, pingpong=pingpong,
+                               background=background, frame_format=frame_format, progress=bar)
 
 
 def _lattice(path, d: Drawing):

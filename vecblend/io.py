@@ -4,12 +4,14 @@ never leaves a half-written file or clobbers an old one."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
+from typing import BinaryIO, Iterator
 
 from .errors import OutputError, VecblendError
 
-__all__ = ["atomic_write", "read_input", "read_json"]
+__all__ = ["atomic_output", "atomic_write", "read_input", "read_json"]
 
 
 def read_input(path: str | os.PathLike[str], limit: int, error: type[VecblendError], what: str) -> bytes:
@@ -47,6 +49,16 @@ def read_json(path: str | os.PathLike[str], limit: int, error: type[VecblendErro
 
 def atomic_write(path: str | os.PathLike[str], data: bytes) -> None:
     """Write ``data`` to ``path`` atomically; :class:`OutputError` names the path on failure."""
+    with atomic_output(path) as f:
+        f.write(data)
+
+
+@contextlib.contextmanager
+def atomic_output(path: str | os.PathLike[str]) -> Iterator[BinaryIO]:
+    """A binary file to write ``path`` through, a piece at a time: it is a temporary file
+    beside the target, renamed onto it when the block ends without an error and removed
+    when it raises, so the target is never half-written. :class:`OutputError` names the
+    path on failure."""
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
     if os.path.isdir(path):
@@ -59,24 +71,25 @@ def atomic_write(path: str | os.PathLike[str], data: bytes) -> None:
         raise OutputError(f"cannot write: {e.strerror or e}", path) from None
     try:
         with os.fdopen(fd, "wb") as f:
-            f.write(data)
+            yield f
             f.flush()
             os.fsync(f.fileno())
         mode = 0o666 & ~_umask()
         os.chmod(tmp, mode)
         os.replace(tmp, path)
     except OSError as e:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
+        _remove(tmp)
         raise OutputError(f"cannot write: {e.strerror or e}", path) from None
     except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
+        _remove(tmp)
         raise
+
+
+def _remove(tmp: str) -> None:
+    try:
+        os.unlink(tmp)
+    except OSError:
+        pass
 
 
 def _umask() -> int:

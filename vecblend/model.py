@@ -213,6 +213,17 @@ class Contour:
         p0 = p if closed else p[:-1]
         return cls(lines_to_cubics(p0, q), closed)
 
+    @classmethod
+    def trusted(cls, segments: NDArray[np.float64], closed: bool = True) -> Contour:
+        """A contour around ``segments`` as they are, without the constructor's copy and
+        checks: for code that makes thousands a second from arrays it has checked itself
+        (a morph's frames are views into one checked array). ``segments`` must be a
+        read-only, finite ``(k, 4, 2)`` float64 array with ``k >= 1``."""
+        c = object.__new__(cls)
+        object.__setattr__(c, "segments", segments)
+        object.__setattr__(c, "closed", closed)
+        return c
+
     def __len__(self) -> int:
         return len(self.segments)
 

@@ -20,7 +20,8 @@ from numpy.typing import NDArray
 from ..errors import IncompatibleError
 from ..geometry.bezier import Samples, subcurve
 from ..model import Contour
-from .core import Correspondence, correspond
+from .core import correspond
+from .result import Correspondence
 
 __all__ = ["compatible_pieces", "cut", "make_compatible", "matched_locations"]
 

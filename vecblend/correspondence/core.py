@@ -13,15 +13,16 @@ parameter; the "vertices" of the correspondence are then those samples.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import CorrespondenceError
+from ..options import choice
 from ..geometry.bezier import Samples, sample_contour
 from ..model import Contour
+from .result import Correspondence
 from .cyclic import Lattice, pin_band, search_exhaustive, search_fast, search_open
 from .work import DEFAULT_PARAMS, WorkParams, as_points, prepare
 
@@ -29,42 +30,6 @@ __all__ = ["Correspondence", "correspond", "METHODS", "START_SEARCHES"]
 
 METHODS = ("work", "merge")
 START_SEARCHES = ("fast", "exact")
-
-
-def _choice(name: str, value: str, valid: tuple[str, ...]) -> str:
-    if value not in valid:
-        raise ValueError(f"{value!r} is not a valid {name}, must be one of {', '.join(map(repr, valid))}")
-    return value
-
-
-@dataclass(frozen=True)
-class Correspondence:
-    """The result of :func:`correspond`.
-
-    ``pairs`` is a ``(k, 2)`` int array of vertex-index pairs in path order: a monotone path
-    of unit steps covering every vertex of both (indices wrap for closed contours; B's run
-    backwards when ``reversed``). ``cost`` is the total work (``"work"``) or the matching
-    distance (``"merge"``). ``samples_a``/``samples_b`` are the sampled contours when
-    Contours were given (their points are the vertices the pairs index).
-    """
-
-    pairs: NDArray[np.int64]
-    cost: float
-    method: str
-    closed: bool
-    reversed: bool = False
-    samples_a: Samples | None = field(default=None, repr=False)
-    samples_b: Samples | None = field(default=None, repr=False)
-    #: for "merge": the aligned arc-length positions of A's and B's vertices, in [0, 1)
-    positions: tuple[NDArray[np.float64], NDArray[np.float64]] | None = field(default=None, repr=False)
-
-    def transposed(self) -> Correspondence:
-        """The same correspondence seen from B to A."""
-        return Correspondence(
-            self.pairs[:, ::-1].copy(), self.cost, self.method, self.closed, self.reversed,
-            self.samples_b, self.samples_a,
-            None if self.positions is None else (self.positions[1], self.positions[0]),
-        )  # fmt: skip
 
 
 def _vertices(x: object, name: str, closed: bool, tolerance: float | None) -> tuple[NDArray[np.float64], Samples | None]:
@@ -133,8 +98,8 @@ def correspond(
     >>> c.pairs.tolist(), c.cost
     ([[0, 0], [1, 1], [2, 2], [3, 3]], 0.0)
     """
-    _choice("method", method, METHODS)
-    _choice("start search", start, START_SEARCHES)
+    choice("method", method, METHODS)
+    choice("start search", start, START_SEARCHES)
     if isinstance(a, Contour) or isinstance(b, Contour):
         if not (isinstance(a, Contour) and isinstance(b, Contour)):
             raise TypeError("give two Contours or two point arrays, not one of each")

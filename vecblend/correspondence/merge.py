@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 from .. import config
 from ..errors import CorrespondenceError
 from ..geometry.bezier import arc_lengths
+from .result import Correspondence
 
 __all__ = ["circle_positions", "align_offset", "merge_order", "merge_correspond", "resample"]
 
@@ -133,8 +134,6 @@ def merge_correspond(
     center_b: object = None,
 ):
     """Correspondence by circle projection; see the module docstring."""
-    from .core import Correspondence
-
     if samples < 8:
         raise ValueError(f"samples must be at least 8, got {samples}")
     u = circle_positions(a, closed, mapping, center_a)

@@ -23,9 +23,9 @@ from numpy.typing import NDArray
 from .. import config
 from ..color import srgb_to_oklab
 from ..geometry.polygon import centroid, contour_roles, flatten, signed_area
-from ..model import Color, Drawing, Shape
+from ..model import Color, Contour, Drawing, Shape
 
-__all__ = ["ShapeInfo", "shape_info", "pair_shapes", "pair_contours", "assign"]
+__all__ = ["ShapeInfo", "shape_info", "pair_shapes", "pair_contours", "assign", "points_correspond"]
 
 BIG = 1e9
 
@@ -146,3 +146,20 @@ def pair_contours(ia: ShapeInfo, ib: ShapeInfo) -> list[tuple[int, int]]:
             fixed.append((p + (p >= i), q + (q >= j)))
         pairs = fixed
     return pairs
+
+
+def points_correspond(c: Contour, d: Contour) -> bool:
+    """Whether two contours already correspond point for point, as font masters do: the same
+    segment count, wound the same way, and the start point where its partner's is (no other
+    cyclic shift of the nodes matches clearly better). Their blend is then a plain
+    interpolation of the points, exactly what font tools compute."""
+    if len(c) != len(d) or c.closed != d.closed:
+        return False
+    if not c.closed:
+        return True
+    pa = c.segments[:, 0] - c.segments[:, 0].mean(axis=0)
+    pb = d.segments[:, 0] - d.segments[:, 0].mean(axis=0)
+    if len(pa) >= 3 and signed_area(pa) * signed_area(pb) < 0:
+        return False
+    cost = np.array([np.sum((pa - np.roll(pb, -k, axis=0)) ** 2) for k in range(len(pb))])
+    return bool(cost[0] <= 1.1 * cost.min() + 1e-12 * max(1.0, float(np.abs(pa).max()) ** 2))

@@ -80,7 +80,7 @@ class CompatibleGlyphs:
 
 
 def _problems(a: Drawing, b: Drawing, morph: Any) -> list[dict[str, Any]]:
-    from ..morphing import _point_compatible
+    from ..correspondence.pairing import points_correspond
 
     ca, cb = _contours(a), _contours(b)
     out: list[dict[str, Any]] = []
@@ -90,8 +90,8 @@ def _problems(a: Drawing, b: Drawing, morph: Any) -> list[dict[str, Any]]:
     base_a = np.cumsum([0] + [len(s.contours) for s in a.shapes])
     base_b = np.cumsum([0] + [len(s.contours) for s in b.shapes])
     matched = sorted(
-        (int(base_a[tr.a_index]) + c.pair[0], int(base_b[tr.b_index]) + c.pair[1])
-        for tr in morph.tracks for c in tr.contours if c.kind == "matched"
+        (int(base_a[s.a]) + c.pair[0], int(base_b[s.b]) + c.pair[1])
+        for s in morph.plan.shapes for c in s.contours if c.kind == "matched"
     )
     if [q for _, q in matched] != sorted(q for _, q in matched):
         out.append({"type": "contour_order", "value_1": [p for p, _ in matched], "value_2": [q for _, q in matched]})
@@ -101,7 +101,7 @@ def _problems(a: Drawing, b: Drawing, morph: Any) -> list[dict[str, Any]]:
             out.append({"type": "node_count", "contour": p, "value_1": len(x), "value_2": len(y)})
         elif [_is_line(s) for s in x.segments] != [_is_line(s) for s in y.segments]:
             out.append({"type": "node_incompatibility", "contour": p})
-        elif not _point_compatible(x, y):
+        elif not points_correspond(x, y):
             out.append({"type": "wrong_start_point", "contour": p})
     return out
 
@@ -113,7 +113,7 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
     contour pairs are kept point for point); a contour without a partner becomes a
     contour collapsed to a point in the other master (where it grows from or shrinks to).
     ``params`` go to :func:`vecblend.morph`."""
-    from ..morphing import morph
+    from ..morph.sample import morph
 
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
@@ -122,9 +122,9 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
 
 def _already_compatible(a: Drawing, b: Drawing) -> bool:
     """Same structure, and each contour's points already correspond to its partner's."""
-    from ..morphing import _point_compatible
+    from ..correspondence.pairing import points_correspond
 
-    return point_compatible([a, b]) and all(_point_compatible(x, y) for x, y in zip(_contours(a), _contours(b)))
+    return point_compatible([a, b]) and all(points_correspond(x, y) for x, y in zip(_contours(a), _contours(b)))
 
 
 def compatible_masters(masters: Sequence[Drawing], **params: Any) -> list[Drawing]:
@@ -135,9 +135,9 @@ def compatible_masters(masters: Sequence[Drawing], **params: Any) -> list[Drawin
     and contour order) form a class; each class is carried as one: the first class is
     made compatible with the next through its first master (:func:`compatible_glyphs`'s
     morph), and every other member of both classes is rebuilt by the same recipe
-    (:meth:`vecblend.morphing.Morph.transfer`). DejaVu Sans and Sans Condensed, say, stay
+    (:func:`vecblend.morph.transfer.transfer`). DejaVu Sans and Sans Condensed, say, stay
     point for point what they were relative to each other while both meet Bold."""
-    from ..morphing import morph
+    from ..morph.sample import morph
 
     if not masters:
         raise ValueError("compatible_masters needs at least one master")

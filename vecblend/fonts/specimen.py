@@ -78,7 +78,7 @@ class Blender(_Fonts):
         return (1.0 - t, t)
 
     def glyph(self, ch: str, t: float) -> Drawing:
-        from ..morphing import morph
+        from ..morph.sample import morph
 
         if ch not in self._morphs:
             a, b = self.masters(ch)

@@ -1,9 +1,12 @@
 """Writing a morph out: frame folders, GIF, APNG, WebP, MP4/WebM, animated SVG, HTML.
 
-Raster animations are encoded by Pillow (GIF, APNG, WebP) and by imageio-ffmpeg's bundled
-ffmpeg (MP4, WebM; optional, ``pip install vecblend[video]``). Every output is written to
-a temporary name beside the target and renamed at the end, so a failed run leaves no
-half-written file; a frame folder is filled in a temporary folder and renamed likewise.
+Raster animations are streamed: each frame is sampled, rendered and compressed, then
+dropped. GIF, APNG and WebP go into their containers frame by frame
+(:mod:`vecblend.render.containers`, compressing with Pillow), MP4 and WebM through
+imageio-ffmpeg's bundled ffmpeg (optional, ``pip install vecblend[video]``). Every output
+is written to a temporary name beside the target and renamed at the end, so a failed run
+leaves no half-written file; a frame folder is filled in a temporary folder and renamed
+likewise.
 
 The animated SVG uses SMIL: per shape one ``<path>`` whose ``d`` is animated through the
 sampled compatible outlines (same commands in every frame, as SMIL requires), and whose
@@ -12,20 +15,20 @@ fill, stroke, widths and opacity are animated alongside. It plays in any browser
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import shutil
-import sys
 import tempfile
-from typing import Iterable, Sequence
+from typing import Any, BinaryIO, Iterable, Iterator
 
 import numpy as np
 
 from ..errors import OutputError
-from ..io import atomic_write
-from ..model import Color, Contour, Drawing
-from ..svg.write import _Defs, fmt, to_svg
+from ..io import atomic_output, atomic_write
+from ..model import Color, Drawing
+from ..progress import Progress
+from ..svg.write import Defs, fmt, to_svg
+from .containers import ApngWriter, GifWriter, WebpWriter
 from .raster import render_array
 
 __all__ = ["FORMATS", "output_kind", "write_animation", "animated_svg", "html_page"]
@@ -53,28 +56,14 @@ def output_kind(path: str) -> str:
     return "folder"
 
 
-def _progress(total: int, label: str, enabled: bool):
-    if not enabled:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc=label, unit="frame", file=sys.stderr, leave=False)
+def _times(frames: int, pingpong: bool) -> list[float]:
+    """The t of every frame written, in order (forwards, then back without repeating the ends)."""
+    ts = [k / (frames - 1) for k in range(frames)]
+    return ts + ts[-2:0:-1] if pingpong and frames > 2 else ts
 
 
-def _rasters(frames: Sequence[Drawing], size, background, progress: bool) -> list[np.ndarray]:
-    bar = _progress(len(frames), "rendering", progress)
-    out = []
-    for d in frames:
-        out.append(render_array(d, *size, background=background) if size else render_array(d, background=background))
-        if bar is not None:
-            bar.update(1)
-    if bar is not None:
-        bar.close()
-    return out
-
-
-def _sequence(frames: list, pingpong: bool) -> list:
-    return frames + frames[-2:0:-1] if pingpong and len(frames) > 2 else frames
+def _drawings(morph, ts: list[float]) -> Iterator[Drawing]:
+    return (morph.at(t) for t in ts)
 
 
 def write_animation(
@@ -88,52 +77,63 @@ def write_animation(
     pingpong: bool = False,
     background: str | None = None,
     frame_format: str = "svg",
-    progress: bool = False,
+    progress: bool | Progress = False,
 ) -> str:
     """Write a morph to ``path``; the output type comes from its extension (no extension:
-    a folder of numbered frames, SVG or PNG). Returns the kind written."""
+    a folder of numbered frames, SVG or PNG). Returns the kind written.
+
+    Frames are sampled, rendered and encoded one at a time, so memory does not grow with
+    their number. ``progress``: show a bar (or advance the caller's
+    :class:`~vecblend.progress.Progress`, one step a frame and one to finish)."""
     if frames < 2:
         raise ValueError(f"frames must be at least 2, got {frames}")
     if fps <= 0:
         raise ValueError(f"fps must be positive, got {fps}")
     kind = output_kind(path)
-    if kind == "svg":
-        atomic_write(path, animated_svg(morph, frames=frames, fps=fps, loop=loop, pingpong=pingpong).encode())
+    ts = _times(frames, pingpong)
+    bar = progress if isinstance(progress, Progress) else Progress(0, bool(progress))
+    try:
+        if kind in ("svg", "html"):
+            bar.stage("writing", 1)
+            text = (animated_svg(morph, frames=frames, fps=fps, loop=loop, pingpong=pingpong) if kind == "svg"
+                    else html_page(morph, frames=frames, fps=fps, pingpong=pingpong))
+            atomic_write(path, text.encode())
+            bar.advance()
+            return kind
+        if kind == "folder":
+            bar.stage("writing frames", len(ts) + 1)
+            _write_folder(path, _drawings(morph, ts), len(ts), frame_format, size, background, bar)
+            return kind
+        bg = background
+        if kind in ("gif", "video") and bg is None:
+            bg = "white"  # no alpha in these formats
+        bar.stage("rendering", len(ts) + 1)
+        rasters = (render_array(d, *(size or (None, None)), background=bg) for d in _drawings(morph, ts))
+        delay = 1000 / fps
+        with atomic_output(path) as f:
+            writer: Any
+            if kind == "video":
+                writer = _VideoWriter(f, fps, os.path.splitext(path)[1].lower(), path)
+            elif kind == "gif":
+                writer = GifWriter(f, round(delay), loop)
+            elif kind == "apng":
+                writer = ApngWriter(f, len(ts), round(delay), loop)
+            else:
+                writer = WebpWriter(f, round(delay), loop)
+            for a in rasters:
+                writer.add(a[..., :3] if kind == "gif" else a)
+                bar.advance()
+            bar.stage("encoding")
+            writer.close()
+            bar.advance()
         return kind
-    if kind == "html":
-        atomic_write(path, html_page(morph, frames=frames, fps=fps, pingpong=pingpong).encode())
-        return kind
-    drawings = _sequence(morph.frames(frames), pingpong)
-    if kind == "folder":
-        _write_folder(path, drawings, frame_format, size, background, progress)
-        return kind
-    bg = background
-    if kind in ("gif", "video") and bg is None:
-        bg = "white"  # no alpha in these formats
-    images = _rasters(drawings, size, bg, progress)
-    if kind == "video":
-        atomic_write(path, _video(images, fps, os.path.splitext(path)[1].lower(), path))
-        return kind
-    from PIL import Image
+    finally:
+        if bar is not progress:
+            bar.close()
 
-    pil = [Image.fromarray(a, "RGBA") for a in images]
-    buf = io.BytesIO()
-    duration = max(1, round(1000 / fps))
-    if kind == "gif":
-        rgb = [im.convert("RGB").quantize(colors=255, method=Image.Quantize.MEDIANCUT) for im in pil]
-        rgb[0].save(buf, format="GIF", save_all=True, append_images=rgb[1:], duration=duration, loop=0 if loop else 1,
-                    disposal=2, optimize=False)
-    elif kind == "apng":
-        pil[0].save(buf, format="PNG", save_all=True, append_images=pil[1:], duration=duration, loop=0 if loop else 1,
-                    disposal=1)
-    else:
-        pil[0].save(buf, format="WEBP", save_all=True, append_images=pil[1:], duration=duration, loop=0 if loop else 1,
-                    lossless=True)
-    atomic_write(path, buf.getvalue())
-    return kind
 
-
-def _write_folder(path: str, drawings: list[Drawing], frame_format: str, size, background, progress: bool) -> None:
+def _write_folder(path: str, drawings: Iterable[Drawing], count: int, frame_format: str, size, background,
+                  bar: Progress) -> None:
     if frame_format not in ("svg", "png"):
         raise ValueError(f"{frame_format!r} is not a valid frame format, must be one of 'svg', 'png'")
     path = os.path.abspath(path)
@@ -150,8 +150,7 @@ def _write_folder(path: str, drawings: list[Drawing], frame_format: str, size, b
     except OSError as e:
         raise OutputError(f"cannot write: {e.strerror or e}", path) from None
     try:
-        digits = max(3, len(str(len(drawings) - 1)))
-        bar = _progress(len(drawings), "writing", progress)
+        digits = max(3, len(str(count - 1)))
         for k, d in enumerate(drawings):
             name = os.path.join(tmp, f"frame_{k:0{digits}d}.{frame_format}")
             if frame_format == "svg":
@@ -162,10 +161,7 @@ def _write_folder(path: str, drawings: list[Drawing], frame_format: str, size, b
                 data = render_png(d, *size, background=background) if size else render_png(d, background=background)
             with open(name, "wb") as f:
                 f.write(data)
-            if bar is not None:
-                bar.update(1)
-        if bar is not None:
-            bar.close()
+            bar.advance()
         if os.path.isdir(path):
             # replace old frames only once the new set is complete
             old = path + ".old-vecblend"
@@ -174,6 +170,7 @@ def _write_folder(path: str, drawings: list[Drawing], frame_format: str, size, b
             shutil.rmtree(old, ignore_errors=True)
         else:
             os.replace(tmp, path)
+        bar.advance()
     except OSError as e:
         shutil.rmtree(tmp, ignore_errors=True)
         raise OutputError(f"cannot write: {e.strerror or e}", path) from None
@@ -182,41 +179,54 @@ def _write_folder(path: str, drawings: list[Drawing], frame_format: str, size, b
         raise
 
 
-def _video(images: list[np.ndarray], fps: float, ext: str, path: str) -> bytes:
-    try:
-        import imageio_ffmpeg
-    except ImportError:
-        raise OutputError("video output needs imageio-ffmpeg (pip install 'vecblend[video]')", path) from None
-    h, w = images[0].shape[:2]
-    # yuv420p needs even sides
-    W, H = w + (w % 2), h + (h % 2)
-    with tempfile.TemporaryDirectory() as d:
-        out = os.path.join(d, "out" + ext)
-        codec = "libx264" if ext == ".mp4" else "libvpx-vp9"
-        writer = imageio_ffmpeg.write_frames(out, (W, H), fps=fps, codec=codec, pix_fmt_out="yuv420p",
-                                             macro_block_size=1, ffmpeg_log_level="error")
-        writer.send(None)
-        for a in images:
-            rgb = np.full((H, W, 3), 255, dtype=np.uint8)
-            al = a[..., 3:4].astype(np.float32) / 255
-            rgb[:h, :w] = (a[..., :3] * al + 255 * (1 - al)).astype(np.uint8)
-            writer.send(rgb.tobytes())
-        writer.close()
-        with open(out, "rb") as f:
-            return f.read()
+class _VideoWriter:
+    """MP4 or WebM through imageio-ffmpeg's ffmpeg, fed one frame at a time; the file is
+    copied onto ``f`` when ffmpeg is done."""
+
+    def __init__(self, f: BinaryIO, fps: float, ext: str, path: str) -> None:
+        try:
+            import imageio_ffmpeg
+        except ImportError:
+            raise OutputError("video output needs imageio-ffmpeg (pip install 'vecblend[video]')", path) from None
+        self.f, self.fps, self.ext, self.module = f, fps, ext, imageio_ffmpeg
+        self.dir = tempfile.TemporaryDirectory()
+        self.out = os.path.join(self.dir.name, "out" + ext)
+        self.writer: Any = None
+
+    def add(self, a: np.ndarray) -> None:
+        h, w = a.shape[:2]
+        W, H = w + (w % 2), h + (h % 2)  # yuv420p needs even sides
+        if self.writer is None:
+            codec = "libx264" if self.ext == ".mp4" else "libvpx-vp9"
+            self.writer = self.module.write_frames(self.out, (W, H), fps=self.fps, codec=codec, pix_fmt_out="yuv420p",
+                                                   macro_block_size=1, ffmpeg_log_level="error")
+            self.writer.send(None)
+        rgb = np.full((H, W, 3), 255, dtype=np.uint8)
+        al = a[..., 3:4].astype(np.float32) / 255
+        rgb[:h, :w] = (a[..., :3] * al + 255 * (1 - al)).astype(np.uint8)
+        self.writer.send(rgb.tobytes())
+
+    def close(self) -> None:
+        try:
+            if self.writer is not None:
+                self.writer.close()
+                with open(self.out, "rb") as src:
+                    shutil.copyfileobj(src, self.f)
+        finally:
+            self.dir.cleanup()
 
 
 # --- animated SVG and HTML -------------------------------------------------------------------
 
 
-def _d_all_cubic(contours: Iterable[Contour]) -> str:
-    """Path data with the same commands in every frame: M, then C for every segment, Z."""
+def _d_all_cubic(contours: Iterable[tuple[np.ndarray, bool]]) -> str:
+    """Path data with the same commands in every frame: M, then C for every segment, Z
+    (``contours``: each one's segments and whether it is closed)."""
     out = []
-    for c in contours:
-        s = c.segments
+    for s, closed in contours:
         out.append(f"M{fmt(s[0, 0, 0])} {fmt(s[0, 0, 1])}")
         out.append("C" + " ".join(fmt(round(v, 4)) for v in s[:, 1:].reshape(-1)))
-        if c.closed:
+        if closed:
             out.append("Z")
     return "".join(out)
 
@@ -243,19 +253,21 @@ def _colour(src) -> str | None:
 
 def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = True, pingpong: bool = False) -> str:
     """One self-contained SVG that plays the morph with SMIL ``<animate>``."""
-    ts = [k / (frames - 1) for k in range(frames)]
-    seq = _sequence(ts, pingpong)
+    seq = _times(frames, pingpong)
     dur = len(seq) / fps
     key_times = ";".join(fmt(round(k / (len(seq) - 1), 6)) for k in range(len(seq)))
     rep = 'repeatCount="indefinite"' if loop else 'fill="freeze"'
-    first = morph.frame_at(0.0)
-    vbs = [morph.frame_at(t)["view_box"] for t in seq]
-    defs = _Defs()
+    first = morph.canvas_at(0.0)
+    vbs = [morph.canvas_at(t)["view_box"] for t in seq]
+    defs = Defs()
     body = []
-    for tr in morph.tracks:
-        states = [morph.track_at(tr, t) for t in seq]
-        ds = [_d_all_cubic(c) for c, _p, _m in states]
-        paints = [p for _c, p, _m in states]
+    plan = morph.plan
+    off = plan.contour_offsets
+    samples = [morph.sample(t) for t in seq]
+    for k, shape in enumerate(plan.shapes):
+        rows = [(int(off[c]), int(off[c + 1]), bool(plan.closed[c])) for c in range(shape.start, shape.stop)]
+        ds = [_d_all_cubic((f.segments[s0:s1], closed) for s0, s1, closed in rows) for f in samples]
+        paints = [f.paints[k] for f in samples]
         anims = [f'<animate attributeName="d" values="{";".join(ds)}" keyTimes="{key_times}" dur="{fmt(dur)}s" {rep}/>']
 
         def animate(attr: str, values: list[str], discrete: bool = False) -> None:

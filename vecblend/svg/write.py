@@ -18,7 +18,7 @@ import numpy as np
 from ..io import atomic_write
 from ..model import IDENTITY, Color, Contour, Drawing, LinearGradient, Paint, RadialGradient, Shape, apply_affine, invert
 
-__all__ = ["to_svg", "write_svg", "path_data", "fmt"]
+__all__ = ["to_svg", "write_svg", "path_data", "fmt", "Defs"]
 
 
 def fmt(v: float) -> str:
@@ -90,7 +90,10 @@ def _gradient(g: LinearGradient | RadialGradient, gid: str) -> str:
     return f"<{tag} {' '.join(attrs)}>{stops}</{tag}>"
 
 
-class _Defs:
+class Defs:
+    """The gradients one document refers to, each written once under its own id
+    (``ref`` gives the ``url(#id)``; ``items`` the elements for ``<defs>``)."""
+
     def __init__(self) -> None:
         self.items: list[str] = []
         self.ids: dict[object, str] = {}
@@ -104,7 +107,7 @@ class _Defs:
         return f"url(#{self.ids[key]})"
 
 
-def _source(src, defs: _Defs) -> str:
+def _source(src, defs: Defs) -> str:
     if src is None:
         return "none"
     if isinstance(src, Color):
@@ -112,7 +115,7 @@ def _source(src, defs: _Defs) -> str:
     return defs.ref(src)
 
 
-def paint_attributes(p: Paint, defs: _Defs) -> list[str]:
+def paint_attributes(p: Paint, defs: Defs) -> list[str]:
     """Attributes for a paint, leaving out SVG's initial values."""
     a: list[str] = []
     fill = _source(p.fill, defs)
@@ -145,7 +148,7 @@ def paint_attributes(p: Paint, defs: _Defs) -> list[str]:
     return a
 
 
-def shape_element(shape: Shape, defs: _Defs) -> str:
+def shape_element(shape: Shape, defs: Defs) -> str:
     attrs = []
     if shape.id:
         attrs.append(f"id={quoteattr(shape.id)}")
@@ -166,7 +169,7 @@ def to_svg(drawing: Drawing) -> str:
     ...                  '<rect width="2" height="2" fill="red"/></svg>'))  # doctest: +NORMALIZE_WHITESPACE
     '<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4" viewBox="0 0 4 4">\\n<path d="M0 0L2 0L2 2L0 2Z" fill="#ff0000"/>\\n</svg>\\n'
     """
-    defs = _Defs()
+    defs = Defs()
     body: list[str] = []
     clip_defs: list[str] = []
     for close, opened, shape in drawing.layers():

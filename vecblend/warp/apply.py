@@ -27,7 +27,7 @@ from ..config import WARP_MAX_DEPTH, WARP_TOLERANCE
 from ..model import Affine, Contour, Drawing, Shape, compose
 from .base import Warp
 
-__all__ = ["warp_contours", "warp_drawing", "warp_segments"]
+__all__ = ["hermite_cubics", "warp_compatible", "warp_contours", "warp_drawing", "warp_segments"]
 
 _PROBE = np.array([1 / 6, 2 / 6, 3 / 6, 4 / 6, 5 / 6])
 
@@ -39,7 +39,7 @@ def _bezier(seg: NDArray[np.float64], t: NDArray[np.float64]) -> NDArray[np.floa
     return np.einsum("mj,kjd->kmd", b, seg)
 
 
-def _fit(seg: NDArray[np.float64], warp: Warp) -> NDArray[np.float64]:
+def hermite_cubics(seg: NDArray[np.float64], warp: Warp) -> NDArray[np.float64]:
     """The Hermite cubic of each warped segment: warped ends, Jacobian-mapped handles."""
     ends = warp.map(np.concatenate([seg[:, 0], seg[:, 3]]))
     J = warp.jacobian(np.concatenate([seg[:, 0], seg[:, 3]]))
@@ -48,6 +48,15 @@ def _fit(seg: NDArray[np.float64], warp: Warp) -> NDArray[np.float64]:
     h0 = np.einsum("kij,kj->ki", J[:k], seg[:, 1] - seg[:, 0])
     h3 = np.einsum("kij,kj->ki", J[k:], seg[:, 3] - seg[:, 2])
     return np.stack([w0, w0 + h0, w3 - h3, w3], axis=1)
+
+
+def warp_compatible(seg: NDArray[np.float64], warp: Warp) -> NDArray[np.float64]:
+    """A chain of segments warped without refinement, so that its structure stays (what a
+    morph's compatible outlines need): :func:`hermite_cubics`, with each segment starting
+    exactly where the one before it ends."""
+    out = hermite_cubics(seg, warp)
+    out[1:, 0] = out[:-1, 3]
+    return out
 
 
 def _halves(seg: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -71,7 +80,7 @@ def warp_segments(seg: NDArray[np.float64], warp: Warp, tolerance: float,
     size = np.ones(len(seg))
     done_seg, done_org, done_pos = [], [], []
     for depth in range(max_depth + 1):
-        fit = _fit(pending, warp)
+        fit = hermite_cubics(pending, warp)
         true = warp.map(_bezier(pending, _PROBE).reshape(-1, 2)).reshape(len(pending), len(_PROBE), 2)
         err = np.hypot(*(true - _bezier(fit, _PROBE)).transpose(2, 0, 1)).max(axis=1)
         ok = err <= tolerance if depth < max_depth else np.ones(len(pending), dtype=bool)

@@ -1,0 +1,533 @@
+"""The morph plan: what pairs with what, and both sides rebuilt compatible, as arrays.
+
+The alignment half of the course notes' morph (Gomes, Darsa, Costa & Velho): everything a
+blend needs, computed once, so that sampling a frame is arithmetic on arrays.
+
+1. Shapes of A pair with shapes of B, and contours within paired shapes with each other
+   (:mod:`vecblend.correspondence.pairing`). Contours are oriented first — outlines one way,
+   holes the other, as their fill rule makes them — so an outline never pairs with a hole
+   and nothing turns inside out.
+2. Each contour pair is matched (``method``: least work or circle projection) and rebuilt
+   as compatible outlines (:func:`vecblend.correspondence.compatible.cut`); point pins
+   (the caller's, or a feature morph's feature points) fix the correspondence of the
+   contours they lie on.
+3. Unmatched contours grow from or shrink to a point: the point where the shape's matched
+   contours carry the contour's centroid (the least-squares affine map between the
+   matched outlines), so a vanishing hole stays inside its moving outline; a contour with
+   no matched sibling uses its own centroid. Unmatched shapes shrink to their centroid
+   and fade out (or grow and fade in).
+
+Compatible masters (same contours, segment counts, directions and start points: font
+masters) keep their points as drawn, with no correspondence at all.
+
+The result, :class:`MorphPlan`, holds every control point of every compatible contour
+stacked per side in one ``(S, 4, 2)`` array, with offsets per contour and per shape
+(shapely's ragged arrays), and small records per shape and contour saying where each came
+from. :mod:`vecblend.morph.sample` samples it; :mod:`vecblend.morph.transfer` rebuilds
+other masters by its recipes; renderers, font tools and reports read it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any, Literal, Mapping, Sequence, Union
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..correspondence.compatible import Piece, compatible_pieces, cut
+from ..correspondence.pairing import ShapeInfo, pair_contours, pair_shapes, points_correspond, shape_info
+from ..errors import CorrespondenceError
+from ..geometry.polygon import centroid, fit_affine, flatten, signed_area
+from ..model import Affine, Contour, Drawing, Paint, Shape, apply_affine
+
+__all__ = [
+    "ContourKind",
+    "FadeKind",
+    "FromContour",
+    "AtPoint",
+    "Recipe",
+    "ContourPlan",
+    "ShapePlan",
+    "MorphPlan",
+    "plan_morph",
+    "closed_for_fill",
+]
+
+ContourKind = Literal["matched", "grows", "shrinks"]
+FadeKind = Literal["in", "out"]
+Pins = NDArray[np.float64]  # (k, 2, 2): k pairs of points, A's then B's
+
+
+@dataclass(frozen=True)
+class FromContour:
+    """One side of a planned contour made from contour ``index`` of its shape: reversed
+    first when ``reversed``, then cut into ``pieces`` (``(segment, t0, t1)`` each, see
+    :func:`vecblend.correspondence.compatible.cut`), or taken as it is when ``pieces`` is
+    ``None``."""
+
+    index: int
+    reversed: bool
+    pieces: tuple[Piece, ...] | None
+
+
+@dataclass(frozen=True)
+class AtPoint:
+    """One side of a planned contour that is a point: where a contour without a partner
+    grows from or shrinks to (in that side's drawing coordinates)."""
+
+    point: tuple[float, float]
+
+
+Recipe = Union[FromContour, AtPoint]
+
+
+@dataclass(frozen=True)
+class ContourPlan:
+    """One compatible contour pair of a shape.
+
+    ``kind``: ``"matched"`` (a contour of A with one of B), ``"shrinks"`` (A's contour to a
+    point) or ``"grows"`` (from a point to B's). ``pair``: the contour indices in the two
+    shapes (``None`` on the point's side). ``cost``: the correspondence's cost (0 for
+    contours already compatible). ``early``: the contour vanishes by half time (or appears
+    from it) so that it cannot drift across its moving siblings (unmatched holes, and any
+    unmatched contour under evenodd). ``pins``: the point pins that fixed its
+    correspondence, ``(k, 2, 2)``. ``start``, ``stop``: its segments in the plan's stacked
+    arrays.
+    """
+
+    kind: ContourKind
+    closed: bool
+    pair: tuple[int | None, int | None]
+    cost: float
+    early: bool
+    pins: Pins
+    recipe_a: Recipe
+    recipe_b: Recipe
+    start: int
+    stop: int
+
+    @property
+    def segments(self) -> int:
+        return self.stop - self.start
+
+
+@dataclass(frozen=True)
+class ShapePlan:
+    """One shape of the morph: shape ``a`` of A with shape ``b`` of B (``None``: it has no
+    partner and fades ``"in"`` or ``"out"``), both sides' paint (group opacity folded in)
+    and stroke space, and its contours (``start``, ``stop``: their indices in the plan)."""
+
+    a: int | None
+    b: int | None
+    paint_a: Paint
+    paint_b: Paint
+    transform_a: Affine
+    transform_b: Affine
+    fade: FadeKind | None
+    id: str | None
+    contours: tuple[ContourPlan, ...]
+    start: int
+    stop: int
+
+
+def _frozen(x: NDArray[Any]) -> NDArray[Any]:
+    x = np.ascontiguousarray(x)
+    x.flags.writeable = False
+    return x
+
+
+@dataclass(frozen=True, eq=False)
+class MorphPlan:
+    """Everything a blend of A and B needs, computed once (see the module docstring).
+
+    ``segments_a``, ``segments_b``: ``(S, 4, 2)`` control points of all compatible contours
+    of all shapes, stacked in painting order; contour ``c`` is rows
+    ``contour_offsets[c]:contour_offsets[c + 1]``, and shape ``k`` is contours
+    ``shape_offsets[k]:shape_offsets[k + 1]``. ``closed`` and ``early`` hold per contour
+    what its record says, as arrays. ``method``: the correspondence method. ``notes``: what
+    the morph leaves out.
+
+    >>> from vecblend import parse_svg
+    >>> sq = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><rect width="8" height="8"/></svg>')
+    >>> p = plan_morph(sq, sq)
+    >>> p.segments_a.shape, [c.kind for c in p.contours]
+    ((4, 4, 2), ['matched'])
+    """
+
+    shapes: tuple[ShapePlan, ...]
+    segments_a: NDArray[np.float64]
+    segments_b: NDArray[np.float64]
+    contour_offsets: NDArray[np.int64]
+    shape_offsets: NDArray[np.int64]
+    closed: NDArray[np.bool_]
+    early: NDArray[np.bool_]
+    method: str
+    notes: tuple[str, ...] = ()
+
+    @property
+    def contours(self) -> tuple[ContourPlan, ...]:
+        """All contour records, in the order of the stacked arrays."""
+        return tuple(c for s in self.shapes for c in s.contours)
+
+    def side(self, which: int) -> NDArray[np.float64]:
+        """``segments_a`` (0) or ``segments_b`` (1)."""
+        return self.segments_b if which else self.segments_a
+
+
+def _assemble(shapes: list[tuple[dict[str, Any], list[tuple[NDArray[np.float64], NDArray[np.float64], dict[str, Any]]]]],
+              method: str, notes: list[str]) -> MorphPlan:
+    """Stack the per-contour arrays and number the records."""
+    seg_a: list[NDArray[np.float64]] = []
+    seg_b: list[NDArray[np.float64]] = []
+    records = []
+    row = 0
+    ncont = 0
+    for shape, contours in shapes:
+        cps = []
+        for xa, xb, rec in contours:
+            seg_a.append(xa)
+            seg_b.append(xb)
+            cps.append(ContourPlan(**rec, start=row, stop=row + len(xa)))
+            row += len(xa)
+        records.append(ShapePlan(**shape, contours=tuple(cps), start=ncont, stop=ncont + len(cps)))
+        ncont += len(cps)
+    empty = np.zeros((0, 4, 2))
+    cs = [c for s in records for c in s.contours]
+    return MorphPlan(
+        shapes=tuple(records),
+        segments_a=_frozen(np.concatenate(seg_a) if seg_a else empty),
+        segments_b=_frozen(np.concatenate(seg_b) if seg_b else empty),
+        contour_offsets=_frozen(np.array([0] + [c.stop for c in cs], dtype=np.int64)),
+        shape_offsets=_frozen(np.array([0] + [s.stop for s in records], dtype=np.int64)),
+        closed=_frozen(np.array([c.closed for c in cs], dtype=bool)),
+        early=_frozen(np.array([c.early for c in cs], dtype=bool)),
+        method=method,
+        notes=tuple(notes),
+    )
+
+
+def flat_opacity(d: Drawing, s: Shape) -> Paint:
+    """The shape's paint with its groups' opacity folded in."""
+    op = 1.0
+    for g in s.groups:
+        op *= d.groups[g].opacity
+    if op == 1.0:
+        return s.paint
+    return replace(s.paint, opacity=s.paint.opacity * op)
+
+
+def closed_for_fill(s: Shape) -> Shape:
+    """A filled, unstroked shape with open subpaths: fill closes them implicitly, so the
+    morph treats them as closed contours (a closing line where the ends differ)."""
+    if s.paint.fill is None or s.paint.stroke is not None or all(c.closed for c in s.contours):
+        return s
+    out = []
+    for c in s.contours:
+        if c.closed:
+            out.append(c)
+            continue
+        seg = c.segments
+        start, end = seg[0, 0], seg[-1, 3]
+        if np.array_equal(start, end):
+            out.append(Contour(seg, True))
+        else:
+            line = np.array([[end, end + (start - end) / 3, start - (start - end) / 3, start]])
+            out.append(Contour(np.concatenate([seg, line]), True))
+    return replace(s, contours=tuple(out))
+
+
+def _oriented(c: Contour, role: str) -> Contour:
+    """Outlines positive (clockwise on screen), holes negative."""
+    if not c.closed or role == "open":
+        return c
+    a = signed_area(flatten(c))
+    if (role == "outer" and a < 0) or (role == "hole" and a > 0):
+        return c.reversed()
+    return c
+
+
+def _point_contour(c: Contour, p: NDArray[np.float64]) -> NDArray[np.float64]:
+    return np.broadcast_to(p, c.segments.shape).copy()
+
+
+def _ordered(pairs: list[tuple[int | None, int | None]]) -> list[tuple[int | None, int | None]]:
+    """Painting order: A's order, with B-only shapes after the shape that precedes them in B."""
+    a_side = sorted([p for p in pairs if p[0] is not None], key=lambda p: p[0] or 0)
+    b_only = sorted([p for p in pairs if p[0] is None], key=lambda p: p[1] or 0)
+    out = list(a_side)
+    for p in b_only:
+        j = p[1]
+        assert j is not None
+        # after the last entry whose B index is below j
+        pos = 0
+        for k, q in enumerate(out):
+            if q[1] is not None and q[1] < j:
+                pos = k + 1
+        out.insert(pos, p)
+    return out
+
+
+def _pins_array(pins: object) -> Pins:
+    """The caller's point pins as a ``(k, 2, 2)`` array, checked."""
+    if pins is None:
+        return np.zeros((0, 2, 2))
+    try:
+        arr = np.array(pins, dtype=np.float64)
+    except (TypeError, ValueError):
+        arr = np.zeros(0)
+    if arr.size == 0 and len(pins) == 0:  # type: ignore[arg-type]
+        return np.zeros((0, 2, 2))
+    if arr.ndim != 3 or arr.shape[1:] != (2, 2) or not np.isfinite(arr).all():
+        raise ValueError("morph pins are pairs of points ((xa, ya), (xb, yb)) in the drawings' coordinates, "
+                         f"got {pins!r}; vertex-index pins belong to vecblend.correspond")
+    return arr
+
+
+def plan_morph(
+    a: Drawing,
+    b: Drawing,
+    *,
+    method: str = "work",
+    pairing: Sequence[tuple[int | None, int | None]] | None = None,
+    contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
+    pins: object = None,
+    align: Any = None,
+    **params: Any,
+) -> MorphPlan:
+    """Plan the morph from ``a`` to ``b`` (see :func:`vecblend.morph` for the arguments).
+
+    ``align``: a warp carrying A onto B (a feature morph's full warp): pairing and matching
+    see A so carried, and ``pins`` are then in B's coordinates on both sides."""
+    pin_pts = _pins_array(pins)
+    notes: list[str] = []
+    if any(s.groups for s in a.shapes) or any(s.groups for s in b.shapes):
+        notes.append("group opacity folded into each shape's opacity; clip groups dropped")
+    a = a.replace(shapes=tuple(closed_for_fill(s) for s in a.shapes))
+    b = b.replace(shapes=tuple(closed_for_fill(s) for s in b.shapes))
+    if align is not None:
+        from ..warp.apply import warp_compatible
+
+        def carried(c: Contour) -> Contour:
+            return Contour(warp_compatible(c.segments, align), c.closed)
+    else:
+        def carried(c: Contour) -> Contour:
+            return c
+    a_seen = a if align is None else a.replace(shapes=tuple(
+        Shape(tuple(carried(c) for c in s.contours), s.paint, s.transform, s.groups, s.id) for s in a.shapes))
+    infos_a = [shape_info(a_seen, s) for s in a_seen.shapes]
+    infos_b = [shape_info(b, s) for s in b.shapes]
+    pairs = _shape_pairs(a, b, infos_a, infos_b, pairing)
+    overrides = _contour_overrides(contour_pairing, pairs, a, b)
+    shapes = []
+    for i, j in _ordered(pairs):
+        if i is not None and j is not None:
+            shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_pts, carried,
+                                      overrides.get((i, j)), a_seen.shapes[i]))
+        elif i is not None:
+            shapes.append(_lone_shape(a, i, True))
+        else:
+            assert j is not None
+            shapes.append(_lone_shape(b, j, False))
+    return _assemble(shapes, method, notes)
+
+
+def _shape_pairs(a: Drawing, b: Drawing, infos_a: list[ShapeInfo], infos_b: list[ShapeInfo],
+                 pairing: Sequence[tuple[int | None, int | None]] | None) -> list[tuple[int | None, int | None]]:
+    """The caller's pairs, then automatic pairs among the shapes they leave out."""
+    m, n = len(a.shapes), len(b.shapes)
+    fixed: list[tuple[int | None, int | None]] = []
+    used_a: set[int] = set()
+    used_b: set[int] = set()
+    for p in pairing or ():
+        i, j = p
+        if (i is not None and not 0 <= i < m) or (j is not None and not 0 <= j < n):
+            raise ValueError(f"pairing {p!r} names a shape that does not exist (A has {m}, B has {n})")
+        if i in used_a or j in used_b:
+            raise ValueError(f"pairing {p!r} uses a shape twice")
+        fixed.append((i, j))
+        if i is not None:
+            used_a.add(i)
+        if j is not None:
+            used_b.add(j)
+    rest_a = [i for i in range(m) if i not in used_a]
+    rest_b = [j for j in range(n) if j not in used_b]
+    sub = pair_shapes([a.shapes[i] for i in rest_a], [b.shapes[j] for j in rest_b],
+                      [infos_a[i] for i in rest_a], [infos_b[j] for j in rest_b])
+    auto: list[tuple[int | None, int | None]] = [(rest_a[i], rest_b[j]) for i, j in sub]
+    paired_a = {i for i, _ in auto} | used_a
+    paired_b = {j for _, j in auto} | used_b
+    out = fixed + auto
+    out += [(i, None) for i in range(m) if i not in paired_a]
+    out += [(None, j) for j in range(n) if j not in paired_b]
+    return out
+
+
+def _near(points: NDArray[np.float64], c: Contour, radius: float) -> NDArray[np.bool_]:
+    nodes = flatten(c)
+    d = np.hypot(*(points[:, None, :] - nodes[None]).transpose(2, 0, 1)).min(axis=1)
+    return d <= radius
+
+
+def _pinned_pieces(ca: Contour, cb: Contour, method: str, kw: dict[str, Any],
+                   pins: Pins) -> tuple[float, list[Piece], list[Piece], bool, Pins]:
+    """The correspondence's cost and its compatible pieces, with the pins that lie on both
+    contours (within 3% of each one's diagonal); if those cannot all be kept (they cross),
+    without them. Also the pins kept."""
+    from ..correspondence.core import correspond
+
+    corr = None
+    chosen = np.zeros((0, 2, 2))
+    if len(pins):
+        ba, bb = np.array(ca.bounds()), np.array(cb.bounds())
+        ra = 0.03 * float(np.hypot(*(ba[2:] - ba[:2]))) or 1.0
+        rb = 0.03 * float(np.hypot(*(bb[2:] - bb[:2]))) or 1.0
+        keep = _near(pins[:, 0], ca, ra) & _near(pins[:, 1], cb, rb)
+        if keep.any():
+            chosen = pins[keep]
+            try:
+                corr = correspond(ca, cb, method=method, pins=[(tuple(p[0]), tuple(p[1])) for p in chosen], **kw)
+            except CorrespondenceError:
+                corr, chosen = None, np.zeros((0, 2, 2))
+    if corr is None:
+        corr = correspond(ca, cb, method=method, **kw)
+    pa, pb, rev = compatible_pieces(ca, cb, corr)
+    return float(corr.cost), pa, pb, rev, chosen
+
+
+def _contour_overrides(contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None,
+                       pairs: list[tuple[int | None, int | None]], a: Drawing,
+                       b: Drawing) -> dict[tuple[int, int], list[tuple[int, int]]]:
+    """The caller's contour pairs per shape pair, checked."""
+    out: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    if not contour_pairing:
+        return out
+    paired = {(i, j) for i, j in pairs if i is not None and j is not None}
+    for key, cps in contour_pairing.items():
+        i, j = key
+        if (i, j) not in paired:
+            raise ValueError(f"contour_pairing names shapes {key!r}, which are not paired (pairs: {sorted(paired)})")
+        m, n = len(a.shapes[i].contours), len(b.shapes[j].contours)
+        seen_a: set[int] = set()
+        seen_b: set[int] = set()
+        chosen = []
+        for p, q in cps:
+            if (p is not None and not 0 <= p < m) or (q is not None and not 0 <= q < n):
+                raise ValueError(f"contour pair {(p, q)!r} of shapes {key!r}: shape {i} of A has {m} contours, "
+                                 f"shape {j} of B has {n}")
+            if p in seen_a or q in seen_b:
+                raise ValueError(f"contour pair {(p, q)!r} of shapes {key!r} uses a contour twice")
+            if p is not None:
+                seen_a.add(p)
+            if q is not None:
+                seen_b.add(q)
+            if p is not None and q is not None:
+                if a.shapes[i].contours[p].closed != b.shapes[j].contours[q].closed:
+                    raise ValueError(f"contour pair {(p, q)!r} of shapes {key!r} pairs an open contour with a closed one")
+                chosen.append((p, q))
+        out[(i, j)] = chosen
+    return out
+
+
+def _leaves_early(role: str, fill_rule: str) -> bool:
+    """Unmatched holes (and, under evenodd, any unmatched contour) cross their moving
+    siblings if they take the whole morph to vanish; they go in the first half instead."""
+    return role == "hole" or fill_rule == "evenodd"
+
+
+def _point(p: NDArray[np.float64]) -> tuple[float, float]:
+    return (float(p[0]), float(p[1]))
+
+
+_Planned = tuple[NDArray[np.float64], NDArray[np.float64], dict[str, Any]]
+_NO_PINS = np.zeros((0, 2, 2))
+_NO_PINS.flags.writeable = False
+
+
+def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str,
+                params: dict[str, Any], pins: Pins, carried: Any, override: list[tuple[int, int]] | None,
+                seen: Shape) -> tuple[dict[str, Any], list[_Planned]]:
+    """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
+    and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
+    carried."""
+    sa, sb = a.shapes[i], b.shapes[j]
+    ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
+    cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
+    cpairs = sorted(override if override is not None else pair_contours(ia, ib))  # A's contour order
+    planned: list[_Planned] = []
+    # compatible masters keep their contours as drawn (direction and start), but only all
+    # together: turning some contours and not others would break the fill's winding
+    as_drawn = len(sa.contours) == len(sb.contours) == len(cpairs) and all(
+        points_correspond(seen.contours[p], sb.contours[q]) for p, q in cpairs)
+    for p, q in cpairs:
+        kw = dict(params)
+        if not ca[p].closed:
+            kw.setdefault("allow_reverse", True)
+        flip_a, flip_b = ca[p] is not sa.contours[p], cb[q] is not sb.contours[q]
+        cost = 0.0  # compatible already: no correspondence to pay for
+        used = _NO_PINS
+        ra: Recipe
+        rb: Recipe
+        if as_drawn:
+            # compatible masters: the points already correspond, as drawn (direction and
+            # start kept, so the in-between has the masters' structure)
+            xa, xb = sa.contours[p], sb.contours[q]
+            ra, rb = FromContour(p, False, None), FromContour(q, False, None)
+        elif points_correspond(aligned := carried(ca[p]), cb[q]):
+            xa, xb = ca[p], cb[q]
+            ra, rb = FromContour(p, flip_a, None), FromContour(q, flip_b, None)
+        else:
+            # matched where A is aligned to B by the features (same segments, so the
+            # pieces cut A itself)
+            cost, pa, pb, rev, used = _pinned_pieces(aligned, cb[q], method, kw, pins)
+            xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
+            ra, rb = FromContour(p, flip_a, tuple(pa)), FromContour(q, flip_b != rev, tuple(pb))
+        planned.append((xa.segments, xb.segments, dict(kind="matched", closed=xa.closed, pair=(p, q), cost=cost,
+                                                         early=False, pins=used, recipe_a=ra, recipe_b=rb)))
+    fwd = back = None
+    if planned:
+        src = np.vstack([x[0][:, 0] for x in planned])
+        dst = np.vstack([x[1][:, 0] for x in planned])
+        fwd, back = fit_affine(src, dst), fit_affine(dst, src)
+    done_a = {p for p, _ in cpairs}
+    done_b = {q for _, q in cpairs}
+    for p, c in enumerate(ca):
+        if p in done_a:
+            continue
+        cen = centroid(flatten(c))
+        target = apply_affine(fwd, cen) if fwd is not None else cen
+        planned.append((c.segments, _point_contour(c, target), dict(
+            kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0,
+            early=_leaves_early(ia.roles[p], sa.paint.fill_rule), pins=_NO_PINS,
+            recipe_a=FromContour(p, c is not sa.contours[p], None), recipe_b=AtPoint(_point(target)))))
+    for q, c in enumerate(cb):
+        if q in done_b:
+            continue
+        cen = centroid(flatten(c))
+        source = apply_affine(back, cen) if back is not None else cen
+        planned.append((_point_contour(c, source), c.segments, dict(
+            kind="grows", closed=c.closed, pair=(None, q), cost=0.0,
+            early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
+            recipe_a=AtPoint(_point(source)), recipe_b=FromContour(q, c is not sb.contours[q], None))))
+    shape = dict(a=i, b=j, paint_a=flat_opacity(a, sa), paint_b=flat_opacity(b, sb), transform_a=sa.transform,
+                 transform_b=sb.transform, fade=None, id=sa.id or sb.id)
+    return shape, planned
+
+
+def _lone_shape(d: Drawing, k: int, in_a: bool) -> tuple[dict[str, Any], list[_Planned]]:
+    """A shape without a partner: it shrinks to its contours' centroids and fades out (in
+    A), or grows from them and fades in (in B)."""
+    s = d.shapes[k]
+    planned: list[_Planned] = []
+    for k2, c in enumerate(s.contours):
+        cen = centroid(flatten(c))
+        pt = _point_contour(c, cen)
+        own: Recipe = FromContour(k2, False, None)
+        point: Recipe = AtPoint(_point(cen))
+        planned.append((c.segments if in_a else pt, pt if in_a else c.segments, dict(
+            kind="shrinks" if in_a else "grows", closed=c.closed, pair=(k2, None) if in_a else (None, k2), cost=0.0,
+            early=False, pins=_NO_PINS, recipe_a=own if in_a else point, recipe_b=point if in_a else own)))
+    p = flat_opacity(d, s)
+    shape = dict(a=k if in_a else None, b=None if in_a else k, paint_a=p, paint_b=p, transform_a=s.transform,
+                 transform_b=s.transform, fade="out" if in_a else "in", id=s.id)
+    return shape, planned

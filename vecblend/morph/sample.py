@@ -1,0 +1,349 @@
+"""Sampling a morph plan: the in-between at any t, as arithmetic on the plan's arrays.
+
+The blend half of the course notes' morph: vertex paths on the schedule's shape timing,
+paint (OKLab colours, opacities, widths, dashes, gradients) on its paint timing, each
+shape's stroke space linearly. All compatible contours are sampled at once: a linear frame
+is one fused lerp of the plan's two stacked arrays (contours that vanish by half time, or
+appear from it, only change the per-contour progress); other vertex-path models fill their
+group of contours (:data:`PATH_MODELS`: intrinsic now, per contour). With features the
+frame is warp-then-blend: both sides are first carried to the features at t.
+
+``Morph.at(t)`` returns a :class:`~vecblend.model.Drawing` whose contours are read-only
+views into the frame's one array (no copies); ``Morph.sample(t)`` returns that raw
+:class:`Frame` for writers that want the arrays themselves (the animated SVG).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Iterator, Literal, Mapping, Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..interpolate.paint import blend_paint, fade
+from ..interpolate.paths import PATHS, intrinsic
+from ..interpolate.schedule import Schedule
+from ..model import Affine, Contour, Drawing, Paint, Shape
+from ..options import choice
+from .plan import MorphPlan, plan_morph
+
+__all__ = ["Frame", "Morph", "morph", "PATH_MODELS"]
+
+
+@dataclass(frozen=True, eq=False)
+class Frame:
+    """A plan sampled at one time ``t``: every compatible contour's control points, the
+    collapsed ones too (``segments``, ``(S, 4, 2)``, laid out as the plan's), and per shape
+    its paint and stroke space."""
+
+    t: float
+    segments: NDArray[np.float64]
+    paints: tuple[Paint, ...]
+    transforms: tuple[Affine, ...]
+
+
+# A path model fills ``out[rows]`` for a group of contours from the two sides' arrays and
+# each contour's progress: (plan, A, B, contour indices, progress per contour, out).
+PathModel = Callable[[MorphPlan, NDArray[np.float64], NDArray[np.float64], NDArray[np.int64],
+                      NDArray[np.float64], NDArray[np.float64]], None]
+
+
+def _linear(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64], group: NDArray[np.int64],
+            tc: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+    """Every control point on a straight line: one fused lerp over the group's rows."""
+    off = plan.contour_offsets
+    if len(group) == len(off) - 1:  # the whole plan: no gather
+        if len(tc) and np.all(tc == tc[0]):
+            t = float(tc[0])
+            np.multiply(sa, 1.0 - t, out=out)
+            out += t * sb
+            return
+        tseg = np.repeat(tc, np.diff(off))[:, None, None]
+        np.multiply(sa, 1.0 - tseg, out=out)
+        out += tseg * sb
+        return
+    for c in group:  # a part of the plan: contour by contour
+        s0, s1 = off[c], off[c + 1]
+        t = float(tc[c])
+        out[s0:s1] = (1.0 - t) * sa[s0:s1] + t * sb[s0:s1]
+
+
+def _intrinsic(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64], group: NDArray[np.int64],
+               tc: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+    """Edge lengths and turning angles interpolated (Sederberg et al. 1993), per contour."""
+    off = plan.contour_offsets
+    for c in group:
+        s0, s1 = off[c], off[c + 1]
+        out[s0:s1] = intrinsic(sa[s0:s1], sb[s0:s1], float(tc[c]), bool(plan.closed[c]))
+
+
+#: vertex-path models by name; each fills its group of contours
+PATH_MODELS: dict[str, PathModel] = {"linear": _linear, "intrinsic": _intrinsic}
+
+
+class Morph:
+    """A morph between two drawings; sample it at any t in [0, 1] with :meth:`at`.
+
+    ``plan`` is the :class:`~vecblend.morph.plan.MorphPlan` it samples; ``path`` the
+    vertex-path model, ``schedule`` the timing, ``features`` the features of a
+    feature-driven morph (or ``None``)."""
+
+    def __init__(self, a: Drawing, b: Drawing, plan: MorphPlan, path: str = "linear",
+                 schedule: Schedule | None = None, features: Any = None):
+        choice("vertex path", path, PATHS)
+        self.a = a
+        self.b = b
+        self.plan = plan
+        self.path = path
+        self.schedule = schedule or Schedule()
+        self.features = features
+        self._warp_cache: tuple[float, Any, Any] | None = None
+        shapes = plan.shapes
+        self._constant_paint = [s.paint_a == s.paint_b for s in shapes]
+        self._transforms = (np.array([s.transform_a for s in shapes], dtype=np.float64).reshape(-1, 6),
+                            np.array([s.transform_b for s in shapes], dtype=np.float64).reshape(-1, 6))
+        self._still = [s.transform_a == s.transform_b for s in shapes]
+        contours = plan.contours
+        self._shrink_early = np.array([c.early and c.kind == "shrinks" for c in contours], dtype=bool)
+        self._grow_early = np.array([c.early and c.kind == "grows" for c in contours], dtype=bool)
+        self._groups = {path: np.arange(len(contours), dtype=np.int64)}
+        off = plan.contour_offsets
+        self._starts = off[:-1]
+        self._contour_of_row = np.repeat(np.arange(len(contours)), np.diff(off))
+
+    @property
+    def notes(self) -> list[str]:
+        return list(self.plan.notes)
+
+    def warps_at(self, t: float) -> tuple[Any, Any] | None:
+        """With features: the warps taking A's and B's features to the features at time t
+        (on the schedule's warp timing); ``None`` for a plain morph."""
+        if self.features is None:
+            return None
+        if self._warp_cache is None or self._warp_cache[0] != t:
+            tw = self.schedule.warp_t(t)
+            self._warp_cache = (t, self.features.warp(0, tw), self.features.warp(1, tw))
+        return self._warp_cache[1], self._warp_cache[2]
+
+    def _progress(self, ts: float) -> NDArray[np.float64]:
+        tc = np.full(len(self._starts), ts)
+        if self._shrink_early.any():
+            tc[self._shrink_early] = min(1.0, 2.0 * ts)
+        if self._grow_early.any():
+            tc[self._grow_early] = max(0.0, 2.0 * ts - 1.0)
+        return tc
+
+    def _warped(self, seg: NDArray[np.float64], warp: Any) -> NDArray[np.float64]:
+        """Each contour's segments carried by ``warp`` (contour by contour: an inverse warp
+        found by Newton's method converges per batch, so batches are kept as they were)."""
+        from ..warp.apply import warp_compatible
+
+        off = self.plan.contour_offsets
+        out = np.empty_like(seg)
+        for s0, s1 in zip(off[:-1], off[1:]):
+            out[s0:s1] = warp_compatible(seg[s0:s1], warp)
+        return out
+
+    def sample(self, t: float) -> Frame:
+        """The plan at time t: all contours (collapsed ones too), paints and stroke spaces."""
+        t = float(t)
+        if not 0.0 <= t <= 1.0:
+            raise ValueError(f"t must be in [0, 1], got {t!r}")
+        plan = self.plan
+        ts = self.schedule.shape_t(t)
+        tp = self.schedule.paint_t(t)
+        sa, sb = plan.segments_a, plan.segments_b
+        warps = self.warps_at(t) if 0.0 < t < 1.0 else None
+        if warps is not None:  # warp then blend: both sides carried to the features at t
+            sa, sb = self._warped(sa, warps[0]), self._warped(sb, warps[1])
+        tc = self._progress(ts)
+        out = np.empty_like(sa)
+        for name, group in self._groups.items():
+            PATH_MODELS[name](plan, sa, sb, group, tc, out)
+        if not np.isfinite(out).all():
+            raise ValueError(f"the morph's frame at t={t} holds NaN or infinite coordinates")
+        out.flags.writeable = False
+        paints = []
+        for s, constant in zip(plan.shapes, self._constant_paint):
+            p = s.paint_a if constant else blend_paint(s.paint_a, s.paint_b, tp)
+            if s.fade == "out":
+                p = fade(p, 1.0 - tp)
+            elif s.fade == "in":
+                p = fade(p, tp)
+            paints.append(p)
+        if ts <= 0:
+            transforms = tuple(s.transform_a for s in plan.shapes)
+        elif ts >= 1:
+            transforms = tuple(s.transform_b for s in plan.shapes)
+        else:
+            ta, tb = self._transforms
+            lerped = ((1 - ts) * ta + ts * tb).tolist()
+            transforms = tuple(s.transform_a if still else tuple(row)  # type: ignore[misc]
+                               for s, still, row in zip(plan.shapes, self._still, lerped))
+        return Frame(t, out, tuple(paints), transforms)
+
+    def at(self, t: float) -> Drawing:
+        """The in-between drawing at time t (0 gives A, 1 gives B)."""
+        t = float(t)
+        if not 0.0 <= t <= 1.0:
+            raise ValueError(f"t must be in [0, 1], got {t!r}")
+        # the key drawings themselves at the ends: the compatible outlines trace them
+        # exactly, but the originals keep their own segments, groups and clips
+        if t == 0.0:
+            return self.a
+        if t == 1.0:
+            return self.b
+        f = self.sample(t)
+        seg = f.segments
+        off = self.plan.contour_offsets.tolist()
+        # contours collapsed to a point draw nothing: all their points equal their first
+        if len(seg):
+            flat = seg.reshape(len(seg), 8)
+            first = seg[self._starts, 0][self._contour_of_row]
+            moves = np.any(flat != np.tile(first, 4), axis=1)
+            moving = np.logical_or.reduceat(moves, self._starts).tolist()
+        else:
+            moving = []
+        closed = self.plan.closed.tolist()
+        trusted = Contour.trusted
+        shapes = []
+        for k, s in enumerate(self.plan.shapes):
+            paint = f.paints[k]
+            if not paint.visible:
+                continue
+            contours = tuple(trusted(seg[off[c]:off[c + 1]], closed[c]) for c in range(s.start, s.stop) if moving[c])
+            if contours:
+                shapes.append(Shape(contours, paint, f.transforms[k], (), s.id))
+        return Drawing(tuple(shapes), **self.canvas_at(t))
+
+    def canvas_at(self, t: float) -> dict[str, Any]:
+        """The drawing's size, viewBox and aspect rule at time t."""
+        def lerp(u: float, v: float) -> float:
+            return u if t == 0 else v if t == 1 else (1 - t) * u + t * v
+
+        va, vb = self.a.view_box, self.b.view_box
+        assert va is not None and vb is not None
+        return dict(
+            width=lerp(self.a.width, self.b.width),
+            height=lerp(self.a.height, self.b.height),
+            view_box=tuple(lerp(u, v) for u, v in zip(va, vb)),
+            preserve_aspect_ratio=self.a.preserve_aspect_ratio if t < 0.5 else self.b.preserve_aspect_ratio,
+        )
+
+    def compatible_shapes(self) -> tuple[tuple[Shape, ...], tuple[Shape, ...]]:
+        """Both drawings' shapes rebuilt with one structure: the same shapes, contours and
+        segment counts on both sides (a contour or shape without a partner is a contour
+        collapsed to the point it grows from or shrinks to), so that interpolating their
+        points is the morph's linear blend. Paint is each side's own."""
+        plan = self.plan
+        off = plan.contour_offsets
+        sides: tuple[list[Shape], list[Shape]] = ([], [])
+        for s in plan.shapes:
+            for side, paint, transform in ((0, s.paint_a, s.transform_a), (1, s.paint_b, s.transform_b)):
+                arr = plan.side(side)
+                cs = tuple(Contour(arr[off[c]:off[c + 1]], bool(plan.closed[c])) for c in range(s.start, s.stop))
+                sides[side].append(Shape(cs, paint, transform, (), s.id))
+        return tuple(sides[0]), tuple(sides[1])
+
+    def transfer(self, x: Drawing, side: int = 0) -> tuple[Shape, ...]:
+        """Rebuild ``x`` — a drawing with the same structure as A (``side=0``) or B
+        (``side=1``), such as another master of the same glyph — exactly as that side was
+        rebuilt for :meth:`compatible_shapes` (:func:`vecblend.morph.transfer.transfer`)."""
+        from .transfer import transfer
+
+        return transfer(self.plan, self.a if side == 0 else self.b, x, side)
+
+    def iter_frames(self, n: int) -> Iterator[Drawing]:
+        """The drawings at ``n`` evenly spaced t from 0 to 1 inclusive, one at a time."""
+        if n < 2:
+            raise ValueError(f"a morph needs at least 2 frames, got {n}")
+        return (self.at(k / (n - 1)) for k in range(n))
+
+    def frames(self, n: int) -> list[Drawing]:
+        """``n`` drawings at evenly spaced t from 0 to 1 inclusive."""
+        return list(self.iter_frames(n))
+
+    def report(self) -> dict[str, Any]:
+        """What was paired with what, at what cost, and what grew or vanished."""
+        shapes = []
+        for s in self.plan.shapes:
+            shapes.append({
+                "a": s.a,
+                "b": s.b,
+                "fade": s.fade,
+                "contours": [{"kind": c.kind, "segments": c.segments, "cost": c.cost} for c in s.contours],
+            })
+        return {"path": self.path, "shapes": shapes, "notes": list(self.plan.notes)}
+
+
+def morph(
+    a: Drawing,
+    b: Drawing,
+    *,
+    method: Literal["work", "merge"] = "work",
+    path: Literal["linear", "intrinsic"] = "linear",
+    schedule: Schedule | None = None,
+    pairing: Sequence[tuple[int | None, int | None]] | None = None,
+    contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
+    pins: Sequence[tuple[tuple[float, float], tuple[float, float]]] | None = None,
+    features: Any = None,
+    **params: Any,
+) -> Morph:
+    """Prepare a morph from drawing ``a`` to drawing ``b``.
+
+    Parameters
+    ----------
+    method : correspondence method, ``"work"`` or ``"merge"``.
+    path : vertex paths, ``"linear"`` or ``"intrinsic"``.
+    schedule : :class:`~vecblend.interpolate.schedule.Schedule` (shape and paint easing).
+    pairing : explicit shape pairs ``(i, j)``; ``(i, None)`` makes shape i of A vanish and
+        ``(None, j)`` makes shape j of B appear. Shapes not named are paired automatically.
+    contour_pairing : for a pair of shapes ``(i, j)``, its contour pairs ``[(p, q), ...]``
+        in place of the automatic ones (roles may then mix: an outline may become a hole);
+        a contour not named, or named with ``None``, shrinks or grows.
+    pins : point pins ``((xa, ya), (xb, yb))`` in A's and B's drawing coordinates: the
+        place of A nearest the first point goes to the place of B nearest the second. A
+        pin holds for the matched contours it lies on (within 3% of their diagonals); pins
+        a contour pair cannot keep together (they cross) are dropped for that pair.
+    features : corresponding points and line segments on A and B
+        (:class:`vecblend.warp.Features`, or the path of a feature file): a feature-driven
+        morph. At time t both drawings are warped to the features interpolated to t (A
+        forwards, B backwards) and the warped drawings blended; the feature points also
+        pin the correspondence of the contours they lie on. ``schedule.warp`` times the warp.
+    **params : passed to :func:`vecblend.correspond` (work constants, tolerance).
+
+    Examples
+    --------
+    >>> from vecblend import parse_svg
+    >>> sq = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><rect width="8" height="8"/></svg>')
+    >>> ci = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><circle cx="5" cy="5" r="4"/></svg>')
+    >>> m = morph(sq, ci)
+    >>> len(m.at(0.5).shapes)
+    1
+    """
+    from ..correspondence.core import METHODS
+
+    choice("method", method, METHODS)
+    choice("vertex path", path, PATHS)
+    if not isinstance(a, Drawing) or not isinstance(b, Drawing):
+        raise TypeError("morph takes two Drawings (see vecblend.read_svg)")
+    if "pins" in params or "_pins" in params:
+        raise TypeError("pins are morph's own argument")
+    align = None
+    pin_list: Any = pins
+    if features is not None:
+        from ..warp.features import Features, read_features
+
+        if not isinstance(features, Features):
+            features = read_features(features)
+        align = features.warp(0, 1.0)  # A's features onto B's: pairing and matching see A aligned
+        fp = features.pin_points().copy()
+        user = np.array(pins, dtype=np.float64).reshape(-1, 2, 2) if pins is not None and len(pins) else None
+        if user is not None:
+            fp = np.concatenate([fp.reshape(-1, 2, 2), user])
+        fp[:, 0] = align(fp[:, 0])
+        pin_list = fp
+    plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
+                      align=align, **params)
+    return Morph(a, b, plan, path, schedule, features)

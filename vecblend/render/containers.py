@@ -1,0 +1,212 @@
+"""Animated GIF, APNG and WebP written a frame at a time.
+
+Pillow's writers for these formats gather every frame before they write (they compare
+frames to crop and merge them), so a long sequence at a large size holds all of it in
+memory. These writers keep nothing but the frame at hand: each frame is compressed by
+Pillow on its own (its LZW, zlib or WebP lossless encoder, in C) and the compressed data
+is put into the animation's container as it comes, following the formats' own specs:
+
+- GIF89a (W3C/CompuServe 1990): a header without a global colour table, the NETSCAPE2.0
+  looping extension, then per frame a graphic control extension (delay, disposal) and an
+  image with its own local colour table (the palette its single-frame file had).
+- APNG (Mozilla's APNG specification 1.0): ``acTL`` after ``IHDR``; per frame ``fcTL``
+  then its ``IDAT`` chunks (the first frame) or the same data as ``fdAT`` chunks.
+- WebP (Google's RIFF container specification): ``VP8X`` with the animation flag,
+  ``ANIM``, then per frame an ``ANMF`` chunk around the frame's ``VP8L`` (and ``ALPH``)
+  chunks; the RIFF size is written last (the output is a seekable file).
+"""
+
+from __future__ import annotations
+
+import io
+import struct
+import zlib
+from typing import BinaryIO
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["GifWriter", "ApngWriter", "WebpWriter", "gif_palette_image"]
+
+
+def gif_palette_image(rgb: NDArray[np.uint8]) -> object:
+    """A palette ("P") image of an opaque frame: its own colours exactly when it has at
+    most 256 of them (flat art), else 255 found by Pillow's fast octree quantizer."""
+    from PIL import Image
+
+    im = Image.fromarray(np.ascontiguousarray(rgb), "RGB")
+    colours = im.getcolors(256)
+    if colours is not None:
+        pal = Image.new("P", (1, 1))
+        flat = [v for _n, c in colours for v in c]
+        pal.putpalette(flat + [0] * (768 - len(flat)))
+        return im.quantize(palette=pal, dither=Image.Dither.NONE)
+    return im.quantize(colors=255, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+
+
+def _skip_sub_blocks(data: bytes, pos: int) -> int:
+    while data[pos]:
+        pos += data[pos] + 1
+    return pos + 1
+
+
+class GifWriter:
+    """An animated GIF onto ``f``: ``add`` one opaque ``(h, w, 3)`` frame at a time, then
+    ``close``. ``delay_ms`` per frame; ``loop``: forever (else played once)."""
+
+    def __init__(self, f: BinaryIO, delay_ms: int, loop: bool) -> None:
+        self.f = f
+        self.delay = max(1, round(delay_ms / 10))  # GIF counts hundredths of a second
+        self.loop = loop
+        self.started = False
+
+    def add(self, rgb: NDArray[np.uint8]) -> None:
+        im = gif_palette_image(rgb)
+        buf = io.BytesIO()
+        im.save(buf, format="GIF", optimize=False)  # type: ignore[attr-defined]
+        data = buf.getvalue()
+        w, h, packed = struct.unpack("<HHB", data[6:11])
+        pos = 13
+        table = b""
+        bits = packed & 7
+        if packed & 0x80:
+            table = data[pos:pos + (3 << (bits + 1))]
+            pos += len(table)
+        while data[pos] == 0x21:  # extensions Pillow wrote for a single frame: not needed
+            pos = _skip_sub_blocks(data, pos + 2)
+        if data[pos] != 0x2C:
+            raise ValueError("Pillow wrote a GIF without an image")
+        desc = bytearray(data[pos:pos + 10])
+        pos += 10
+        if desc[9] & 0x80:  # a local table already
+            bits = desc[9] & 7
+            table = data[pos:pos + (3 << (bits + 1))]
+            pos += len(table)
+        start = pos
+        pos = _skip_sub_blocks(data, pos + 1)  # LZW minimum code size, then the data
+        if not self.started:
+            head = b"GIF89a" + struct.pack("<HHBBB", w, h, 0x70, 0, 0)
+            if self.loop:
+                head += b"\x21\xff\x0bNETSCAPE2.0\x03\x01\x00\x00\x00"
+            self.f.write(head)
+            self.started = True
+        # disposal 2 (restore to background), the delay, no transparency
+        self.f.write(b"\x21\xf9\x04\x08" + struct.pack("<H", self.delay) + b"\x00\x00")
+        desc[9] = (desc[9] & 0x40) | 0x80 | bits  # interlace kept; a local table of the frame's palette
+        self.f.write(bytes(desc) + table + data[start:pos])
+
+    def close(self) -> None:
+        self.f.write(b"\x3b")
+
+
+def _png_chunks(data: bytes) -> list[tuple[bytes, bytes]]:
+    out = []
+    pos = 8
+    while pos < len(data):
+        (n,) = struct.unpack(">I", data[pos:pos + 4])
+        out.append((data[pos + 4:pos + 8], data[pos + 8:pos + 8 + n]))
+        pos += 12 + n
+    return out
+
+
+def _chunk(kind: bytes, body: bytes) -> bytes:
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+
+
+class ApngWriter:
+    """An animated PNG of ``frames`` RGBA frames onto ``f``, one ``add`` at a time."""
+
+    def __init__(self, f: BinaryIO, frames: int, delay_ms: int, loop: bool) -> None:
+        self.f = f
+        self.frames = frames
+        self.delay = max(1, int(delay_ms))
+        self.plays = 0 if loop else 1
+        self.seq = 0
+        self.count = 0
+
+    def add(self, rgba: NDArray[np.uint8]) -> None:
+        from PIL import Image
+
+        if self.count >= self.frames:
+            raise ValueError(f"an APNG of {self.frames} frames got more")
+        buf = io.BytesIO()
+        Image.fromarray(np.ascontiguousarray(rgba), "RGBA").save(buf, format="PNG", compress_level=6)
+        chunks = _png_chunks(buf.getvalue())
+        h, w = rgba.shape[:2]
+        if self.count == 0:
+            ihdr = next(body for kind, body in chunks if kind == b"IHDR")
+            self.f.write(b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", ihdr)
+                         + _chunk(b"acTL", struct.pack(">II", self.frames, self.plays)))
+        # dispose to background (1), draw over nothing (blend 0: source)
+        self.f.write(_chunk(b"fcTL", struct.pack(">IIIIIHHBB", self.seq, w, h, 0, 0, self.delay, 1000, 1, 0)))
+        self.seq += 1
+        for kind, body in chunks:
+            if kind != b"IDAT":
+                continue
+            if self.count == 0:
+                self.f.write(_chunk(b"IDAT", body))
+            else:
+                self.f.write(_chunk(b"fdAT", struct.pack(">I", self.seq) + body))
+                self.seq += 1
+        self.count += 1
+
+    def close(self) -> None:
+        if self.count != self.frames:
+            raise ValueError(f"an APNG of {self.frames} frames got {self.count}")
+        self.f.write(_chunk(b"IEND", b""))
+
+
+def _riff_chunks(data: bytes, pos: int) -> list[tuple[bytes, bytes]]:
+    out = []
+    while pos + 8 <= len(data):
+        kind = data[pos:pos + 4]
+        (n,) = struct.unpack("<I", data[pos + 4:pos + 8])
+        out.append((kind, data[pos + 8:pos + 8 + n]))
+        pos += 8 + n + (n & 1)
+    return out
+
+
+def _riff(kind: bytes, body: bytes) -> bytes:
+    return kind + struct.pack("<I", len(body)) + body + (b"\x00" if len(body) & 1 else b"")
+
+
+def _u24(v: int) -> bytes:
+    return struct.pack("<I", v)[:3]
+
+
+class WebpWriter:
+    """An animated lossless WebP onto ``f`` (seekable), one RGBA ``add`` at a time."""
+
+    def __init__(self, f: BinaryIO, delay_ms: int, loop: bool) -> None:
+        self.f = f
+        self.delay = max(1, int(delay_ms))
+        self.loop = loop
+        self.started = False
+        self.size = 4  # "WEBP"
+
+    def _write(self, data: bytes) -> None:
+        self.f.write(data)
+        self.size += len(data)
+
+    def add(self, rgba: NDArray[np.uint8]) -> None:
+        from PIL import Image
+
+        buf = io.BytesIO()
+        Image.fromarray(np.ascontiguousarray(rgba), "RGBA").save(buf, format="WEBP", lossless=True, exact=True)
+        data = buf.getvalue()
+        body = b"".join(_riff(k, v) for k, v in _riff_chunks(data, 12) if k in (b"ALPH", b"VP8L", b"VP8 "))
+        h, w = rgba.shape[:2]
+        if not self.started:
+            self.f.write(b"RIFF\x00\x00\x00\x00WEBP")
+            self._write(_riff(b"VP8X", bytes([0x12, 0, 0, 0]) + _u24(w - 1) + _u24(h - 1)))  # animation, alpha
+            self._write(_riff(b"ANIM", b"\x00\x00\x00\x00" + struct.pack("<H", 0 if self.loop else 1)))
+            self.started = True
+        # at (0, 0), the delay, do not blend, dispose to background after
+        head = _u24(0) + _u24(0) + _u24(w - 1) + _u24(h - 1) + _u24(self.delay) + bytes([0x03])
+        self._write(_riff(b"ANMF", head + body))
+
+    def close(self) -> None:
+        end = self.f.tell()
+        self.f.seek(4)
+        self.f.write(struct.pack("<I", self.size))
+        self.f.seek(end)
