@@ -31,7 +31,8 @@ __all__ = ["GifWriter", "ApngWriter", "WebpWriter", "gif_palette_image"]
 
 def gif_palette_image(rgb: NDArray[np.uint8]) -> object:
     """A palette ("P") image of an opaque frame: its own colours exactly when it has at
-    most 256 of them (flat art), else 255 found by Pillow's fast octree quantizer."""
+    most 256 of them (flat art), else 255 found by Pillow's median cut (the fast octree
+    shifts flat colours by a few levels; median cut keeps them)."""
     from PIL import Image
 
     im = Image.fromarray(np.ascontiguousarray(rgb), "RGB")
@@ -41,7 +42,7 @@ def gif_palette_image(rgb: NDArray[np.uint8]) -> object:
         flat = [v for _n, c in colours for v in c]
         pal.putpalette(flat + [0] * (768 - len(flat)))
         return im.quantize(palette=pal, dither=Image.Dither.NONE)
-    return im.quantize(colors=255, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+    return im.quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
 
 
 def _skip_sub_blocks(data: bytes, pos: int) -> int:

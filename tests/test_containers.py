@@ -1,0 +1,112 @@
+"""The streaming animation writers: every frame of a GIF, APNG and WebP decodes (Pillow) to
+the frame that was rendered, with the delay and looping asked for."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from PIL import Image, ImageSequence
+
+from vecblend.render.containers import ApngWriter, GifWriter, WebpWriter, gif_palette_image
+
+
+def _frames(n: int, h: int = 24, w: int = 32, alpha: bool = True) -> list[np.ndarray]:
+    rng = np.random.default_rng(n)
+    out = []
+    for k in range(n):
+        a = np.zeros((h, w, 4), np.uint8)
+        a[..., 3] = 255
+        a[: 4 + k, :, 0] = 200  # a band that grows
+        a[:, : 3 + 2 * k, 2] = rng.integers(0, 255)
+        if alpha:
+            a[-3:, :, 3] = 0
+            a[-3:, :, :3] = 0
+        out.append(a)
+    return out
+
+
+def _decode(data: bytes) -> tuple[Image.Image, list[np.ndarray]]:
+    im = Image.open(io.BytesIO(data))
+    return im, [np.array(f.convert("RGBA")) for f in ImageSequence.Iterator(im)]
+
+
+@pytest.mark.parametrize("loop", [True, False])
+def test_apng_frames_exact(loop: bool) -> None:
+    frames = _frames(5)
+    buf = io.BytesIO()
+    w = ApngWriter(buf, len(frames), 40, loop)
+    for f in frames:
+        w.add(f)
+    w.close()
+    im, got = _decode(buf.getvalue())
+    assert im.format == "PNG" and im.n_frames == 5
+    assert im.info.get("loop") == (0 if loop else 1) and im.info.get("duration") == 40
+    for a, b in zip(frames, got):
+        assert np.array_equal(a, b)
+
+
+def test_apng_refuses_a_wrong_frame_count() -> None:
+    w = ApngWriter(io.BytesIO(), 2, 40, True)
+    w.add(_frames(1)[0])
+    with pytest.raises(ValueError, match="got 1"):
+        w.close()
+
+
+@pytest.mark.parametrize("loop", [True, False])
+def test_webp_frames_exact(loop: bool, tmp_path) -> None:
+    frames = _frames(4)
+    path = tmp_path / "x.webp"
+    with open(path, "wb") as f:
+        w = WebpWriter(f, 50, loop)
+        for fr in frames:
+            w.add(fr)
+        w.close()
+    im, got = _decode(path.read_bytes())
+    assert im.format == "WEBP" and im.n_frames == 4
+    assert im.info.get("loop") == (0 if loop else 1)
+    for a, b in zip(frames, got):
+        assert np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("loop", [True, False])
+def test_gif_frames_exact_for_flat_art(loop: bool) -> None:
+    frames = [f[..., :3] for f in _frames(6, alpha=False)]
+    buf = io.BytesIO()
+    w = GifWriter(buf, 50, loop)
+    for f in frames:
+        w.add(f)
+    w.close()
+    im, got = _decode(buf.getvalue())
+    assert im.format == "GIF" and im.n_frames == 6 and im.info.get("duration") == 50
+    assert ("loop" in im.info) == loop
+    for a, b in zip(frames, got):
+        assert np.array_equal(a, b[..., :3])
+
+
+def test_gif_many_colours_stay_close() -> None:
+    """More than 256 colours (a smooth ramp): quantized, each pixel near its own colour."""
+    y, x = np.mgrid[0:64, 0:64]
+    rgb = np.stack([x * 4, y * 4, (x + y) * 2], axis=-1).astype(np.uint8)
+    buf = io.BytesIO()
+    w = GifWriter(buf, 40, True)
+    w.add(rgb)
+    w.add(rgb[::-1].copy())
+    w.close()
+    im, got = _decode(buf.getvalue())
+    assert im.n_frames == 2
+    err = np.abs(got[1][..., :3].astype(int) - rgb[::-1]).max(axis=-1)
+    assert np.percentile(err, 99) <= 16
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(1, 256), st.integers(1, 9), st.integers(1, 9))
+def test_palette_is_exact_up_to_256_colours(k: int, h: int, w: int) -> None:
+    rng = np.random.default_rng(k * 100 + h * 10 + w)
+    palette = rng.integers(0, 256, (k, 3), dtype=np.uint8)
+    rgb = palette[rng.integers(0, k, (h, w))]
+    p = gif_palette_image(rgb)
+    assert np.array_equal(np.array(p.convert("RGB")), rgb)
