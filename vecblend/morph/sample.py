@@ -24,7 +24,7 @@ from numpy.typing import NDArray
 from ..interpolate.paint import blend_paint, fade
 from ..interpolate.paths import PATHS, intrinsic
 from ..interpolate.schedule import Schedule
-from ..model import Affine, Contour, Drawing, Paint, Shape
+from ..model import Affine, Color, Contour, Drawing, Paint, Shape
 from ..options import choice
 from .plan import MorphPlan, plan_morph
 
@@ -41,6 +41,64 @@ class Frame:
     segments: NDArray[np.float64]
     paints: tuple[Paint, ...]
     transforms: tuple[Affine, ...]
+
+
+class _ColourLerp:
+    """The paints of all shapes whose two paints differ only in solid colours and numbers
+    (the common case: a shape changing colour, width or opacity), blended at once: the
+    colours in OKLab as :func:`~vecblend.interpolate.paint.blend_paint` blends them, the
+    numbers linearly, the discrete properties switching at half time. Every other paint
+    pair goes through ``blend_paint`` itself."""
+
+    NUMBERS = ("fill_opacity", "stroke_opacity", "stroke_width", "stroke_miterlimit", "stroke_dashoffset", "opacity")
+
+    def __init__(self, pairs: list[tuple[Paint, Paint]]) -> None:
+        from ..color import srgb_to_oklab
+
+        self.pairs = pairs
+        sides = []
+        for side in (0, 1):
+            ps = [pair[side] for pair in pairs]
+            rgb = np.array([[0.0, 0.0, 0.0] if p.fill is None else [p.fill.r, p.fill.g, p.fill.b] for p in ps]
+                           + [[0.0, 0.0, 0.0] if p.stroke is None else [p.stroke.r, p.stroke.g, p.stroke.b] for p in ps])
+            alpha = np.array([0.0 if p.fill is None else p.fill.a for p in ps]
+                             + [0.0 if p.stroke is None else p.stroke.a for p in ps])
+            sides.append((srgb_to_oklab(rgb.reshape(-1, 3)).reshape(-1, 3), alpha, np.array([self._numbers(p, q)
+                          for p, q in (pair if side == 0 else pair[::-1] for pair in pairs)]).reshape(-1, 6)))
+        self.a, self.b = sides
+
+    @staticmethod
+    def simple(a: Paint, b: Paint) -> bool:
+        def kinds(p: Paint) -> tuple[bool, bool]:
+            return (p.fill is None or isinstance(p.fill, Color), p.stroke is None or isinstance(p.stroke, Color))
+
+        return (all(kinds(a)) and all(kinds(b)) and (a.fill is None) == (b.fill is None)
+                and (a.stroke is None) == (b.stroke is None) and a.stroke_dasharray == b.stroke_dasharray)
+
+    @staticmethod
+    def _numbers(p: Paint, other: Paint) -> list[float]:
+        # as blend_paint: a side that paints nothing has opacity 0; a missing stroke the other's width
+        return [p.fill_opacity if p.fill is not None else 0.0, p.stroke_opacity if p.stroke is not None else 0.0,
+                p.stroke_width if p.stroke is not None else other.stroke_width, p.stroke_miterlimit,
+                p.stroke_dashoffset, p.opacity]
+
+    def at(self, t: float) -> list[Paint]:
+        from ..color import oklab_to_srgb
+
+        (la, aa, na), (lb, ab, nb) = self.a, self.b
+        rgb = np.clip(oklab_to_srgb((1 - t) * la + t * lb), 0.0, 1.0).tolist()
+        alpha = ((1 - t) * aa + t * ab).tolist()
+        numbers = ((1 - t) * na + t * nb).tolist()
+        n = len(self.pairs)
+        out = []
+        for k, (pa, pb) in enumerate(self.pairs):
+            near = pa if t < 0.5 else pb
+            fill = None if pa.fill is None else Color(*rgb[k], alpha[k])
+            stroke = None if pa.stroke is None else Color(*rgb[n + k], alpha[n + k])
+            fo, so, width, miter, dash_offset, opacity = numbers[k]
+            out.append(Paint(fill, fo, near.fill_rule, stroke, so, width, near.stroke_linejoin, near.stroke_linecap,
+                             miter, pa.stroke_dasharray, dash_offset, opacity))
+        return out
 
 
 # A path model fills ``out[rows]`` for a group of contours from the two sides' arrays and
@@ -101,6 +159,10 @@ class Morph:
         self._warp_cache: tuple[float, Any, Any] | None = None
         shapes = plan.shapes
         self._constant_paint = [s.paint_a == s.paint_b for s in shapes]
+        simple = [k for k, s in enumerate(shapes) if not self._constant_paint[k]
+                  and _ColourLerp.simple(s.paint_a, s.paint_b)]
+        self._simple = np.array(simple, dtype=np.int64)
+        self._colours = _ColourLerp([(shapes[k].paint_a, shapes[k].paint_b) for k in simple]) if simple else None
         self._transforms = (np.array([s.transform_a for s in shapes], dtype=np.float64).reshape(-1, 6),
                             np.array([s.transform_b for s in shapes], dtype=np.float64).reshape(-1, 6))
         self._still = [s.transform_a == s.transform_b for s in shapes]
@@ -110,7 +172,17 @@ class Morph:
         self._groups = {path: np.arange(len(contours), dtype=np.int64)}
         off = plan.contour_offsets
         self._starts = off[:-1]
-        self._contour_of_row = np.repeat(np.arange(len(contours)), np.diff(off))
+        self._rows = [(int(off[c]), int(off[c + 1]), bool(plan.closed[c])) for c in range(len(contours))]
+        self._shape_rows = [[(c, *self._rows[c]) for c in range(s.start, s.stop)] for s in shapes]
+        point = [not (np.any(side[s0:s1] != side[s0, 0])) for side in (plan.segments_a, plan.segments_b)
+                 for s0, s1, _ in self._rows]
+        n = len(contours)
+        self._may_collapse = [c for c in range(n) if point[c] or point[n + c]]
+        self._always_moving = [True] * n
+        spans = [range(self._rows[c][0], self._rows[c][1]) for c in self._may_collapse]
+        self._collapse_rows = (np.array([r for sp in spans for r in sp], dtype=np.intp),
+                               np.array([sp.start for sp in spans for _ in sp], dtype=np.intp),
+                               np.cumsum([0] + [len(sp) for sp in spans[:-1]]).astype(np.intp))
 
     @property
     def notes(self) -> list[str]:
@@ -164,14 +236,17 @@ class Morph:
         if not np.isfinite(out).all():
             raise ValueError(f"the morph's frame at t={t} holds NaN or infinite coordinates")
         out.flags.writeable = False
-        paints = []
-        for s, constant in zip(plan.shapes, self._constant_paint):
-            p = s.paint_a if constant else blend_paint(s.paint_a, s.paint_b, tp)
+        paints: list[Paint | None] = [None] * len(plan.shapes)
+        if self._colours is not None and 0.0 < tp < 1.0:
+            for k, p in zip(self._simple.tolist(), self._colours.at(tp)):
+                paints[k] = p
+        for k, (s, constant) in enumerate(zip(plan.shapes, self._constant_paint)):
+            p = paints[k] or (s.paint_a if constant else blend_paint(s.paint_a, s.paint_b, tp))
             if s.fade == "out":
                 p = fade(p, 1.0 - tp)
             elif s.fade == "in":
                 p = fade(p, tp)
-            paints.append(p)
+            paints[k] = p
         if ts <= 0:
             transforms = tuple(s.transform_a for s in plan.shapes)
         elif ts >= 1:
@@ -181,7 +256,7 @@ class Morph:
             lerped = ((1 - ts) * ta + ts * tb).tolist()
             transforms = tuple(s.transform_a if still else tuple(row)  # type: ignore[misc]
                                for s, still, row in zip(plan.shapes, self._still, lerped))
-        return Frame(t, out, tuple(paints), transforms)
+        return Frame(t, out, tuple(paints), transforms)  # type: ignore[arg-type]
 
     def at(self, t: float) -> Drawing:
         """The in-between drawing at time t (0 gives A, 1 gives B)."""
@@ -196,23 +271,22 @@ class Morph:
             return self.b
         f = self.sample(t)
         seg = f.segments
-        off = self.plan.contour_offsets.tolist()
-        # contours collapsed to a point draw nothing: all their points equal their first
-        if len(seg):
-            flat = seg.reshape(len(seg), 8)
-            first = seg[self._starts, 0][self._contour_of_row]
-            moves = np.any(flat != np.tile(first, 4), axis=1)
-            moving = np.logical_or.reduceat(moves, self._starts).tolist()
-        else:
-            moving = []
-        closed = self.plan.closed.tolist()
+        # contours collapsed to a point draw nothing (all their points equal their first);
+        # only a contour that is a point on one side (grows, shrinks, a dot) can be one
+        moving = self._always_moving
+        if len(self._may_collapse):
+            moving = moving.copy()
+            rows, firsts, starts = self._collapse_rows
+            moves = np.any((seg[rows] != seg[firsts, 0][:, None, :]).reshape(len(rows), 8), axis=1)
+            for c, m in zip(self._may_collapse, np.logical_or.reduceat(moves, starts).tolist()):
+                moving[c] = m
         trusted = Contour.trusted
         shapes = []
-        for k, s in enumerate(self.plan.shapes):
+        for k, (s, rows) in enumerate(zip(self.plan.shapes, self._shape_rows)):
             paint = f.paints[k]
             if not paint.visible:
                 continue
-            contours = tuple(trusted(seg[off[c]:off[c + 1]], closed[c]) for c in range(s.start, s.stop) if moving[c])
+            contours = tuple(trusted(seg[s0:s1], closed) for c, s0, s1, closed in rows if moving[c])
             if contours:
                 shapes.append(Shape(contours, paint, f.transforms[k], (), s.id))
         return Drawing(tuple(shapes), **self.canvas_at(t))

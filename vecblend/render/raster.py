@@ -10,6 +10,7 @@ clip; an element with both fill and stroke and ``opacity`` below 1 is its own la
 from __future__ import annotations
 
 import math
+import struct
 from typing import Any
 
 import numpy as np
@@ -65,12 +66,80 @@ def _matrix(m: Affine) -> Any:
     return skia.Matrix.MakeAll(a, c, e, b, d, f, 0, 0, 1)
 
 
-def _path(contours: tuple[Contour, ...] | list[Contour], fill_rule: str = "nonzero", m: Affine | None = None) -> Any:
+# skia's own path serialization (SkPath::writeToMemory, format 5): a header of four int32
+# (version | fill type << 8, point count, conic count, verb count), the points as float32
+# pairs, then the verbs as bytes padded to four. Reading it back is one call for a whole
+# shape; format 5 is checked once against a path built call by call (_serialized_ok), and
+# a skia that writes another format gets the call-by-call builder.
+_MOVE, _CUBIC, _CLOSE = b"\x00", b"\x04", b"\x05"
+_serialized: bool | None = None
+
+
+def _serialized_ok() -> bool:
+    global _serialized
+    if _serialized is None:
+        c = Contour(np.array([[[0.5, 1.0], [2.0, 3.0], [4.0, 5.0], [6.0, 7.5]], [[6.0, 7.5], [5.0, 4.0], [3.0, 2.0], [0.5, 1.0]]]))
+        o = Contour(np.array([[[9.0, 9.0], [9.5, 9.0], [10.0, 9.5], [10.0, 10.0]]]), closed=False)
+        try:
+            _serialized = bool(_path_read([c, o], "evenodd", None) == _path_calls([c, o], "evenodd", None))
+        except Exception:  # noqa: BLE001 - any failure means: do not use it
+            _serialized = False
+    return _serialized
+
+
+def _fill_type(fill_rule: str) -> Any:
+    skia = _skia()
+    return skia.PathFillType.kEvenOdd if fill_rule == "evenodd" else skia.PathFillType.kWinding
+
+
+_LAYOUTS: dict[tuple[int, ...], tuple[NDArray[np.intp], bytes, int]] = {}
+
+
+def _layout(contours: tuple[Contour, ...] | list[Contour]) -> tuple[NDArray[np.intp], bytes, int]:
+    """For contours of these segment counts and closings: which rows of their stacked
+    ``(4·S, 2)`` control points make the path's points (each contour's first point, then
+    three a segment), and the verbs. Kept per structure: a morph's frames share one."""
+    key = tuple(len(c) * 2 + c.closed for c in contours)
+    hit = _LAYOUTS.get(key)
+    if hit is not None:
+        return hit
+    idx = []
+    verbs = []
+    row = 0
+    for c in contours:
+        k = len(c)
+        idx.append(np.concatenate([[4 * row], (4 * (row + np.arange(k))[:, None] + [1, 2, 3]).ravel()]))
+        verbs.append(_MOVE + _CUBIC * k + (_CLOSE if c.closed else b""))
+        row += k
+    vb = b"".join(verbs)
+    out = (np.concatenate(idx).astype(np.intp), vb + b"\x00" * (-len(vb) % 4), len(vb))
+    if len(_LAYOUTS) > 4096:
+        _LAYOUTS.clear()
+    _LAYOUTS[key] = out
+    return out
+
+
+def _path_read(contours: tuple[Contour, ...] | list[Contour], fill_rule: str, m: Affine | None) -> Any:
+    """The path of ``contours`` read from skia's serialized form (None: skia refused it)."""
+    skia = _skia()
+    idx, verbs, nverbs = _layout(contours)
+    seg = contours[0].segments if len(contours) == 1 else np.concatenate([c.segments for c in contours])
+    pts = seg.reshape(-1, 2)[idx]
+    if m is not None:
+        pts = apply_affine(m, pts)
+    head = struct.pack("<iiii", 5 | ((1 if fill_rule == "evenodd" else 0) << 8), len(pts), 0, nverbs)
+    data = head + pts.astype(np.float32).tobytes() + verbs
+    p = skia.Path()
+    if p.readFromMemory(data) != len(data):
+        return None
+    return p
+
+
+def _path_calls(contours: tuple[Contour, ...] | list[Contour], fill_rule: str, m: Affine | None) -> Any:
+    """The path of ``contours``, one skia call a segment."""
     skia = _skia()
     p = skia.Path()
     move, cubic, close = p.moveTo, p.cubicTo, p.close
-    # every segment as a cubic: a straight one (handles at thirds) is drawn, stroked and
-    # joined as the line it is, and one call per segment is what keeps this fast
     for c in contours:
         seg = c.segments if m is None else apply_affine(m, c.segments)
         rows = seg.reshape(len(seg), 8).tolist()
@@ -79,8 +148,19 @@ def _path(contours: tuple[Contour, ...] | list[Contour], fill_rule: str = "nonze
             cubic(r[2], r[3], r[4], r[5], r[6], r[7])
         if c.closed:
             close()
-    p.setFillType(skia.PathFillType.kEvenOdd if fill_rule == "evenodd" else skia.PathFillType.kWinding)
+    p.setFillType(_fill_type(fill_rule))
     return p
+
+
+def _path(contours: tuple[Contour, ...] | list[Contour], fill_rule: str = "nonzero", m: Affine | None = None) -> Any:
+    """One skia path of all of a shape's contours; every segment is a cubic (a straight one,
+    handles at thirds, is drawn, stroked and joined as the line it is). ``m`` maps the
+    points first."""
+    if _serialized_ok():
+        p = _path_read(contours, fill_rule, m)
+        if p is not None:
+            return p
+    return _path_calls(contours, fill_rule, m)
 
 
 def _argb(c: Color, alpha: float = 1.0) -> int:
@@ -222,8 +302,8 @@ def draw_drawing(canvas: Any, drawing: Drawing, width: int, height: int) -> None
 
 
 def _surface(drawing: Drawing, width: int | None, height: int | None, background: str | Color | None, pixels=None):
-    """Draw onto a new raster surface (onto ``pixels``, a premultiplied RGBA array of the
-    right size, when given)."""
+    """Draw onto a new raster surface (onto ``pixels``, a zeroed premultiplied RGBA array of
+    the right size, when given)."""
     skia = _skia()
     w, h = canvas_size(drawing, width, height)
     if pixels is None:
@@ -236,7 +316,7 @@ def _surface(drawing: Drawing, width: int | None, height: int | None, background
         if not isinstance(bg, Color):
             raise ValueError(f"background {background!r} is not a colour")
         canvas.clear(skia.Color4f(bg.r, bg.g, bg.b, bg.a))
-    else:
+    elif pixels is None:  # given pixels are zeros already: transparent
         canvas.clear(skia.ColorTRANSPARENT)
     draw_drawing(canvas, drawing, w, h)
     return surface
