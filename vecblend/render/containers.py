@@ -29,20 +29,31 @@ from numpy.typing import NDArray
 __all__ = ["GifWriter", "ApngWriter", "WebpWriter", "gif_palette_image"]
 
 
+_LUT: NDArray[np.uint8] | None = None
+
+
 def gif_palette_image(rgb: NDArray[np.uint8]) -> object:
     """A palette ("P") image of an opaque frame: its own colours exactly when it has at
     most 256 of them (flat art), else 255 found by Pillow's median cut (the fast octree
     shifts flat colours by a few levels; median cut keeps them)."""
+    global _LUT
     from PIL import Image
 
-    im = Image.fromarray(np.ascontiguousarray(rgb), "RGB")
+    rgb = np.ascontiguousarray(rgb)
+    im = Image.fromarray(rgb, "RGB")
     colours = im.getcolors(256)
-    if colours is not None:
-        pal = Image.new("P", (1, 1))
-        flat = [v for _n, c in colours for v in c]
-        pal.putpalette(flat + [0] * (768 - len(flat)))
-        return im.quantize(palette=pal, dither=Image.Dither.NONE)
-    return im.quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    if colours is None:
+        return im.quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    # exact: each pixel's index through a table of all 2^24 colours (Pillow's own mapping
+    # onto a given palette picks a near colour, not always the same one)
+    if _LUT is None:
+        _LUT = np.zeros(1 << 24, dtype=np.uint8)
+    pal = np.array([c for _n, c in colours], dtype=np.uint32).reshape(-1, 3)
+    _LUT[(pal[:, 0] << 16) | (pal[:, 1] << 8) | pal[:, 2]] = np.arange(len(pal), dtype=np.uint8)
+    r, g, b = (rgb[..., k].astype(np.uint32) for k in range(3))
+    out = Image.fromarray(_LUT[(r << 16) | (g << 8) | b], "P")
+    out.putpalette(pal.astype(np.uint8).ravel().tolist())
+    return out
 
 
 def _skip_sub_blocks(data: bytes, pos: int) -> int:
