@@ -20,6 +20,7 @@ from .. import config
 from ..color import parse_color
 from ..errors import RenderError
 from ..model import (
+    IDENTITY,
     Affine,
     Color,
     Contour,
@@ -223,41 +224,90 @@ _JOIN = {"miter": "kMiter_Join", "miter-clip": "kMiter_Join", "arcs": "kMiter_Jo
 _CAP = {"butt": "kButt_Cap", "round": "kRound_Cap", "square": "kSquare_Cap"}
 
 
+_PAINTS: dict[tuple[Any, ...], Any] = {}
+
+
+def _cached(key: tuple[Any, ...], make: Any) -> Any:
+    """A skia paint made once per distinct key: a morph draws the same few paints every
+    frame (skia paints are not changed once made, so they can be shared)."""
+    p = _PAINTS.get(key)
+    if p is None:
+        if len(_PAINTS) > 4096:
+            _PAINTS.clear()
+        p = _PAINTS[key] = make()
+    return p
+
+
+def _solid_fill(c: Color, alpha: float) -> Any:
+    skia = _skia()
+    p = skia.Paint(AntiAlias=True)
+    p.setColor4f(skia.Color4f(c.r, c.g, c.b, c.a * alpha))
+    return p
+
+
+def _stroke_paint(paint: Paint) -> Any:
+    skia = _skia()
+    p = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style)
+    p.setStrokeWidth(paint.stroke_width)
+    p.setStrokeJoin(getattr(skia.Paint, _JOIN[paint.stroke_linejoin]))
+    p.setStrokeCap(getattr(skia.Paint, _CAP[paint.stroke_linecap]))
+    p.setStrokeMiter(paint.stroke_miterlimit)
+    if paint.stroke_dasharray:
+        p.setPathEffect(skia.DashPathEffect.Make(list(paint.stroke_dasharray), paint.stroke_dashoffset))
+    return p
+
+
+def _solid_stroke(paint: Paint, alpha: float) -> Any:
+    skia = _skia()
+    p = _stroke_paint(paint)
+    c = paint.stroke
+    assert isinstance(c, Color)
+    p.setColor4f(skia.Color4f(c.r, c.g, c.b, c.a * alpha))
+    return p
+
+
 def shape_ops(shape: Shape) -> tuple[float | None, list[tuple[Any, Any, Any]]]:
     """The skia draws one shape makes: ``(layer alpha or None, [(matrix or None, path,
     paint)])``. Solid fills draw in drawing space; strokes and gradient fills in the
-    shape's own space (``Shape.transform``), where SVG defines them."""
-    skia = _skia()
+    shape's own space (``Shape.transform``), where SVG defines them: the drawing-space path
+    mapped there by skia."""
     paint: Paint = shape.paint
     fill = paint.fill is not None and paint.fill_opacity > 0
     stroke = paint.stroke is not None and paint.stroke_opacity > 0 and paint.stroke_width > 0
     layer = paint.opacity < 1.0 and fill and stroke
     alpha = 1.0 if layer else paint.opacity
     ops: list[tuple[Any, Any, Any]] = []
-    inv = invert(shape.transform)
-    local_path = None
-    if (stroke or (fill and not isinstance(paint.fill, Color))) and inv is not None:
-        local_path = _path(shape.contours, paint.fill_rule, inv)
+    path = _path(shape.contours, paint.fill_rule)
+    local_path = local = None
+    if stroke or (fill and not isinstance(paint.fill, Color)):
+        if shape.transform == IDENTITY:
+            local_path = path
+        else:
+            inv = invert(shape.transform)
+            if inv is not None:
+                local_path = _skia().Path(path)
+                local_path.transform(_matrix(inv))
+                local = _matrix(shape.transform)
     bbox = local_path.computeTightBounds() if local_path is not None else None
-    local = _matrix(shape.transform) if local_path is not None else None
-    unit = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+    unit = IDENTITY
     if fill:
-        p = skia.Paint(AntiAlias=True)
         if isinstance(paint.fill, Color):
-            _set_source(p, paint.fill, paint.fill_opacity * alpha, None, unit)
-            ops.append((None, _path(shape.contours, paint.fill_rule), p))
-        elif local_path is not None and _set_source(p, paint.fill, paint.fill_opacity * alpha, bbox, unit):
-            ops.append((local, local_path, p))
+            a = paint.fill_opacity * alpha
+            ops.append((None, path, _cached(("fill", paint.fill, a), lambda: _solid_fill(paint.fill, a))))
+        elif local_path is not None:
+            p = _skia().Paint(AntiAlias=True)
+            if _set_source(p, paint.fill, paint.fill_opacity * alpha, bbox, unit):
+                ops.append((local, local_path, p))
     if stroke and local_path is not None:
-        p = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style)
-        p.setStrokeWidth(paint.stroke_width)
-        p.setStrokeJoin(getattr(skia.Paint, _JOIN[paint.stroke_linejoin]))
-        p.setStrokeCap(getattr(skia.Paint, _CAP[paint.stroke_linecap]))
-        p.setStrokeMiter(paint.stroke_miterlimit)
-        if paint.stroke_dasharray:
-            p.setPathEffect(skia.DashPathEffect.Make(list(paint.stroke_dasharray), paint.stroke_dashoffset))
-        if _set_source(p, paint.stroke, paint.stroke_opacity * alpha, bbox, unit):
-            ops.append((local, local_path, p))
+        a = paint.stroke_opacity * alpha
+        if isinstance(paint.stroke, Color):
+            key = ("stroke", paint.stroke, a, paint.stroke_width, paint.stroke_linejoin, paint.stroke_linecap,
+                   paint.stroke_miterlimit, paint.stroke_dasharray, paint.stroke_dashoffset)
+            ops.append((local, local_path, _cached(key, lambda: _solid_stroke(paint, a))))
+        else:
+            p = _stroke_paint(paint)
+            if _set_source(p, paint.stroke, a, bbox, unit):
+                ops.append((local, local_path, p))
     return (paint.opacity if layer else None), ops
 
 
