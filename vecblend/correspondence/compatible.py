@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import IncompatibleError
-from ..geometry.bezier import Samples, subcurve
+from ..geometry.bezier import Samples, subcurves
 from ..model import Contour
 from .core import correspond
 from .result import Correspondence
@@ -181,7 +181,11 @@ def cut(c: Contour, pieces: list[Piece]) -> Contour:
     """The contour rebuilt from ``pieces`` of its segments (see :func:`compatible_pieces`)."""
     if any(not 0 <= s < len(c) for s, _, _ in pieces):
         raise IncompatibleError(f"the recipe names a segment the contour does not have ({len(c)} segments)")
-    return _snap(Contour(np.array([subcurve(c.segments[s], t0, t1) for s, t0, t1 in pieces]), c.closed))
+    if not pieces:
+        raise IncompatibleError("the recipe is empty")
+    idx = np.array([s for s, _, _ in pieces], dtype=np.intp)
+    t = np.array([(t0, t1) for _, t0, t1 in pieces], dtype=np.float64).reshape(-1, 2)
+    return _snap(subcurves(c.segments[idx], t[:, 0], t[:, 1]), c.closed)
 
 
 def make_compatible(
@@ -234,10 +238,9 @@ def _group(labelled: list, closed: bool) -> list[list[int]]:
     return groups
 
 
-def _snap(result: Contour) -> Contour:
+def _snap(seg: NDArray[np.float64], closed: bool) -> Contour:
     """Make consecutive pieces meet exactly (de Casteljau ends can differ in the last bit)."""
-    seg = result.segments.copy()
-    k = len(seg)
-    for i in range(k - 1 if not result.closed else k):
-        seg[(i + 1) % k, 0] = seg[i, 3]
-    return Contour(seg, result.closed)
+    seg[1:, 0] = seg[:-1, 3]
+    if closed:
+        seg[0, 0] = seg[-1, 3]
+    return Contour(seg, closed)

@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from .. import config
 from ..color import srgb_to_oklab
-from ..geometry.polygon import centroid, contour_roles, flatten, signed_area
+from ..geometry.polygon import centroid, contour_roles, flatten_all, signed_area
 from ..model import Color, Contour, Drawing, Shape
 
 __all__ = ["ShapeInfo", "shape_info", "pair_shapes", "pair_contours", "assign", "points_correspond"]
@@ -58,12 +58,16 @@ def _paint_colour(shape: Shape) -> NDArray[np.float64] | None:
     return srgb_to_oklab(np.array([c.r, c.g, c.b]))
 
 
-def shape_info(d: Drawing, shape: Shape) -> ShapeInfo:
+def shape_info(d: Drawing, shape: Shape, polys: list[NDArray[np.float64]] | None = None) -> ShapeInfo:
+    """The pairing features of one shape of ``d``; ``polys``: its contours already flattened
+    (:func:`~vecblend.geometry.polygon.flatten_all`)."""
     norm, s = _normaliser(d)
-    roles = contour_roles(shape.contours, shape.paint.fill_rule) if shape.paint.fill is not None else [
+    if polys is None:
+        polys = flatten_all(shape.contours)
+    roles = contour_roles(shape.contours, shape.paint.fill_rule, polys) if shape.paint.fill is not None else [
         "open" if not c.closed else "outer" for c in shape.contours
     ]
-    pts = [norm(flatten(c)) for c in shape.contours]
+    pts = [norm(p) for p in polys]
     cents = np.array([centroid(p) for p in pts])
     areas = np.array([abs(signed_area(p)) if c.closed else float(np.ptp(p, axis=0).max()) ** 2 * 1e-3
                       for p, c in zip(pts, shape.contours)])
@@ -161,5 +165,14 @@ def points_correspond(c: Contour, d: Contour) -> bool:
     pb = d.segments[:, 0] - d.segments[:, 0].mean(axis=0)
     if len(pa) >= 3 and signed_area(pa) * signed_area(pb) < 0:
         return False
-    cost = np.array([np.sum((pa - np.roll(pb, -k, axis=0)) ** 2) for k in range(len(pb))])
+    # cost[k] = Σ|pa_i - pb_(i+k)|² = Σ|pa|² + Σ|pb|² - 2 Σ pa_i·pb_(i+k): the cyclic
+    # cross-correlation, for every shift k at once (by FFT for long contours)
+    n = len(pa)
+    if n <= 256:
+        idx = (np.arange(n)[None, :] + np.arange(n)[:, None]) % n
+        cross = np.einsum("kij,ij->k", pb[idx], pa)
+    else:
+        fa, fb = np.fft.rfft(pa, axis=0), np.fft.rfft(pb, axis=0)
+        cross = np.fft.irfft(np.conj(fa) * fb, n=n, axis=0).sum(axis=1)
+    cost = np.sum(pa * pa) + np.sum(pb * pb) - 2 * cross
     return bool(cost[0] <= 1.1 * cost.min() + 1e-12 * max(1.0, float(np.abs(pa).max()) ** 2))

@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 from .. import config
 from ..model import Contour
 
-__all__ = ["evaluate", "split", "subcurve", "flatness", "subdivisions", "Samples", "sample_contour", "arc_lengths"]
+__all__ = ["evaluate", "split", "subcurve", "subcurves", "flatness", "subdivisions", "Samples", "sample_contour", "arc_lengths"]
 
 
 def evaluate(seg: NDArray[np.float64], t: NDArray[np.float64] | float) -> NDArray[np.float64]:
@@ -49,6 +49,44 @@ def subcurve(seg: NDArray[np.float64], t0: float, t1: float) -> NDArray[np.float
         return right
     piece = split(right, (t1 - t0) / (1.0 - t0))[0]
     return piece
+
+
+def _split_many(seg: NDArray[np.float64], t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`split` of cubics ``seg[k]`` at ``t[k]``, the same arithmetic for all at once."""
+    t = t[:, None]
+    p0, p1, p2, p3 = seg[:, 0], seg[:, 1], seg[:, 2], seg[:, 3]
+    a = p0 + (p1 - p0) * t
+    b = p1 + (p2 - p1) * t
+    c = p2 + (p3 - p2) * t
+    d = a + (b - a) * t
+    e = b + (c - b) * t
+    f = d + (e - d) * t
+    return np.stack([p0, a, d, f], axis=1), np.stack([f, e, c, p3], axis=1)
+
+
+def subcurves(seg: NDArray[np.float64], t0: NDArray[np.float64], t1: NDArray[np.float64]) -> NDArray[np.float64]:
+    """:func:`subcurve` of cubics ``seg[k]`` between ``t0[k]`` and ``t1[k]``, for all at once
+    (the same arithmetic, so the same pieces to the last bit)."""
+    seg = np.asarray(seg, dtype=np.float64)
+    t0 = np.asarray(t0, dtype=np.float64)
+    t1 = np.asarray(t1, dtype=np.float64)
+    out = seg.copy()
+    point = t1 <= t0
+    inner = t0 > 0.0
+    if np.any(inner & ~point):
+        k = np.flatnonzero(inner & ~point)
+        out[k] = _split_many(seg[k], t0[k])[1]
+    rest = ~point & (t1 < 1.0)
+    if np.any(rest):
+        k = np.flatnonzero(rest)
+        out[k] = _split_many(out[k], (t1[k] - t0[k]) / (1.0 - t0[k]))[0]
+    if np.any(point):
+        k = np.flatnonzero(point)
+        tk = t0[k]
+        mid = _evaluate_many(seg[k], np.clip(tk, 0.0, 1.0))
+        p = np.where((tk <= 0)[:, None], seg[k, 0], np.where((tk >= 1)[:, None], seg[k, 3], mid))
+        out[k] = p[:, None, :]
+    return out
 
 
 def flatness(seg: NDArray[np.float64]) -> float:

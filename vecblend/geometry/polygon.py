@@ -4,32 +4,50 @@ contours of a filled shape are outlines and which are holes.
 
 from __future__ import annotations
 
+from typing import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
 from ..model import Contour
 
-__all__ = ["flatten", "signed_area", "centroid", "winding_number", "contour_roles", "fit_affine"]
+__all__ = ["flatten", "flatten_all", "signed_area", "centroid", "winding_number", "winding_numbers", "contour_roles",
+           "fit_affine"]
 
 
 def flatten(c: Contour, per_segment: int = 8) -> NDArray[np.float64]:
     """Points along a contour: segment starts, and ``per_segment - 1`` more on each curve."""
-    seg = c.segments
-    n = np.where(c.is_line, 1, per_segment)
+    return flatten_all([c], per_segment)[0]
+
+
+def flatten_all(contours: Sequence[Contour], per_segment: int = 8) -> list[NDArray[np.float64]]:
+    """:func:`flatten` of many contours, evaluated together (one pass over all segments)."""
+    if not contours:
+        return []
+    seg = contours[0].segments if len(contours) == 1 else np.concatenate([c.segments for c in contours])
+    p0, p3 = seg[:, 0], seg[:, 3]
+    third = np.abs(seg[:, 1] - (2 * p0 + p3) / 3) <= 1e-9 * (1 + np.abs(seg[:, 1]))
+    third &= np.abs(seg[:, 2] - (p0 + 2 * p3) / 3) <= 1e-9 * (1 + np.abs(seg[:, 2]))
+    line = third.all(axis=1)  # the handles at thirds of the chord: an exact line (Contour.is_line)
+    n = np.where(line, 1, per_segment)
     idx = np.repeat(np.arange(len(seg)), n)
     t = (np.arange(len(idx)) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
     t = t[:, None]
     u = 1.0 - t
     s = seg[idx]
     pts = u**3 * s[:, 0] + 3 * u * u * t * s[:, 1] + 3 * u * t * t * s[:, 2] + t**3 * s[:, 3]
-    return pts if c.closed else np.vstack([pts, seg[-1:, 3]])
+    ends = np.cumsum(n)[np.cumsum([len(c) for c in contours]) - 1]
+    out = np.split(pts, ends[:-1])
+    return [p if c.closed else np.vstack([p, c.segments[-1:, 3]]) for p, c in zip(out, contours)]
 
 
 def signed_area(p: NDArray[np.float64]) -> float:
     """Shoelace area; positive when the polygon turns counter-clockwise in y-up axes
     (clockwise on screen, where y points down)."""
+    if len(p) == 0:
+        return 0.0
     x, y = p[:, 0], p[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    return 0.5 * float(x[:-1] @ y[1:] + x[-1] * y[0] - (y[:-1] @ x[1:] + y[-1] * x[0]))
 
 
 def centroid(p: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -45,28 +63,47 @@ def centroid(p: NDArray[np.float64]) -> NDArray[np.float64]:
 
 def winding_number(points: NDArray[np.float64], poly: NDArray[np.float64]) -> NDArray[np.int64]:
     """Winding number of each point about a closed polygon (crossing rule, vectorised)."""
+    return winding_numbers(points, [poly])[:, 0]
+
+
+def winding_numbers(points: NDArray[np.float64], polys: Sequence[NDArray[np.float64]]) -> NDArray[np.int64]:
+    """``(points, polygons)`` winding numbers of each point about each closed polygon, all
+    edges of all polygons at once (the crossing rule of :func:`winding_number`)."""
     pts = np.atleast_2d(points)
-    x0, y0 = poly[:, 0], poly[:, 1]
-    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    if not polys:
+        return np.zeros((len(pts), 0), dtype=np.int64)
+    p0 = np.concatenate(polys)
+    p1 = np.concatenate([np.roll(q, -1, axis=0) for q in polys])
+    starts = np.cumsum([0] + [len(q) for q in polys[:-1]])
+    x0, y0, x1, y1 = p0[:, 0], p0[:, 1], p1[:, 0], p1[:, 1]
     px = pts[:, 0:1]
     py = pts[:, 1:2]
     side = (x1 - x0) * (py - y0) - (px - x0) * (y1 - y0)
     up = (y0 <= py) & (y1 > py) & (side > 0)
     down = (y0 > py) & (y1 <= py) & (side < 0)
-    return up.sum(axis=1) - down.sum(axis=1)
+    crossing = up.astype(np.int64) - down
+    empty = np.array([len(q) == 0 for q in polys])
+    out = np.add.reduceat(crossing, np.minimum(starts, max(len(p0) - 1, 0)), axis=1) if len(p0) else \
+        np.zeros((len(pts), len(polys)), dtype=np.int64)
+    out[:, empty] = 0
+    return out
 
 
-def contour_roles(contours: tuple[Contour, ...] | list[Contour], fill_rule: str) -> list[str]:
+def contour_roles(contours: tuple[Contour, ...] | list[Contour], fill_rule: str,
+                  polys: Sequence[NDArray[np.float64]] | None = None) -> list[str]:
     """``"outer"``, ``"hole"`` or ``"open"`` for each contour of one filled shape.
 
     A closed contour is an outline when the region just inside it (on its left or right,
     whichever its orientation makes the inside) is filled under the shape's fill rule, and
-    a hole when that region is empty.
+    a hole when that region is empty. ``polys``: the contours already flattened.
     """
-    polys = [flatten(c) for c in contours]
+    if polys is None:
+        polys = flatten_all(contours)
     roles = []
+    probes = []
     for c, p in zip(contours, polys):
-        if not c.closed or len(p) < 3 or abs(signed_area(p)) == 0:
+        area = signed_area(p) if c.closed and len(p) >= 3 else 0.0
+        if not c.closed or area == 0:
             roles.append("open" if not c.closed else "outer")
             continue
         # a probe point just inside, near the middle of the longest edge
@@ -74,12 +111,19 @@ def contour_roles(contours: tuple[Contour, ...] | list[Contour], fill_rule: str)
         k = int(np.argmax(np.hypot(e[:, 0], e[:, 1])))
         mid = p[k] + 0.5 * e[k]
         normal = np.array([-e[k, 1], e[k, 0]]) / max(np.hypot(*e[k]), 1e-300)
-        inward = normal if signed_area(p) > 0 else -normal
+        inward = normal if area > 0 else -normal
         size = float(np.ptp(p, axis=0).max())
-        probe = mid + inward * 1e-4 * size
-        w = sum(int(winding_number(probe, q)[0]) for q, cc in zip(polys, contours) if cc.closed and len(q) >= 3)
-        filled = (w % 2 == 1) if fill_rule == "evenodd" else (w != 0)
-        roles.append("outer" if filled else "hole")
+        probes.append(mid + inward * 1e-4 * size)
+        roles.append("")
+    if probes:
+        rings = [q for q, cc in zip(polys, contours) if cc.closed and len(q) >= 3]
+        w = winding_numbers(np.array(probes), rings).sum(axis=1).tolist()
+        it = iter(w)
+        for k, r in enumerate(roles):
+            if r == "":
+                wk = next(it)
+                filled = (wk % 2 == 1) if fill_rule == "evenodd" else (wk != 0)
+                roles[k] = "outer" if filled else "hole"
     return roles
 
 

@@ -38,7 +38,7 @@ from numpy.typing import NDArray
 from ..correspondence.compatible import Piece, compatible_pieces, cut
 from ..correspondence.pairing import ShapeInfo, pair_contours, pair_shapes, points_correspond, shape_info
 from ..errors import CorrespondenceError
-from ..geometry.polygon import centroid, fit_affine, flatten, signed_area
+from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area
 from ..model import Affine, Contour, Drawing, Paint, Shape, apply_affine
 
 __all__ = [
@@ -237,11 +237,11 @@ def closed_for_fill(s: Shape) -> Shape:
     return replace(s, contours=tuple(out))
 
 
-def _oriented(c: Contour, role: str) -> Contour:
-    """Outlines positive (clockwise on screen), holes negative."""
+def _oriented(c: Contour, role: str, poly: NDArray[np.float64]) -> Contour:
+    """Outlines positive (clockwise on screen), holes negative (``poly``: ``c`` flattened)."""
     if not c.closed or role == "open":
         return c
-    a = signed_area(flatten(c))
+    a = signed_area(poly)
     if (role == "outer" and a < 0) or (role == "hole" and a > 0):
         return c.reversed()
     return c
@@ -315,15 +315,18 @@ def plan_morph(
             return c
     a_seen = a if align is None else a.replace(shapes=tuple(
         Shape(tuple(carried(c) for c in s.contours), s.paint, s.transform, s.groups, s.id) for s in a.shapes))
-    infos_a = [shape_info(a_seen, s) for s in a_seen.shapes]
-    infos_b = [shape_info(b, s) for s in b.shapes]
+    flat_a = [flatten_all(s.contours) for s in a.shapes]
+    flat_b = [flatten_all(s.contours) for s in b.shapes]
+    seen_flat = flat_a if align is None else [flatten_all(s.contours) for s in a_seen.shapes]
+    infos_a = [shape_info(a_seen, s, f) for s, f in zip(a_seen.shapes, seen_flat)]
+    infos_b = [shape_info(b, s, f) for s, f in zip(b.shapes, flat_b)]
     pairs = _shape_pairs(a, b, infos_a, infos_b, pairing)
     overrides = _contour_overrides(contour_pairing, pairs, a, b)
     shapes = []
     for i, j in _ordered(pairs):
         if i is not None and j is not None:
             shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_pts, carried,
-                                      overrides.get((i, j)), a_seen.shapes[i]))
+                                      overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j]))
         elif i is not None:
             shapes.append(_lone_shape(a, i, True))
         else:
@@ -446,13 +449,14 @@ _NO_PINS.flags.writeable = False
 
 def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str,
                 params: dict[str, Any], pins: Pins, carried: Any, override: list[tuple[int, int]] | None,
-                seen: Shape) -> tuple[dict[str, Any], list[_Planned]]:
+                seen: Shape, flat_a: list[NDArray[np.float64]],
+                flat_b: list[NDArray[np.float64]]) -> tuple[dict[str, Any], list[_Planned]]:
     """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
     and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
     carried."""
     sa, sb = a.shapes[i], b.shapes[j]
-    ca = [_oriented(c, r) for c, r in zip(sa.contours, ia.roles)]
-    cb = [_oriented(c, r) for c, r in zip(sb.contours, ib.roles)]
+    ca = [_oriented(c, r, f) for c, r, f in zip(sa.contours, ia.roles, flat_a)]
+    cb = [_oriented(c, r, f) for c, r, f in zip(sb.contours, ib.roles, flat_b)]
     cpairs = sorted(override if override is not None else pair_contours(ia, ib))  # A's contour order
     planned: list[_Planned] = []
     # compatible masters keep their contours as drawn (direction and start), but only all
