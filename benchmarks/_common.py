@@ -70,12 +70,15 @@ class StealMeter:
 def prebuild(drawings, size: int = 512) -> list:
     """Each drawing's skia draws (paths, paints, layers) built ahead of time, for a raw
     skia baseline that pays only for drawing."""
+    import skia
+
     from vecblend.render import raster
+    from vecblend.svg.values import viewbox_transform
 
     out = []
     for d in drawings:
-        m = raster._matrix(raster.viewbox_transform(d.view_box, 0, 0, size, size, d.preserve_aspect_ratio))
-        out.append((m, [raster.shape_ops(s) for s in d.shapes]))
+        a, b, c, dd, e, f = viewbox_transform(d.view_box, 0, 0, size, size, d.preserve_aspect_ratio)
+        out.append((skia.Matrix.MakeAll(a, c, e, b, dd, f, 0, 0, 1), [raster.shape_ops(s) for s in d.shapes]))
     return out
 
 

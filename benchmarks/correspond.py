@@ -96,10 +96,10 @@ def main() -> None:
         for m, n in sizes:
             a, b = poly(m, m), poly(n, n + 1)
             reps = 3 if m * n > 10**6 else 7
-            t_open = best(lambda: correspond(a, b, closed=False), reps)
-            t_fast = best(lambda: correspond(a, b), reps)
+            t_open = best(lambda a=a, b=b: correspond(a, b, closed=False), reps)
+            t_fast = best(lambda a=a, b=b: correspond(a, b), reps)
             threshold, config.THREADED_ENTRIES = config.THREADED_ENTRIES, 10**18
-            t_one = best(lambda: correspond(a, b), reps)
+            t_one = best(lambda a=a, b=b: correspond(a, b), reps)
             config.THREADED_ENTRIES = threshold
             if m <= (500 if quick else 1000):
                 prep = prepare(a, b, True, DEFAULT_PARAMS)

@@ -250,7 +250,7 @@ def test_variable_font_instances_match_our_blend(built, t: float) -> None:
         # quadratic conversion within 1 unit, coordinates rounded to whole units
         assert hausdorff(got, want) <= 1.5, char
         # and the same fill: contours wound as ours (a hole turned the wrong way fills in)
-        cover = lambda d: render_array(d.replace(view_box=want.view_box), 300, 300)[..., 3] > 127  # noqa: E731
+        cover = lambda d, want=want: render_array(d.replace(view_box=want.view_box), 300, 300)[..., 3] > 127  # noqa: E731
         cg, cw = cover(got), cover(want)
         assert (cg ^ cw).sum() <= 0.02 * cw.sum(), char
         # both against the masters themselves: the instance's weight lies between theirs

@@ -42,7 +42,7 @@ __version__ = "0.1.0"
 # resolves to the function; the package itself is light (its stages load on first use).
 from . import morph as _morph_package  # noqa: E402,F401
 
-del morph  # noqa: F821
+globals().pop("morph")
 
 # Correspondence and morphing need numba; they load on first use, so that reading and
 # rendering (``vecblend render``) never pay for it.

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from typing import Any
 
 from .io import atomic_write
 from .kernel_cache import kernels_cached
@@ -171,7 +172,7 @@ def _lattice(path, d: Drawing):
     from .warp import FreeFormDeformation
 
     src = os.fspath(path)
-    doc = read_json(src, MAX_JSON_BYTES, WarpError, "a lattice file")
+    doc: Any = read_json(src, MAX_JSON_BYTES, WarpError, "a lattice file")
     try:
         rows, cols = int(doc["rows"]), int(doc["cols"])
         b = d.bounds() or (0.0, 0.0, 1.0, 1.0)

@@ -117,7 +117,7 @@ def color_to_oklab(c: Color) -> tuple[float, float, float]:
     """OKLab of one colour (cached: a morph blends the same few colours every frame)."""
     r, g, b = _lin(c.r), _lin(c.g), _lin(c.b)
     lms = [math.copysign(abs(m[0] * r + m[1] * g + m[2] * b) ** (1 / 3), m[0] * r + m[1] * g + m[2] * b) for m in _M1L]
-    return tuple(m[0] * lms[0] + m[1] * lms[1] + m[2] * lms[2] for m in _M2L)  # type: ignore[return-value]
+    return tuple(m[0] * lms[0] + m[1] * lms[1] + m[2] * lms[2] for m in _M2L)
 
 
 def oklab_to_color(lab: tuple[float, float, float], alpha: float = 1.0) -> Color:

@@ -13,7 +13,7 @@ parameter; the "vertices" of the correspondence are then those samples.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Iterable, Literal, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -44,11 +44,11 @@ def _pins(pins: object, a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArr
     if pins is None:
         return None
     out = []
-    for k, pin in enumerate(pins):  # type: ignore[union-attr]
+    for k, pin in enumerate(cast(Iterable[Any], pins)):
         if len(pin) != 2:
             raise ValueError(f"pin {k} must be a pair, got {pin!r}")
         ends = []
-        for side, (val, pts) in enumerate(((pin[0], a), (pin[1], b))):
+        for val, pts in ((pin[0], a), (pin[1], b)):
             arr = np.asarray(val)
             if arr.shape == ():
                 idx = int(arr)
@@ -73,7 +73,7 @@ def correspond(
     start: Literal["fast", "exact"] = "fast",
     allow_reverse: bool = False,
     tolerance: float | None = None,
-    **params: float,
+    **params: Any,
 ) -> Correspondence:
     """Vertex correspondence between two contours.
 

@@ -115,11 +115,12 @@ class Prepared:
     def pieces(self) -> Iterator[int] | None:
         """None when the tables are complete; else, block by block as each is filled
         (waiting for it), the row below which every row is, ending with the last."""
-        if self.filling is None:
+        filling = self.filling
+        if filling is None:
             return None
 
         def ready() -> Iterator[int]:
-            for i1, block in self.filling:
+            for i1, block in filling:
                 _table_status(block.result())
                 yield i1
 

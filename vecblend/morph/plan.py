@@ -288,7 +288,7 @@ def plan_morph(
     a: Drawing,
     b: Drawing,
     *,
-    method: str = "work",
+    method: Literal["work", "merge"] = "work",
     pairing: Sequence[tuple[int | None, int | None]] | None = None,
     contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
     pins: object = None,
@@ -372,7 +372,7 @@ def _near(points: NDArray[np.float64], c: Contour, radius: float) -> NDArray[np.
     return d <= radius
 
 
-def _pinned_pieces(ca: Contour, cb: Contour, method: str, kw: dict[str, Any],
+def _pinned_pieces(ca: Contour, cb: Contour, method: Literal["work", "merge"], kw: dict[str, Any],
                    pins: Pins) -> tuple[float, list[Piece], list[Piece], bool, Pins]:
     """The correspondence's cost and its compatible pieces, with the pins that lie on both
     contours (within 3% of each one's diagonal); if those cannot all be kept (they cross),
@@ -447,7 +447,7 @@ _NO_PINS = np.zeros((0, 2, 2))
 _NO_PINS.flags.writeable = False
 
 
-def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: str,
+def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: Literal["work", "merge"],
                 params: dict[str, Any], pins: Pins, carried: Any, override: list[tuple[int, int]] | None,
                 seen: Shape, flat_a: list[NDArray[np.float64]],
                 flat_b: list[NDArray[np.float64]]) -> tuple[dict[str, Any], list[_Planned]]:

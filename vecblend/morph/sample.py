@@ -43,6 +43,13 @@ class Frame:
     transforms: tuple[Affine, ...]
 
 
+_NO_COLOUR = Color(0.0, 0.0, 0.0, 0.0)
+
+
+def _solid(src: object) -> Color:
+    return src if isinstance(src, Color) else _NO_COLOUR
+
+
 class _ColourLerp:
     """The paints of all shapes whose two paints differ only in solid colours and numbers
     (the common case: a shape changing colour, width or opacity), blended at once: the
@@ -59,12 +66,12 @@ class _ColourLerp:
         sides = []
         for side in (0, 1):
             ps = [pair[side] for pair in pairs]
-            rgb = np.array([[0.0, 0.0, 0.0] if p.fill is None else [p.fill.r, p.fill.g, p.fill.b] for p in ps]
-                           + [[0.0, 0.0, 0.0] if p.stroke is None else [p.stroke.r, p.stroke.g, p.stroke.b] for p in ps])
-            alpha = np.array([0.0 if p.fill is None else p.fill.a for p in ps]
-                             + [0.0 if p.stroke is None else p.stroke.a for p in ps])
-            sides.append((srgb_to_oklab(rgb.reshape(-1, 3)).reshape(-1, 3), alpha, np.array([self._numbers(p, q)
-                          for p, q in (pair if side == 0 else pair[::-1] for pair in pairs)]).reshape(-1, 6)))
+            colours = [_solid(p.fill) for p in ps] + [_solid(p.stroke) for p in ps]
+            rgb = np.array([[c.r, c.g, c.b] for c in colours], dtype=np.float64).reshape(-1, 3)
+            alpha = np.array([c.a for c in colours], dtype=np.float64)
+            numbers = np.array([self._numbers(p, q) for p, q in (pair if side == 0 else pair[::-1] for pair in pairs)],
+                               dtype=np.float64).reshape(-1, 6)
+            sides.append((srgb_to_oklab(rgb).reshape(-1, 3), alpha, numbers))
         self.a, self.b = sides
 
     @staticmethod
@@ -93,8 +100,9 @@ class _ColourLerp:
         out = []
         for k, (pa, pb) in enumerate(self.pairs):
             near = pa if t < 0.5 else pb
-            fill = None if pa.fill is None else Color(*rgb[k], alpha[k])
-            stroke = None if pa.stroke is None else Color(*rgb[n + k], alpha[n + k])
+            (r, g, b), (rs, gs, bs) = rgb[k], rgb[n + k]
+            fill = None if pa.fill is None else Color(r, g, b, alpha[k])
+            stroke = None if pa.stroke is None else Color(rs, gs, bs, alpha[n + k])
             fo, so, width, miter, dash_offset, opacity = numbers[k]
             out.append(Paint(fill, fo, near.fill_rule, stroke, so, width, near.stroke_linejoin, near.stroke_linecap,
                              miter, pa.stroke_dasharray, dash_offset, opacity))
@@ -254,7 +262,7 @@ class Morph:
         else:
             ta, tb = self._transforms
             lerped = ((1 - ts) * ta + ts * tb).tolist()
-            transforms = tuple(s.transform_a if still else tuple(row)  # type: ignore[misc]
+            transforms = tuple(s.transform_a if still else tuple(row)
                                for s, still, row in zip(plan.shapes, self._still, lerped))
         return Frame(t, out, tuple(paints), transforms)  # type: ignore[arg-type]
 
@@ -276,8 +284,8 @@ class Morph:
         moving = self._always_moving
         if len(self._may_collapse):
             moving = moving.copy()
-            rows, firsts, starts = self._collapse_rows
-            moves = np.any((seg[rows] != seg[firsts, 0][:, None, :]).reshape(len(rows), 8), axis=1)
+            which, firsts, starts = self._collapse_rows
+            moves = np.any((seg[which] != seg[firsts, 0][:, None, :]).reshape(len(which), 8), axis=1)
             for c, m in zip(self._may_collapse, np.logical_or.reduceat(moves, starts).tolist()):
                 moving[c] = m
         trusted = Contour.trusted

@@ -158,7 +158,8 @@ def _write_folder(path: str, drawings: Iterable[Drawing], count: int, frame_form
             else:
                 from .raster import render_png
 
-                data = render_png(d, *size, background=background) if size else render_png(d, background=background)
+                w, h = size or (None, None)
+                data = render_png(d, w, h, background=background)
             with open(name, "wb") as f:
                 f.write(data)
             bar.advance()
@@ -270,7 +271,7 @@ def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = Tru
         paints = [f.paints[k] for f in samples]
         anims = [f'<animate attributeName="d" values="{";".join(ds)}" keyTimes="{key_times}" dur="{fmt(dur)}s" {rep}/>']
 
-        def animate(attr: str, values: list[str], discrete: bool = False) -> None:
+        def animate(attr: str, values: list[str], discrete: bool = False, anims: list[str] = anims) -> None:
             if len(set(values)) > 1:
                 mode = ' calcMode="discrete"' if discrete else ""
                 anims.append(

@@ -45,14 +45,17 @@ def canvas_size(drawing: Drawing, width: int | None = None, height: int | None =
         if v is not None and (not isinstance(v, (int, np.integer)) or v <= 0):
             raise ValueError(f"{name} must be a positive integer, got {v!r}")
     if width is None and height is None:
-        width, height = math.ceil(drawing.width), math.ceil(drawing.height)
+        w, h = math.ceil(drawing.width), math.ceil(drawing.height)
     elif width is None:
-        width = max(1, round(height * drawing.width / drawing.height))  # type: ignore[operator]
+        assert height is not None
+        w, h = max(1, round(height * drawing.width / drawing.height)), int(height)
     elif height is None:
-        height = max(1, round(width * drawing.height / drawing.width))
-    if max(width, height) > config.MAX_RENDER_SIDE:  # type: ignore[type-var]
-        raise RenderError(f"canvas {width}x{height} exceeds the limit of {config.MAX_RENDER_SIDE} pixels a side")
-    return int(width), int(height)  # type: ignore[arg-type]
+        w, h = int(width), max(1, round(width * drawing.height / drawing.width))
+    else:
+        w, h = int(width), int(height)
+    if max(w, h) > config.MAX_RENDER_SIDE:
+        raise RenderError(f"canvas {w}x{h} exceeds the limit of {config.MAX_RENDER_SIDE} pixels a side")
+    return w, h
 
 
 def _skia():

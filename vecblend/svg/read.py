@@ -72,7 +72,7 @@ def read_svg(source: PathLike | BinaryIO) -> Drawing:
     """
     if hasattr(source, "read"):
         name = getattr(source, "name", "<stream>")
-        data = source.read(config.MAX_SVG_BYTES + 1)  # type: ignore[union-attr]
+        data = source.read(config.MAX_SVG_BYTES + 1)
         if isinstance(data, str):
             data = data.encode("utf-8")
     else:
@@ -286,9 +286,10 @@ class _Reader:
             return
         opacity = _unit_float(style.get("opacity"), 1.0)
         if name in ("svg", "symbol"):
-            sub, clip = self.viewport(el, sub, ctx, style, name)
-            if sub is None:
+            inner, clip = self.viewport(el, sub, ctx, style, name)
+            if inner is None:
                 return
+            sub = inner
         elif name == "use":
             self.use(el, sub)
             return
@@ -409,7 +410,7 @@ class _Reader:
         if target is None:
             return
         # an element may not use one of its own ancestors
-        p = el
+        p: ET.Element | None = el
         while p is not None:
             if p is target:
                 raise self.error(f"<use> of #{ref} refers back to itself (cyclic use)")
@@ -417,7 +418,8 @@ class _Reader:
         x = self.length(el, "x", ctx, "x") or 0.0
         y = self.length(el, "y", ctx, "y") or 0.0
         opacity = _unit_float(ctx.style.get("opacity"), 1.0)
-        uses = ctx.uses | {ref} | ({el.get("id")} if el.get("id") else set())
+        eid = el.get("id")
+        uses = ctx.uses | {ref} | ({eid} if eid else set())
         sub = _Ctx(compose(ctx.transform, (1.0, 0.0, 0.0, 1.0, x, y)), ctx.style, ctx.viewport, ctx.groups, uses, ctx.depth + 1)
         if opacity < 1.0:
             if opacity <= 0:
@@ -444,9 +446,10 @@ class _Reader:
             if local is None:
                 return
             inner = _Ctx(compose(sub.transform, local), style, sub.viewport, sub.groups, sub.uses, sub.depth + 1)
-            inner, clip = self.viewport(target, inner, sub, style, tname, size=size)
-            if inner is None:
+            placed, clip = self.viewport(target, inner, sub, style, tname, size=size)
+            if placed is None:
                 return
+            inner = placed
             t_opacity = _unit_float(style.get("opacity"), 1.0)
             if t_opacity < 1.0 or clip is not None:
                 inner.groups = self.new_group(inner.groups, t_opacity, clip)
@@ -545,11 +548,12 @@ class _Reader:
         dash_text = s.get("stroke-dasharray", "none")
         if dash_text and dash_text != "none":
             parts = [p for p in re.split(r"[\s,]+", dash_text.strip()) if p]
-            vals = [parse_length(p, reference=diag, font_size=fs, default=None) for p in parts]
-            if all(v is not None and v >= 0 for v in vals) and sum(vals) > 0:  # type: ignore[arg-type, misc]
+            read = [parse_length(p, reference=diag, font_size=fs, default=None) for p in parts]
+            vals = [v for v in read if v is not None and v >= 0]
+            if len(vals) == len(read) and sum(vals) > 0:
                 if len(vals) % 2:
                     vals = vals * 2
-                dashes = tuple(vals)  # type: ignore[arg-type]
+                dashes = tuple(vals)
         if isinstance(fill, (LinearGradient, RadialGradient)) or isinstance(stroke, (LinearGradient, RadialGradient)):
             # objectBoundingBox gradients need a non-degenerate box in local coordinates
             pts = np.concatenate([seg.reshape(-1, 2) for seg, _ in subpaths])

@@ -57,7 +57,7 @@ class Features:
             object.__setattr__(self, "kind", "mesh")
         for side, name in ((0, "A"), (1, "B")):
             d = q[:, side, 1] - q[:, side, 0]
-            zero = np.flatnonzero(np.hypot(d[:, 0], d[:, 1]) == 0) if len(q) else []
+            zero = np.flatnonzero(np.hypot(d[:, 0], d[:, 1]) == 0) if len(q) else np.zeros(0, dtype=np.intp)
             if len(zero):
                 raise WarpError(f"line {int(zero[0])} has zero length on {name}")
         if self.kind == "mesh" and len(p) + 2 * len(q) < 3:

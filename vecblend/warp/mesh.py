@@ -103,7 +103,7 @@ class MeshWarp(Warp):
         a0 = _signed_areas(self.src, self.triangles)
         a1 = _signed_areas(self.dst, self.triangles)
         folded = np.flatnonzero(np.sign(a0) != np.sign(a1))
-        self.foldovers = [tuple(int(v) for v in self.triangles[k]) for k in folded]
+        self.foldovers = [(int(self.triangles[k, 0]), int(self.triangles[k, 1]), int(self.triangles[k, 2])) for k in folded]
         if self.foldovers and not allow_foldover:
             raise FoldoverError(f"the target mesh folds over: {len(self.foldovers)} triangle(s) turn over "
                                 f"(first: points {self.foldovers[0]})", self.foldovers)
