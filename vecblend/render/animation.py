@@ -28,7 +28,7 @@ from ..io import atomic_output, atomic_write
 from ..model import Color, Drawing
 from ..progress import Progress
 from ..svg.write import Defs, fmt, to_svg
-from .containers import ApngWriter, GifWriter, WebpWriter
+from .containers import ApngWriter, GifWriter, WebpWriter, write_frames
 from .raster import render_array
 
 __all__ = ["FORMATS", "output_kind", "write_animation", "animated_svg", "html_page"]
@@ -120,9 +120,13 @@ def write_animation(
                 writer = ApngWriter(f, len(ts), round(delay), loop)
             else:
                 writer = WebpWriter(f, round(delay), loop)
-            for a in rasters:
-                writer.add(a[..., :3] if kind == "gif" else a)
-                bar.advance()
+            if kind == "video":
+                for a in rasters:
+                    writer.add(a)
+                    bar.advance()
+            else:
+                frames_in = (a[..., :3] for a in rasters) if kind == "gif" else rasters
+                write_frames(writer, frames_in, workers=os.cpu_count() or 1, done=bar.advance)
             bar.stage("encoding")
             writer.close()
             bar.advance()

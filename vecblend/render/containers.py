@@ -20,23 +20,25 @@ from __future__ import annotations
 
 import io
 import struct
+import threading
 import zlib
-from typing import BinaryIO
+from collections import deque
+from concurrent.futures import Future, ThreadPoolExecutor
+from typing import Any, BinaryIO, Iterable, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["GifWriter", "ApngWriter", "WebpWriter", "gif_palette_image"]
+__all__ = ["FrameWriter", "GifWriter", "ApngWriter", "WebpWriter", "gif_palette_image", "write_frames"]
 
 
-_LUT: NDArray[np.uint8] | None = None
+_LOCAL = threading.local()  # each thread's colour table (frames are compressed in parallel)
 
 
 def gif_palette_image(rgb: NDArray[np.uint8]) -> object:
     """A palette ("P") image of an opaque frame: its own colours exactly when it has at
     most 256 of them (flat art), else 255 found by Pillow's median cut (the fast octree
     shifts flat colours by a few levels; median cut keeps them)."""
-    global _LUT
     from PIL import Image
 
     rgb = np.ascontiguousarray(rgb)
@@ -46,12 +48,13 @@ def gif_palette_image(rgb: NDArray[np.uint8]) -> object:
         return im.quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
     # exact: each pixel's index through a table of all 2^24 colours (Pillow's own mapping
     # onto a given palette picks a near colour, not always the same one)
-    if _LUT is None:
-        _LUT = np.zeros(1 << 24, dtype=np.uint8)
+    lut = getattr(_LOCAL, "lut", None)
+    if lut is None:
+        lut = _LOCAL.lut = np.zeros(1 << 24, dtype=np.uint8)
     pal = np.array([c for _n, c in colours], dtype=np.uint32).reshape(-1, 3)
-    _LUT[(pal[:, 0] << 16) | (pal[:, 1] << 8) | pal[:, 2]] = np.arange(len(pal), dtype=np.uint8)
+    lut[(pal[:, 0] << 16) | (pal[:, 1] << 8) | pal[:, 2]] = np.arange(len(pal), dtype=np.uint8)
     r, g, b = (rgb[..., k].astype(np.uint32) for k in range(3))
-    out = Image.fromarray(_LUT[(r << 16) | (g << 8) | b], "P")
+    out = Image.fromarray(lut[(r << 16) | (g << 8) | b], "P")
     out.putpalette(pal.astype(np.uint8).ravel().tolist())
     return out
 
@@ -73,10 +76,18 @@ class GifWriter:
         self.started = False
 
     def add(self, rgb: NDArray[np.uint8]) -> None:
+        self.put(self.compress(rgb))
+
+    @staticmethod
+    def compress(rgb: NDArray[np.uint8]) -> bytes:
+        """One frame as a single-frame GIF (any thread)."""
         im = gif_palette_image(rgb)
         buf = io.BytesIO()
         im.save(buf, format="GIF", optimize=False)  # type: ignore[attr-defined]
-        data = buf.getvalue()
+        return buf.getvalue()
+
+    def put(self, data: bytes) -> None:
+        """Append a frame :meth:`compress` made, in order."""
         w, h, packed = struct.unpack("<HHB", data[6:11])
         pos = 13
         table = b""
@@ -137,14 +148,24 @@ class ApngWriter:
         self.count = 0
 
     def add(self, rgba: NDArray[np.uint8]) -> None:
+        self.put(self.compress(rgba))
+
+    @staticmethod
+    def compress(rgba: NDArray[np.uint8]) -> tuple[int, int, bytes]:
+        """One frame as a PNG (any thread)."""
         from PIL import Image
 
-        if self.count >= self.frames:
-            raise ValueError(f"an APNG of {self.frames} frames got more")
         buf = io.BytesIO()
         Image.fromarray(np.ascontiguousarray(rgba), "RGBA").save(buf, format="PNG", compress_level=6)
-        chunks = _png_chunks(buf.getvalue())
         h, w = rgba.shape[:2]
+        return w, h, buf.getvalue()
+
+    def put(self, frame: tuple[int, int, bytes]) -> None:
+        """Append a frame :meth:`compress` made, in order."""
+        if self.count >= self.frames:
+            raise ValueError(f"an APNG of {self.frames} frames got more")
+        w, h, png = frame
+        chunks = _png_chunks(png)
         if self.count == 0:
             ihdr = next(body for kind, body in chunks if kind == b"IHDR")
             self.f.write(b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", ihdr)
@@ -201,13 +222,22 @@ class WebpWriter:
         self.size += len(data)
 
     def add(self, rgba: NDArray[np.uint8]) -> None:
+        self.put(self.compress(rgba))
+
+    @staticmethod
+    def compress(rgba: NDArray[np.uint8]) -> tuple[int, int, bytes]:
+        """One frame as a lossless WebP's image chunks (any thread)."""
         from PIL import Image
 
         buf = io.BytesIO()
         Image.fromarray(np.ascontiguousarray(rgba), "RGBA").save(buf, format="WEBP", lossless=True, exact=True)
-        data = buf.getvalue()
-        body = b"".join(_riff(k, v) for k, v in _riff_chunks(data, 12) if k in (b"ALPH", b"VP8L", b"VP8 "))
+        body = b"".join(_riff(k, v) for k, v in _riff_chunks(buf.getvalue(), 12) if k in (b"ALPH", b"VP8L", b"VP8 "))
         h, w = rgba.shape[:2]
+        return w, h, body
+
+    def put(self, frame: tuple[int, int, bytes]) -> None:
+        """Append a frame :meth:`compress` made, in order."""
+        w, h, body = frame
         if not self.started:
             self.f.write(b"RIFF\x00\x00\x00\x00WEBP")
             self._write(_riff(b"VP8X", bytes([0x12, 0, 0, 0]) + _u24(w - 1) + _u24(h - 1)))  # animation, alpha
@@ -222,3 +252,38 @@ class WebpWriter:
         self.f.seek(4)
         self.f.write(struct.pack("<I", self.size))
         self.f.seek(end)
+
+
+class FrameWriter(Protocol):
+    """What :func:`write_frames` drives: ``compress`` a frame (in any thread), ``put`` the
+    compressed frames in order, ``close`` at the end."""
+
+    def compress(self, frame: NDArray[np.uint8]) -> Any: ...
+
+    def put(self, compressed: Any) -> None: ...
+
+    def close(self) -> None: ...
+
+
+def write_frames(writer: FrameWriter, frames: Iterable[NDArray[np.uint8]], workers: int = 2,
+                 done: Any = None) -> None:
+    """Feed ``frames`` to ``writer``: each is compressed in a pool of ``workers`` threads
+    (Pillow's compressors release the GIL) while the next ones are rendered, and put in
+    order; at most ``2 * workers`` frames are in flight, so memory stays flat. ``done()`` is
+    called after each frame is put."""
+    pending: deque[Future[Any]] = deque()
+    with ThreadPoolExecutor(max(1, workers)) as pool:
+        try:
+            for f in frames:
+                pending.append(pool.submit(writer.compress, f))
+                while len(pending) > 2 * max(1, workers) or (pending and pending[0].done()):
+                    writer.put(pending.popleft().result())
+                    if done is not None:
+                        done()
+            while pending:
+                writer.put(pending.popleft().result())
+                if done is not None:
+                    done()
+        finally:
+            for fut in pending:
+                fut.cancel()
