@@ -125,8 +125,7 @@ def write_animation(
                     writer.add(a)
                     bar.advance()
             else:
-                frames_in = (a[..., :3] for a in rasters) if kind == "gif" else rasters
-                write_frames(writer, frames_in, workers=os.cpu_count() or 1, done=bar.advance)
+                write_frames(writer, rasters, workers=os.cpu_count() or 1, done=bar.advance)
             bar.stage("encoding")
             writer.close()
             bar.advance()

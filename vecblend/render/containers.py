@@ -36,13 +36,18 @@ _LOCAL = threading.local()  # each thread's colour table (frames are compressed 
 
 
 def gif_palette_image(rgb: NDArray[np.uint8]) -> object:
-    """A palette ("P") image of an opaque frame: its own colours exactly when it has at
-    most 256 of them (flat art), else 255 found by Pillow's median cut (the fast octree
-    shifts flat colours by a few levels; median cut keeps them)."""
+    """A palette ("P") image of an opaque frame, ``(h, w, 3)`` RGB or ``(h, w, 4)`` RGBA
+    (alpha ignored): its own colours exactly when it has at most 256 of them (flat art),
+    else 255 found by Pillow's median cut (the fast octree shifts flat colours by a few
+    levels; median cut keeps them)."""
     from PIL import Image
 
     rgb = np.ascontiguousarray(rgb)
-    im = Image.fromarray(rgb, "RGB")
+    if rgb.shape[-1] == 4:
+        im = Image.fromarray(rgb, "RGBA").convert("RGB")
+        rgb = np.asarray(im)
+    else:
+        im = Image.fromarray(rgb, "RGB")
     colours = im.getcolors(256)
     if colours is None:
         return im.quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
@@ -66,7 +71,7 @@ def _skip_sub_blocks(data: bytes, pos: int) -> int:
 
 
 class GifWriter:
-    """An animated GIF onto ``f``: ``add`` one opaque ``(h, w, 3)`` frame at a time, then
+    """An animated GIF onto ``f``: ``add`` one opaque ``(h, w, 3)`` (or RGBA) frame at a time, then
     ``close``. ``delay_ms`` per frame; ``loop``: forever (else played once)."""
 
     def __init__(self, f: BinaryIO, delay_ms: int, loop: bool) -> None:

@@ -395,8 +395,8 @@ def render_array(
     px = np.zeros((h, w, 4), dtype=np.uint8)
     surface = _surface(drawing, w, h, background, px)
     del surface
-    if premultiplied:
-        return px
+    if premultiplied or _opaque(background):
+        return px  # (over an opaque background every pixel is opaque: nothing to divide)
     # skia draws premultiplied; only partly covered pixels need dividing by their alpha
     flat = px.reshape(-1, 4)
     edge = np.flatnonzero((flat[:, 3] - np.uint8(1)) < np.uint8(254))  # 1 <= alpha <= 254
@@ -405,6 +405,13 @@ def render_array(
         al = rgba[:, 3:4]
         flat[edge, :3] = np.minimum(255, (rgba[:, :3] * 255 + al // 2) // al).astype(np.uint8)
     return px
+
+
+def _opaque(background: str | Color | None) -> bool:
+    if background is None:
+        return False
+    bg = parse_color(background) if isinstance(background, str) else background
+    return isinstance(bg, Color) and bg.a >= 1.0
 
 
 def render_png(
