@@ -165,7 +165,7 @@ def _evaluate_many(segs: NDArray[np.float64], t: NDArray[np.float64]) -> NDArray
 
 def arc_lengths(points: NDArray[np.float64], closed: bool) -> NDArray[np.float64]:
     """Cumulative polygon length at each vertex (starting at 0), and the total last."""
-    q = np.roll(points, -1, axis=0) if closed else points[1:]
+    q = np.concatenate([points[1:], points[:1]]) if closed else points[1:]
     base = points if closed else points[:-1]
     d = np.hypot(*(q - base).T)
     return np.concatenate([[0.0], np.cumsum(d)])

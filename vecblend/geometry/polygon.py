@@ -53,7 +53,7 @@ def signed_area(p: NDArray[np.float64]) -> float:
 def centroid(p: NDArray[np.float64]) -> NDArray[np.float64]:
     """Area centroid of a polygon (the vertex mean when the area vanishes)."""
     x, y = p[:, 0], p[:, 1]
-    xn, yn = np.roll(x, -1), np.roll(y, -1)
+    xn, yn = np.concatenate([x[1:], x[:1]]), np.concatenate([y[1:], y[:1]])
     cr = x * yn - xn * y
     a = cr.sum() / 2
     if abs(a) <= 1e-12 * max(1.0, float(np.abs(p).max()) ** 2):
@@ -73,7 +73,7 @@ def winding_numbers(points: NDArray[np.float64], polys: Sequence[NDArray[np.floa
     if not polys:
         return np.zeros((len(pts), 0), dtype=np.int64)
     p0 = np.concatenate(polys)
-    p1 = np.concatenate([np.roll(q, -1, axis=0) for q in polys])
+    p1 = np.concatenate([part for q in polys for part in (q[1:], q[:1])])
     starts = np.cumsum([0] + [len(q) for q in polys[:-1]])
     x0, y0, x1, y1 = p0[:, 0], p0[:, 1], p1[:, 0], p1[:, 1]
     px = pts[:, 0:1]
@@ -107,7 +107,7 @@ def contour_roles(contours: tuple[Contour, ...] | list[Contour], fill_rule: str,
             roles.append("open" if not c.closed else "outer")
             continue
         # a probe point just inside, near the middle of the longest edge
-        e = np.roll(p, -1, axis=0) - p
+        e = np.concatenate([p[1:], p[:1]]) - p
         k = int(np.argmax(np.hypot(e[:, 0], e[:, 1])))
         mid = p[k] + 0.5 * e[k]
         normal = np.array([-e[k, 1], e[k, 0]]) / max(np.hypot(*e[k]), 1e-300)
