@@ -255,3 +255,29 @@ def merge_naive(a, b, closed: bool, samples: int):
         cost = float(costs[q])
     vv = np.mod(v - q / samples, 1.0) if closed else v
     return u, vv, cost
+
+
+def points_correspond_naive(c, d) -> bool:
+    """Whether contour d's nodes, as drawn, start where c's do: every cyclic shift tried
+    with np.roll (what vecblend.correspondence.pairing.points_correspond computes at once)."""
+    from vecblend.geometry.polygon import signed_area
+
+    if len(c) != len(d) or c.closed != d.closed:
+        return False
+    if not c.closed:
+        return True
+    pa = c.segments[:, 0] - c.segments[:, 0].mean(axis=0)
+    pb = d.segments[:, 0] - d.segments[:, 0].mean(axis=0)
+    if len(pa) >= 3 and signed_area(pa) * signed_area(pb) < 0:
+        return False
+    cost = np.array([np.sum((pa - np.roll(pb, -k, axis=0)) ** 2) for k in range(len(pb))])
+    return bool(cost[0] <= 1.1 * cost.min() + 1e-12 * max(1.0, float(np.abs(pa).max()) ** 2))
+
+
+def winding_naive(point, poly) -> int:
+    """Winding number by summing the turning angle of the polygon seen from the point."""
+    d = poly - np.asarray(point)
+    ang = np.arctan2(d[:, 1], d[:, 0])
+    turn = np.diff(np.append(ang, ang[0]))
+    turn = (turn + np.pi) % (2 * np.pi) - np.pi
+    return int(round(turn.sum() / (2 * np.pi)))

@@ -110,3 +110,36 @@ def test_palette_is_exact_up_to_256_colours(k: int, h: int, w: int) -> None:
     rgb = palette[rng.integers(0, k, (h, w))]
     p = gif_palette_image(rgb)
     assert np.array_equal(np.array(p.convert("RGB")), rgb)
+
+
+def test_animation_memory_does_not_grow_with_frames(tmp_path) -> None:
+    """Frames are rendered, compressed and dropped: 80 frames need no more memory than 16."""
+    import tracemalloc
+
+    import vecblend
+    from vecblend.render.animation import write_animation
+
+    from .conftest import SAMPLES
+
+    m = vecblend.morph(vecblend.read_svg(SAMPLES / "heart.svg"), vecblend.read_svg(SAMPLES / "star.svg"))
+    peaks = []
+    for n in (16, 80):
+        tracemalloc.start()
+        write_animation(m, str(tmp_path / f"x{n}.webp"), frames=n, size=(96, None))
+        peaks.append(tracemalloc.get_traced_memory()[1])
+        tracemalloc.stop()
+    frame = 96 * 96 * 4
+    assert peaks[1] < peaks[0] + 8 * frame, peaks
+
+
+def test_one_progress_bar_over_planning_and_frames(tmp_path, capsys) -> None:
+    from vecblend.api import morph_files
+
+    from .conftest import SAMPLES
+
+    morph_files(SAMPLES / "heart.svg", SAMPLES / "star.svg", str(tmp_path / "x.gif"), frames=5, size=(32, None),
+                progress=True)
+    err = capsys.readouterr().err
+    assert "planning" in err and "rendering" in err
+    # one bar: 1 step to plan, one a frame, one to finish
+    assert "7/7" in err

@@ -8,6 +8,8 @@ import os
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from PIL import Image
 
 from vecblend import parse_svg, read_svg, render_array, render_png
@@ -94,3 +96,26 @@ def test_size_defaults_follow_aspect_ratio() -> None:
     assert render_array(d).shape == (20, 40, 4)
     assert render_array(d, width=100).shape == (50, 100, 4)
     assert render_array(d, height=10).shape == (10, 20, 4)
+
+
+coord = st.floats(-1e4, 1e4, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(st.lists(st.tuples(*[coord] * 6), min_size=1, max_size=6), st.booleans()),
+                min_size=1, max_size=5), st.sampled_from(["nonzero", "evenodd"]), st.booleans())
+def test_paths_read_in_one_call_equal_paths_built_call_by_call(contours, rule, mapped) -> None:
+    """skia's serialized path (one call a shape) against the path built segment by segment."""
+    from vecblend.model import Contour
+    from vecblend.render import raster
+
+    cs = []
+    for segs, closed in contours:
+        pts = np.array(segs).reshape(-1, 3, 2)
+        start = np.zeros((1, 2))
+        seg = np.concatenate([np.vstack([start, pts[:-1, 2]])[:, None], pts], axis=1)
+        cs.append(Contour(seg, closed))
+    m = (0.5, 0.1, -0.2, 2.0, 3.0, -4.0) if mapped else None
+    assert raster._serialized_ok()
+    fast = raster._path_read(cs, rule, m)
+    assert fast is not None and fast == raster._path_calls(cs, rule, m)

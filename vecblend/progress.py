@@ -34,6 +34,7 @@ class Progress:
 
     def close(self) -> None:
         if self._bar is not None:
+            self._bar.refresh()  # the last steps, which tqdm may have held back
             self._bar.close()
             self._bar = None
 

@@ -1,0 +1,160 @@
+"""The morph plan (vecblend/morph/plan.py) and the vectorised pieces under it, each against
+its plain, slow counterpart."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+import vecblend
+from vecblend.correspondence.pairing import points_correspond
+from vecblend.geometry.bezier import subcurve, subcurves
+from vecblend.geometry.polygon import flatten, flatten_all, winding_number, winding_numbers
+from vecblend.model import Contour
+from vecblend.morph import MorphPlan
+
+from .conftest import SAMPLES
+from .naive import points_correspond_naive, winding_naive
+
+coord = st.floats(-100, 100, allow_nan=False, allow_infinity=False)
+
+
+def _read(name: str) -> vecblend.Drawing:
+    return vecblend.read_svg(SAMPLES / f"{name}.svg")
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(*[coord] * 8), min_size=1, max_size=12),
+       st.lists(st.tuples(st.floats(0, 1), st.floats(0, 1)), min_size=1, max_size=12))
+def test_subcurves_is_subcurve_for_all_at_once(segs, ts) -> None:
+    seg = np.array(segs, dtype=np.float64).reshape(-1, 4, 2)
+    n = min(len(seg), len(ts))
+    t = np.array(ts[:n])
+    t[::3, 0] = 0.0  # ends exactly at 0 and 1 are special cases
+    t[1::4, 1] = 1.0
+    t0 = np.minimum(t[:, 0], t[:, 1]) if n > 1 else t[:, 0]
+    t1 = np.maximum(t[:, 0], t[:, 1]) if n > 1 else t[:, 1]
+    if n > 2:
+        t1[2] = t0[2]  # a point
+    got = subcurves(seg[:n], t0, t1)
+    want = np.array([subcurve(seg[k], float(t0[k]), float(t1[k])) for k in range(n)])
+    assert np.array_equal(got, want)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.lists(st.tuples(coord, coord), min_size=1, max_size=7), min_size=1, max_size=4),
+       st.lists(st.booleans(), min_size=4, max_size=4))
+def test_flatten_all_is_flatten_of_each(polys, closed) -> None:
+    contours = [Contour.polygon(p, closed=c) if len(p) > 1 else Contour.polygon(p) for p, c in zip(polys, closed)]
+    # curved segments too: pull every second handle off the chord
+    contours = [Contour(np.where(np.arange(len(c))[:, None, None] % 2 == 0, c.segments + [[0, 0], [3, -2], [1, 4], [0, 0]],
+                                 c.segments), c.closed) for c in contours]
+    got = flatten_all(contours)
+    for g, c in zip(got, contours):
+        assert np.array_equal(g, flatten(c)) or np.allclose(g, flatten(c), rtol=0, atol=1e-12)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.lists(st.tuples(coord, coord), min_size=3, max_size=9), min_size=1, max_size=4),
+       st.lists(st.tuples(coord, coord), min_size=1, max_size=6))
+def test_winding_numbers_against_the_angle_sum(polys, points) -> None:
+    polys = [np.array(p) for p in polys]
+    pts = np.array(points)
+    got = winding_numbers(pts, polys)
+    for j, poly in enumerate(polys):
+        assert np.array_equal(got[:, j], winding_number(pts, poly))
+        for i, p in enumerate(pts):
+            # the crossing rule and the angle sum agree away from the edges themselves
+            d = poly - p
+            assume(np.min(np.hypot(d[:, 0], d[:, 1])) > 1e-3)
+            e = np.roll(poly, -1, axis=0) - poly
+            tt = np.clip(((p - poly) * e).sum(1) / np.maximum((e * e).sum(1), 1e-300), 0, 1)
+            assume(np.min(np.hypot(*(poly + tt[:, None] * e - p).T)) > 1e-3)
+            assert got[i, j] == winding_naive(p, poly)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(coord, coord), min_size=3, max_size=40), st.integers(0, 39), st.booleans(),
+       st.floats(-0.5, 0.5))
+def test_points_correspond_against_every_roll(pts, shift, flip, noise) -> None:
+    a = Contour.polygon(pts)
+    p = np.roll(np.array(pts), -(shift % len(pts)), axis=0) * (1 + noise)
+    b = Contour.polygon(p[::-1] if flip else p)
+    assert points_correspond(a, b) == points_correspond_naive(a, b)
+    assert points_correspond(a, a) and points_correspond_naive(a, a)
+
+
+def test_long_contours_use_the_fft_and_agree() -> None:
+    rng = np.random.default_rng(4)
+    ang = np.sort(rng.uniform(0, 2 * np.pi, 600))
+    pts = np.column_stack([np.cos(ang), np.sin(ang)]) * (50 + rng.uniform(0, 5, 600))[:, None]
+    a = Contour.polygon(pts)
+    for k in (0, 1, 250):
+        b = Contour.polygon(np.roll(pts, -k, axis=0))
+        assert points_correspond(a, b) == points_correspond_naive(a, b) == (k == 0)
+
+
+@pytest.mark.parametrize("pair", [("heart", "star"), ("ring", "square-in-square"), ("badge", "heart")])
+def test_plan_is_stacked_arrays_with_consistent_records(pair) -> None:
+    a, b = (_read(n) for n in pair)
+    m = vecblend.morph(a, b)
+    plan = m.plan
+    assert isinstance(plan, MorphPlan)
+    assert not plan.segments_a.flags.writeable and not plan.segments_b.flags.writeable
+    assert plan.segments_a.shape == plan.segments_b.shape and plan.segments_a.shape[1:] == (4, 2)
+    cs = plan.contours
+    assert plan.contour_offsets[0] == 0 and plan.contour_offsets[-1] == len(plan.segments_a)
+    assert [c.start for c in cs] == plan.contour_offsets[:-1].tolist()
+    assert [c.stop for c in cs] == plan.contour_offsets[1:].tolist()
+    assert [s.start for s in plan.shapes] == plan.shape_offsets[:-1].tolist()
+    assert plan.closed.tolist() == [c.closed for c in cs]
+    for c in cs:
+        assert c.kind in ("matched", "grows", "shrinks")
+        rows_a, rows_b = plan.segments_a[c.start:c.stop], plan.segments_b[c.start:c.stop]
+        if c.kind == "grows":
+            assert np.all(rows_a == rows_a[0, 0])  # from a point
+        if c.kind == "shrinks":
+            assert np.all(rows_b == rows_b[0, 0])  # to a point
+    # sampling at the ends gives the stacked arrays themselves
+    assert np.array_equal(m.sample(0.0).segments, plan.segments_a)
+    assert np.array_equal(m.sample(1.0).segments, plan.segments_b)
+
+
+def test_frames_are_views_into_one_read_only_array() -> None:
+    m = vecblend.morph(_read("ring"), _read("square-in-square"))
+    d = m.at(0.4)
+    bases = {id(c.segments.base) for s in d.shapes for c in s.contours}
+    assert len(bases) == 1
+    with pytest.raises(ValueError):
+        d.shapes[0].contours[0].segments[0, 0, 0] = 1.0
+    # and they do not change when the morph is sampled again
+    before = d.shapes[0].contours[0].segments.copy()
+    m.at(0.9)
+    assert np.array_equal(d.shapes[0].contours[0].segments, before)
+
+
+def test_point_pins_hold_for_the_contours_they_lie_on() -> None:
+    """A pin takes the place of A nearest its first point to the place of B nearest its
+    second: half way, the in-between passes through the pin's midpoint."""
+    heart, star = _read("heart"), _read("star")
+    ha = heart.shapes[0].contours[0].segments[:, 0]
+    sb = star.shapes[0].contours[0].segments[:, 0]
+    pa, pb = ha[len(ha) // 2], sb[3]
+    plain = vecblend.morph(heart, star).at(0.5)
+    pinned = vecblend.morph(heart, star, pins=[(tuple(pa), tuple(pb))])
+    mid = pinned.at(0.5)
+    target = (pa + pb) / 2
+    dist = lambda d: float(np.min(np.hypot(*(d.shapes[0].contours[0].segments[:, 0] - target).T)))  # noqa: E731
+    assert dist(mid) < 1e-6 < dist(plain)
+    kept = [c.pins for s in pinned.plan.shapes for c in s.contours]
+    assert len(kept) == 1 and kept[0].shape == (1, 2, 2)
+
+
+def test_pins_are_checked() -> None:
+    heart, star = _read("heart"), _read("star")
+    with pytest.raises(ValueError, match="pairs of points"):
+        vecblend.morph(heart, star, pins=[(0, 0)])
+    with pytest.raises(TypeError):
+        vecblend.morph(heart, star, _pins=[])
