@@ -122,3 +122,14 @@ def test_rendering_never_imports_numba(tmp_path) -> None:
             "assert 'numba' not in sys.modules, 'numba was imported'\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+
+def test_readme_python_example_runs(tmp_path, monkeypatch) -> None:
+    """The README's first Python example, as a user would paste it (from the checkout)."""
+    import re
+
+    root = PACKAGE.parent
+    readme = (root / "README.md").read_text()
+    block = re.findall(r"```python\n(.*?)```", readme, re.S)[0]
+    monkeypatch.chdir(root)
+    exec(compile(block, "README.md", "exec"), {})
