@@ -103,13 +103,24 @@ def matched_locations(corr: Correspondence, nseg_a: int, nseg_b: int) -> list[tu
             if not out or out[-1] != (la, lb):
                 out.append((la, lb))
         return out
-    out = []
-    for i, j in corr.pairs:
-        lb = at(sb, int(j), nseg_b)
-        if corr.reversed:  # the same place on B traversed backwards
-            lb = _norm((nseg_b - 1 - lb[0], 1.0 - lb[1]), nseg_b, False)
-        out.append((at(sa, int(i), nseg_a), lb))
-    return out
+    la = _locations(sa.segment[corr.pairs[:, 0]], sa.t[corr.pairs[:, 0]], nseg_a, sa.closed)
+    sj, tj = _locations(sb.segment[corr.pairs[:, 1]], sb.t[corr.pairs[:, 1]], nseg_b, sb.closed)
+    if corr.reversed:  # the same place on B traversed backwards
+        sj, tj = _locations(nseg_b - 1 - sj, 1.0 - tj, nseg_b, False)
+    return list(zip(zip(la[0].tolist(), la[1].tolist()), zip(sj.tolist(), tj.tolist())))
+
+
+def _locations(seg: NDArray[np.int64], t: NDArray[np.float64], nseg: int,
+               closed: bool) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+    """:func:`_norm` of many places at once: a segment's end written as the next one's start."""
+    seg = np.asarray(seg, dtype=np.int64)
+    t = np.asarray(t, dtype=np.float64)
+    end = t >= 1.0
+    nxt = end & (seg + 1 < nseg)
+    wrap = end & ~nxt & closed
+    seg = np.where(nxt, seg + 1, np.where(wrap, 0, seg))
+    t = np.where(nxt | wrap, 0.0, t)
+    return seg, t
 
 
 def _piece_labels(l0: Loc, l1: Loc, nseg: int, closed: bool) -> list[tuple[int, float, float]]:
