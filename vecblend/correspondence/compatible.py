@@ -177,6 +177,10 @@ def compatible_pieces(
     pieces: tuple[list[Piece], list[Piece]] = ([], [])
     for g in groups:
         for side in (0, 1):
+            if all(len(labelled[k][side]) == 1 for k in g):  # the common case: one way to write each
+                s0, t0, _ = labelled[g[0]][side][0]
+                pieces[side].append((int(s0), float(t0), float(labelled[g[-1]][side][0][2])))
+                continue
             options = [set(o[0] for o in labelled[k][side]) for k in g]
             common = set.intersection(*options)
             s = min(common, key=lambda x: (x != labelled[g[0]][side][0][0], x))
