@@ -125,7 +125,7 @@ def _linear(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64], g
             np.multiply(sa, 1.0 - t, out=out)
             out += t * sb
             return
-        tseg = np.repeat(tc, np.diff(off))[:, None, None]
+        tseg = np.repeat(tc, 8 * np.diff(off)).reshape(out.shape)  # contiguous: no broadcasting
         np.multiply(sa, 1.0 - tseg, out=out)
         out += tseg * sb
         return
@@ -294,7 +294,7 @@ class Morph:
             paint = f.paints[k]
             if not paint.visible:
                 continue
-            contours = tuple(trusted(seg[s0:s1], closed) for c, s0, s1, closed in rows if moving[c])
+            contours = tuple([trusted(seg[s0:s1], closed) for c, s0, s1, closed in rows if moving[c]])
             if contours:
                 shapes.append(Shape(contours, paint, f.transforms[k], (), s.id))
         return Drawing(tuple(shapes), **self.canvas_at(t))

@@ -128,7 +128,9 @@ def _path_read(contours: tuple[Contour, ...] | list[Contour], fill_rule: str, m:
     skia = _skia()
     idx, verbs, nverbs = _layout(contours)
     seg = contours[0].segments if len(contours) == 1 else np.concatenate([c.segments for c in contours])
-    pts = seg.reshape(-1, 2)[idx]
+    # each point as one complex number: gathering whole 16-byte points is several times
+    # faster than gathering rows of two floats
+    pts = np.ascontiguousarray(seg).reshape(-1, 2).view(np.complex128).ravel().take(idx).view(np.float64).reshape(-1, 2)
     if m is not None:
         pts = apply_affine(m, pts)
     head = struct.pack("<iiii", 5 | ((1 if fill_rule == "evenodd" else 0) << 8), len(pts), 0, nverbs)
