@@ -103,11 +103,11 @@ def matched_locations(corr: Correspondence, nseg_a: int, nseg_b: int) -> list[tu
             if not out or out[-1] != (la, lb):
                 out.append((la, lb))
         return out
-    la = _locations(sa.segment[corr.pairs[:, 0]], sa.t[corr.pairs[:, 0]], nseg_a, sa.closed)
+    si, ti = _locations(sa.segment[corr.pairs[:, 0]], sa.t[corr.pairs[:, 0]], nseg_a, sa.closed)
     sj, tj = _locations(sb.segment[corr.pairs[:, 1]], sb.t[corr.pairs[:, 1]], nseg_b, sb.closed)
     if corr.reversed:  # the same place on B traversed backwards
         sj, tj = _locations(nseg_b - 1 - sj, 1.0 - tj, nseg_b, False)
-    return list(zip(zip(la[0].tolist(), la[1].tolist()), zip(sj.tolist(), tj.tolist())))
+    return list(zip(zip(si.tolist(), ti.tolist()), zip(sj.tolist(), tj.tolist())))
 
 
 def _locations(seg: NDArray[np.int64], t: NDArray[np.float64], nseg: int,

@@ -271,6 +271,19 @@ def _solid_stroke(paint: Paint, alpha: float) -> Any:
     return p
 
 
+def _gradient_paint(key: tuple[Any, ...], make: Any, src: Any, alpha: float, bbox: Any) -> Any:
+    """A paint with a gradient shader, or None when the gradient paints nothing. A
+    gradient in user space does not depend on the shape's box, so its paint is made once;
+    one in the shape's bounding box is made for the box at hand."""
+    def build() -> Any:
+        p = make()
+        return p if _set_source(p, src, alpha, bbox, IDENTITY) else None
+
+    if getattr(src, "units", None) == "userSpaceOnUse":
+        return _cached(key, build)
+    return build()
+
+
 def shape_ops(shape: Shape) -> tuple[float | None, list[tuple[Any, Any, Any]]]:
     """The skia draws one shape makes: ``(layer alpha or None, [(matrix or None, path,
     paint)])``. Solid fills draw in drawing space; strokes and gradient fills in the
@@ -294,25 +307,28 @@ def shape_ops(shape: Shape) -> tuple[float | None, list[tuple[Any, Any, Any]]]:
                 local_path.transform(_matrix(inv))
                 local = _matrix(shape.transform)
     bbox = local_path.computeTightBounds() if local_path is not None else None
-    unit = IDENTITY
     if fill:
         if isinstance(paint.fill, Color):
             a = paint.fill_opacity * alpha
             ops.append((None, path, _cached(("fill", paint.fill, a), lambda: _solid_fill(paint.fill, a))))
         elif local_path is not None:
-            p = _skia().Paint(AntiAlias=True)
-            if _set_source(p, paint.fill, paint.fill_opacity * alpha, bbox, unit):
-                ops.append((local, local_path, p))
+            a = paint.fill_opacity * alpha
+            fp = _gradient_paint(("fill", paint.fill, a), lambda: _skia().Paint(AntiAlias=True), paint.fill, a, bbox)
+            if fp is not None:
+                ops.append((local, local_path, fp))
     if stroke and local_path is not None:
         a = paint.stroke_opacity * alpha
+        key: tuple[Any, ...]
         if isinstance(paint.stroke, Color):
             key = ("stroke", paint.stroke, a, paint.stroke_width, paint.stroke_linejoin, paint.stroke_linecap,
                    paint.stroke_miterlimit, paint.stroke_dasharray, paint.stroke_dashoffset)
             ops.append((local, local_path, _cached(key, lambda: _solid_stroke(paint, a))))
         else:
-            p = _stroke_paint(paint)
-            if _set_source(p, paint.stroke, a, bbox, unit):
-                ops.append((local, local_path, p))
+            key = ("stroke", paint.stroke, a, paint.stroke_width, paint.stroke_linejoin, paint.stroke_linecap,
+                   paint.stroke_miterlimit, paint.stroke_dasharray, paint.stroke_dashoffset)
+            sp = _gradient_paint(key, lambda: _stroke_paint(paint), paint.stroke, a, bbox)
+            if sp is not None:
+                ops.append((local, local_path, sp))
     return (paint.opacity if layer else None), ops
 
 
