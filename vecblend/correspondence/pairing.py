@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
-from ..color import srgb_to_oklab
+from ..color import color_to_oklab
 from ..geometry.polygon import centroid, contour_roles, flatten_all, signed_area
 from ..model import Color, Contour, Drawing, Shape
 
@@ -55,7 +55,7 @@ def _paint_colour(shape: Shape) -> NDArray[np.float64] | None:
         c = src.stops[len(src.stops) // 2].color
     else:
         return None
-    return srgb_to_oklab(np.array([c.r, c.g, c.b]))
+    return np.array(color_to_oklab(c.with_alpha(1.0)))  # cached per colour
 
 
 def shape_info(d: Drawing, shape: Shape, polys: list[NDArray[np.float64]] | None = None) -> ShapeInfo:

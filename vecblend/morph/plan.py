@@ -489,12 +489,12 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         planned.append((xa.segments, xb.segments, dict(kind="matched", closed=xa.closed, pair=(p, q), cost=cost,
                                                          early=False, pins=used, recipe_a=ra, recipe_b=rb)))
     fwd = back = None
-    if planned:
+    done_a = {p for p, _ in cpairs}
+    done_b = {q for _, q in cpairs}
+    if planned and (len(done_a) < len(ca) or len(done_b) < len(cb)):  # only unmatched contours need it
         src = np.vstack([x[0][:, 0] for x in planned])
         dst = np.vstack([x[1][:, 0] for x in planned])
         fwd, back = fit_affine(src, dst), fit_affine(dst, src)
-    done_a = {p for p, _ in cpairs}
-    done_b = {q for _, q in cpairs}
     for p, c in enumerate(ca):
         if p in done_a:
             continue
