@@ -26,14 +26,8 @@ def evaluate(seg: NDArray[np.float64], t: NDArray[np.float64] | float) -> NDArra
 
 def split(seg: NDArray[np.float64], t: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """de Casteljau: the two halves of a cubic at ``t``; they meet exactly."""
-    p0, p1, p2, p3 = seg
-    a = p0 + (p1 - p0) * t
-    b = p1 + (p2 - p1) * t
-    c = p2 + (p3 - p2) * t
-    d = a + (b - a) * t
-    e = b + (c - b) * t
-    f = d + (e - d) * t
-    return np.array([p0, a, d, f]), np.array([f, e, c, p3])
+    left, right = _split_many(np.asarray(seg, dtype=np.float64)[None], np.array([float(t)]))
+    return left[0], right[0]
 
 
 def subcurve(seg: NDArray[np.float64], t0: float, t1: float) -> NDArray[np.float64]:
