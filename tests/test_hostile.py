@@ -7,6 +7,7 @@ import os
 import stat
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from vecblend import OutputError, SVGError, config, parse_svg, read_svg
@@ -33,9 +34,9 @@ HOSTILE = [
     ("wide entity", WIDE, "entity expansion"),
     ("external entity", EXTERNAL, "external entity"),
     ("parameter entity", PARAMETER, "parameter entities"),
-    ("self use", f'<svg {NS}><use id="u" href="#u"/></svg>', "cyclic use"),
-    ("indirect use", f'<svg {NS}><g id="g"><use href="#v"/></g><use id="v" href="#g"/></svg>', "cyclic use"),
-    ("use of ancestor", f'<svg {NS}><g id="g"><rect width="1" height="1"/><use href="#g"/></g></svg>', "cyclic use"),
+    ("use bomb", f'<svg {NS}><defs><rect id="l0" width="1" height="1"/>'
+     + "".join(f'<g id="l{k}">' + f'<use href="#l{k - 1}"/>' * 10 + "</g>" for k in range(1, 10))
+     + '</defs><use href="#l9"/></svg>', "once <use> is expanded"),
     ("zero size", f'<svg {NS} width="0" height="10"/>', "zero or negative"),
     ("deep nesting", f"<svg {NS}>" + "<g>" * 300 + "</g>" * 300 + "</svg>", "deeper than"),
     ("huge coordinates", f'<svg {NS}><path d="M0 0L1e308 0" transform="scale(10)"/></svg>', "too large"),
@@ -63,13 +64,17 @@ def test_huge_file(tmp_path: Path, monkeypatch) -> None:
         read_svg(p)
 
 
-def test_exponential_use_is_bounded(monkeypatch) -> None:
-    # each level uses the previous one twice: 2**30 rects unless bounded
+@pytest.mark.parametrize("expanded, message", [(None, "once <use> is expanded"), (10**12, "path segments")])
+def test_exponential_use_is_bounded(monkeypatch, expanded, message) -> None:
+    # each level uses the previous one twice: 2**30 rects unless bounded; refused from the
+    # tree before anything is drawn, and (were that bound lifted) by the segment bound
     monkeypatch.setattr(config, "MAX_SEGMENTS", 10_000)
+    if expanded is not None:
+        monkeypatch.setattr(config, "MAX_EXPANDED", expanded)
     levels = ['<rect id="l0" width="1" height="1"/>'] + [
         f'<g id="l{i}"><use href="#l{i - 1}"/><use href="#l{i - 1}"/></g>' for i in range(1, 31)
     ]
-    with pytest.raises(SVGError, match="path segments"):
+    with pytest.raises(SVGError, match=message):
         parse_svg(f"<svg {NS}><defs>{''.join(levels)}</defs><use href='#l30'/></svg>")
 
 
@@ -174,3 +179,38 @@ def test_cli_bad_arguments(tmp_path: Path, capsys) -> None:
     assert code == 1 and "not a colour" in err
     code, err = run(["render", src, "-o", tmp_path / "x.png", "--width", "100000"], capsys)
     assert code == 1 and "exceeds the limit" in err
+
+
+CYCLIC = [
+    ("self use", f'<svg {NS}><rect width="2" height="2"/><use id="u" href="#u"/></svg>'),
+    ("indirect use", f'<svg {NS}><rect width="2" height="2"/><g id="g"><use href="#v"/></g><use id="v" href="#g"/></svg>'),
+    ("use of ancestor", f'<svg {NS}><g id="g"><rect width="2" height="2"/><use href="#g"/></g></svg>'),
+]
+
+
+@pytest.mark.parametrize("name, doc", CYCLIC, ids=[c[0] for c in CYCLIC])
+def test_cyclic_use_is_skipped_with_a_warning(name: str, doc: str) -> None:
+    """As browsers and resvg do: the cyclic reference draws nothing, the rest is drawn."""
+    from vecblend import VecblendWarning
+
+    with pytest.warns(VecblendWarning, match=r"^evil.svg: <use> of #\w+ refers back to itself"):
+        d = parse_svg(doc, source="evil.svg")
+    assert len(d.shapes) >= 1 and d.shapes[0].bounds() == (0.0, 0.0, 2.0, 2.0)
+
+
+def test_use_of_a_use_is_not_a_cycle() -> None:
+    doc = (f'<svg {NS} width="200" height="200"><defs><circle id="dot" r="15"/></defs>'
+           '<use id="u1" href="#dot" x="40" y="40"/><use href="#u1" x="50" y="50"/></svg>')
+    d = parse_svg(doc)
+    centres = sorted(tuple(round(v) for v in np.mean(s.contours[0].segments[:, 0], axis=0)) for s in d.shapes)
+    assert centres == [(40, 40), (90, 90)]
+
+
+def test_cli_warns_in_one_line_and_goes_on(tmp_path, capsys) -> None:
+    from vecblend.cli import main
+
+    src = tmp_path / "c.svg"
+    src.write_text(CYCLIC[0][1])
+    assert main(["render", str(src), "-o", str(tmp_path / "c.png")]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("vecblend: warning: ") and "cyclic use" in err[0]

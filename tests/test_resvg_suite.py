@@ -8,19 +8,17 @@ benchmarks/fidelity.py writes the per-area table with resvg-py and cairosvg besi
 from __future__ import annotations
 
 import io
+import warnings
 
 import numpy as np
 from PIL import Image
 
-from vecblend import VecblendError, read_svg, render_png
+from vecblend import VecblendError, VecblendWarning, read_svg, render_png
 
 from .conftest import shared_path
 
 # Cases where we knowingly differ from the reference PNG, and why.
 EXPECTED_FAILURES = {
-    "structure/use/self-recursive.svg": "cyclic use is an error (SVGError), not skipped",
-    "structure/use/recursive.svg": "cyclic use is an error",
-    "structure/use/indirect-recursive-1.svg": "cyclic use is an error",
     "structure/svg/zero-size.svg": "a zero-sized root is an error",
     "structure/svg/negative-size.svg": "a negative-sized root is an error",
     "shapes/rect/rem-values.svg": "we implement CSS rem units; the reference predates them",
@@ -46,7 +44,10 @@ def run_suite(root) -> dict[str, bool]:
         ref = np.array(Image.open(svg.with_suffix(".png")).convert("RGBA"))
         h, w = ref.shape[:2]
         try:
-            got = np.array(Image.open(io.BytesIO(render_png(read_svg(svg), w, h))).convert("RGBA"))
+            with warnings.catch_warnings():  # the suite has elements we skip with a warning
+                warnings.simplefilter("ignore", VecblendWarning)
+                drawing = read_svg(svg)
+            got = np.array(Image.open(io.BytesIO(render_png(drawing, w, h))).convert("RGBA"))
             ok = _score(got, ref) < 0.01
         except VecblendError:
             ok = False

@@ -16,6 +16,7 @@ from .errors import (
     RenderError,
     SVGError,
     VecblendError,
+    VecblendWarning,
     WarpError,
 )
 from .model import (
@@ -94,6 +95,7 @@ __all__ = [
     "Schedule",
     "Shape",
     "VecblendError",
+    "VecblendWarning",
     "WarpError",
     "correspond",
     "make_compatible",

@@ -118,8 +118,18 @@ def report_errors(call: Callable[[], int | None], prog: str | None = "vecblend")
     """Run ``call``; a :class:`VecblendError` or a bad value (``ValueError``) becomes one line
     on stderr (``PROG: error: ...``) and exit status 1, never a traceback. The one place
     that does so, for this command and the ``fonts_demo`` scripts."""
+    import warnings
+
+    from .errors import VecblendWarning
+
+    def one_line(message: Warning | str, category: type[Warning], *_args: object, **_kw: object) -> None:
+        print(f"{prog + ': ' if prog else ''}warning: {message}", file=sys.stderr)
+
     try:
-        return call() or 0
+        with warnings.catch_warnings():
+            warnings.simplefilter("always", VecblendWarning)
+            warnings.showwarning = one_line
+            return call() or 0
     except (VecblendError, ValueError) as e:
         print(f"{prog + ': ' if prog else ''}error: {e}", file=sys.stderr)
         return 1

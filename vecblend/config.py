@@ -7,6 +7,9 @@ from __future__ import annotations
 MAX_SVG_BYTES = 64 * 1024 * 1024
 #: Most elements in one document.
 MAX_ELEMENTS = 200_000
+#: Most elements drawn once every ``<use>`` is expanded (clones of clones multiply: the
+#: SVG form of billion laughs); past it the file is refused.
+MAX_EXPANDED = 200_000
 #: Largest feature or lattice file (JSON) read, in bytes.
 MAX_JSON_BYTES = 16 * 1024 * 1024
 #: Largest font file read, in bytes (the big CJK fonts are 20-30 MB).

@@ -9,6 +9,7 @@ arguments to a function (a negative width, an unknown option) raise ``ValueError
 from __future__ import annotations
 
 __all__ = [
+    "VecblendWarning",
     "VecblendError",
     "SVGError",
     "RenderError",
@@ -19,6 +20,11 @@ __all__ = [
     "WarpError",
     "FoldoverError",
 ]
+
+
+class VecblendWarning(UserWarning):
+    """A problem vecblend recovered from (an SVG element it skipped, say); the CLI prints
+    each as one line, ``vecblend: warning: FILE: what``."""
 
 
 class VecblendError(Exception):

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import warnings
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from typing import BinaryIO, Union
@@ -31,7 +32,7 @@ from defusedxml import DefusedXmlException
 
 from .. import config
 from ..color import CURRENT_COLOR, parse_color
-from ..errors import SVGError
+from ..errors import SVGError, VecblendWarning
 from ..io import read_input
 from ..model import (
     IDENTITY,
@@ -68,7 +69,8 @@ def read_svg(source: PathLike | BinaryIO) -> Drawing:
     """Read an SVG file (a path or a binary file object) into a :class:`Drawing`.
 
     Raises :class:`~vecblend.errors.SVGError` naming the file for anything wrong with it:
-    missing, unreadable, too large, malformed or hostile XML, not SVG, cyclic ``use``.
+    missing, unreadable, too large, malformed or hostile XML, not SVG, ``use`` expanding past
+    ``config.MAX_EXPANDED`` elements. A cyclic ``use`` is skipped with a :class:`VecblendWarning`.
     """
     if hasattr(source, "read"):
         name = getattr(source, "name", "<stream>")
@@ -159,6 +161,7 @@ class _Reader:
     shapes: list[Shape] = field(default_factory=list)
     groups: list[Group] = field(default_factory=list)
     segments: int = 0
+    expanded: int = 0
 
     def __post_init__(self) -> None:
         self.ids: dict[str, ET.Element] = {}
@@ -173,6 +176,9 @@ class _Reader:
 
     def error(self, msg: str) -> SVGError:
         return SVGError(msg, self.source)
+
+    def warn(self, msg: str) -> None:
+        warnings.warn(f"{self.source}: {msg}" if self.source else msg, VecblendWarning, stacklevel=2)
 
     # -- style ---------------------------------------------------------------------------
 
@@ -220,8 +226,40 @@ class _Reader:
 
     # -- entry ---------------------------------------------------------------------------
 
+    def expansion(self) -> int:
+        """How many elements the document holds once every ``<use>`` is expanded (counted
+        on the tree, before anything is drawn, up to just past ``config.MAX_EXPANDED``):
+        clones of clones multiply, ten uses of ten uses nine deep make a billion."""
+        limit = config.MAX_EXPANDED + 1
+        memo: dict[ET.Element, int] = {}
+        active: set[ET.Element] = set()
+
+        def size(el: ET.Element, depth: int) -> int:
+            known = memo.get(el)
+            if known is not None:
+                return known
+            if el in active or depth > 2 * config.MAX_DEPTH:
+                return 0  # a cycle (skipped when drawn), or too deep (refused when drawn)
+            active.add(el)
+            n = 1
+            for child in el:
+                n = min(limit, n + size(child, depth + 1))
+            if local_name(el.tag) == "use":
+                href = el.get("href") or el.get(XLINK_HREF) or ""
+                target = self.ids.get(href[1:]) if href.startswith("#") else None
+                if target is not None:
+                    n = min(limit, n + size(target, depth + 1))
+            active.discard(el)
+            memo[el] = n
+            return n
+
+        return size(self.root, 0)
+
     def read(self) -> Drawing:
         root = self.root
+        if self.expansion() > config.MAX_EXPANDED:
+            raise self.error(f"more than {config.MAX_EXPANDED} elements once <use> is expanded "
+                             "(clones of clones multiply)")
         style = self.computed(root, dict(PROPERTIES))
         vb = parse_view_box(root.get("viewBox"))
         fs = self.root_fs = self.font_size(style)
@@ -262,6 +300,10 @@ class _Reader:
         name = local_name(el.tag)
         if ctx.depth >= config.MAX_DEPTH:
             raise self.error(f"elements nest deeper than {config.MAX_DEPTH} levels")
+        self.expanded += 1
+        if self.expanded > config.MAX_EXPANDED:
+            raise self.error(f"more than {config.MAX_EXPANDED} elements once <use> is expanded "
+                             "(clones of clones multiply)")
         if not el.tag.startswith("{http://www.w3.org/2000/svg}") and el.tag.startswith("{"):
             return  # foreign namespace
         if name not in _SHAPES and name not in _CONTAINERS and name not in ("svg", "use", "symbol"):
@@ -404,22 +446,23 @@ class _Reader:
         if not href or not href.startswith("#"):
             return  # external references are never followed
         ref = href[1:]
-        if ref in ctx.uses or el.get("id") in ctx.uses and el.get("id") is not None:
-            raise self.error(f"<use> of #{ref} refers back to itself (cyclic use)")
         target = self.ids.get(ref)
         if target is None:
             return
-        # an element may not use one of its own ancestors
+        # a cycle is a reference back into its own chain of references (a use of a use is
+        # fine), or a use of one of its own ancestors; browsers and resvg skip the element
+        cyclic = ref in ctx.uses
         p: ET.Element | None = el
-        while p is not None:
-            if p is target:
-                raise self.error(f"<use> of #{ref} refers back to itself (cyclic use)")
+        while p is not None and not cyclic:
+            cyclic = p is target
             p = self.parent.get(p)
+        if cyclic:
+            self.warn(f"<use> of #{ref} refers back to itself (cyclic use): skipped")
+            return
         x = self.length(el, "x", ctx, "x") or 0.0
         y = self.length(el, "y", ctx, "y") or 0.0
         opacity = _unit_float(ctx.style.get("opacity"), 1.0)
-        eid = el.get("id")
-        uses = ctx.uses | {ref} | ({eid} if eid else set())
+        uses = ctx.uses | {ref}
         sub = _Ctx(compose(ctx.transform, (1.0, 0.0, 0.0, 1.0, x, y)), ctx.style, ctx.viewport, ctx.groups, uses, ctx.depth + 1)
         if opacity < 1.0:
             if opacity <= 0:
