@@ -75,3 +75,15 @@ def test_first_morph_says_it_is_compiling(tmp_path, monkeypatch, capsys) -> None
         assert main(args) == 0 and out.exists()
         err = capsys.readouterr().err
         assert ("compiling the correspondence kernels" in err) is not cached
+
+
+def test_a_path_typo_warns_once_and_nothing_else_leaks(tmp_path, capsys) -> None:
+    """The issue's example: the path is drawn up to the typo, one warning line names the
+    file and the place, and no numpy warning reaches the terminal (a shape of lines only
+    has no area: pairing compares it by a floor, not log(0))."""
+    bad = tmp_path / "typo.svg"
+    bad.write_text('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
+                   '<path d="M10 10 L 90 10 L 9O 90 Z"/></svg>')
+    assert main(["morph", str(bad), str(SAMPLES / "star.svg"), "-o", str(tmp_path / "x.gif"), "--frames", "3"]) == 0
+    err = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
+    assert len(err) == 1 and f"{bad}: <path>: expected a number for 'L'" in err[0]

@@ -81,7 +81,10 @@ def test_exponential_use_is_bounded(monkeypatch, expanded, message) -> None:
 @pytest.mark.parametrize("d", ["M0 0LNaN 0", "M0 0Linf 5", "M0 0L1e999 0", "M ! @ #", "M0 0 L 1,,2"])
 def test_garbage_path_data_is_not_fatal(d: str) -> None:
     # as in browsers: the path renders up to the error; nothing non-finite gets in
-    doc = parse_svg(f'<svg {NS}><path d="{d}"/><rect width="1" height="1"/></svg>')
+    from vecblend import VecblendWarning
+
+    with pytest.warns(VecblendWarning, match="drawn up to there"):
+        doc = parse_svg(f'<svg {NS}><path d="{d}"/><rect width="1" height="1"/></svg>')
     assert doc.shapes[-1].bounds() == (0, 0, 1, 1)
     for s in doc.shapes:
         for c in s.contours:

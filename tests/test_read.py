@@ -198,8 +198,20 @@ def test_entities_internal_allowed() -> None:
 
 
 def test_path_with_error_renders_up_to_it() -> None:
-    s = only('<path d="M0 0L10 0L10 10L oops"/>')
+    """As browsers do, with one warning naming the element and the place."""
+    from vecblend import VecblendWarning
+
+    with pytest.warns(VecblendWarning, match=r'<path> \(id "p"\): expected a number .* position 17; drawn up to there'):
+        s = only('<path id="p" d="M0 0L10 0L10 10L oops"/>')
     assert len(s.contours[0]) == 2
+
+
+def test_the_issue_example_of_a_path_data_typo() -> None:
+    from vecblend import VecblendWarning
+
+    with pytest.warns(VecblendWarning, match="expected a number for 'L'"):
+        s = only('<path d="M10 10 L 90 10 L 9O 90 Z"/>')
+    assert len(s.contours[0]) == 1
 
 
 def test_unknown_and_foreign_elements_skipped() -> None:

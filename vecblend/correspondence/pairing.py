@@ -76,7 +76,8 @@ def shape_info(d: Drawing, shape: Shape, polys: list[NDArray[np.float64]] | None
     total = float(np.sum(sign * areas))
     weights = np.where(sign > 0, areas, 0.0)
     cen = (cents * weights[:, None]).sum(0) / weights.sum() if weights.sum() > 0 else cents.mean(0)
-    return ShapeInfo(roles, cents, areas, extents, cen, max(total, float(areas.max()) * 1e-3), _paint_colour(shape))
+    # a shape of lines only (no area at all) still has a size to compare: a tiny floor
+    return ShapeInfo(roles, cents, areas, extents, cen, max(total, float(areas.max()) * 1e-3, 1e-12), _paint_colour(shape))
 
 
 def assign(cost: NDArray[np.float64], unmatched: float) -> list[tuple[int, int]]:

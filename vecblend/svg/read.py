@@ -531,7 +531,11 @@ class _Reader:
             d = el.get("d")
             if not d:
                 return []
-            return parse_path_data(d).subpaths
+            parsed = parse_path_data(d)
+            if parsed.error is not None:
+                where = f' (id "{el.get("id")}")' if el.get("id") else ""
+                self.warn(f"<path>{where}: {parsed.error}; drawn up to there, as browsers do")
+            return parsed.subpaths
         if name == "rect":
             x, y, w, h = L("x", "x"), L("y", "y"), L("width", "x"), L("height", "y")
             if not w or not h or w <= 0 or h <= 0:
