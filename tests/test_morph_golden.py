@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pickle
 
+import numpy as np
 import pytest
 
 from vecblend.model import Drawing
@@ -42,7 +43,10 @@ def test_frames_unchanged(name: str, saved: dict, now: dict) -> None:
     assert len(old["frames"]) == len(new["frames"])
     for t, x, y in zip(golden_frames.TIMES, old["frames"], new["frames"]):
         try:
-            assert_drawings_equal(y, x, atol=ATOL)
+            # the canvas within rounding: equal ends no longer pick up float noise in between
+            assert_drawings_equal(y, x, atol=ATOL, check_size=False)
+            assert y.preserve_aspect_ratio == x.preserve_aspect_ratio
+            assert np.allclose((y.width, y.height, *y.view_box), (x.width, x.height, *x.view_box), rtol=1e-12, atol=0)
         except AssertionError as e:
             raise AssertionError(f"{name} at t={t}: {e}") from None
     for side in (0, 1):

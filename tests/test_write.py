@@ -101,3 +101,27 @@ def test_write_svg(tmp_path) -> None:
     d = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4"><rect width="1" height="1"/></svg>')
     write_svg(d, tmp_path / "x.svg")
     assert_drawings_equal(d, parse_svg((tmp_path / "x.svg").read_bytes()))
+
+
+def test_in_betweens_of_equal_sizes_carry_no_float_noise() -> None:
+    import vecblend
+
+    from .conftest import SAMPLES
+
+    m = vecblend.morph(vecblend.read_svg(SAMPLES / "heart.svg"), vecblend.read_svg(SAMPLES / "star.svg"))
+    text = vecblend.to_svg(m.at(0.3))
+    assert 'width="240"' in text and 'height="240"' in text and 'viewBox="0 0 240 240"' in text
+
+
+def test_frames_on_one_page_keep_their_gradient_ids_apart() -> None:
+    import re
+
+    import vecblend
+    from vecblend.render.animation import html_page
+
+    from .conftest import SAMPLES
+
+    m = vecblend.morph(vecblend.read_svg(SAMPLES / "heart.svg"), vecblend.read_svg(SAMPLES / "star.svg"))
+    page = html_page(m, frames=4)
+    ids = re.findall(r'id=\\"([^"\\]+)\\"', page)  # inside the page's JSON: id=\\"...\\"
+    assert ids and len(ids) == len(set(ids)), ids

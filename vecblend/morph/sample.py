@@ -301,8 +301,8 @@ class Morph:
 
     def canvas_at(self, t: float) -> dict[str, Any]:
         """The drawing's size, viewBox and aspect rule at time t."""
-        def lerp(u: float, v: float) -> float:
-            return u if t == 0 else v if t == 1 else (1 - t) * u + t * v
+        def lerp(u: float, v: float) -> float:  # equal ends stay exact (no 240.00000000000003)
+            return u if t == 0 or u == v else v if t == 1 else (1 - t) * u + t * v
 
         va, vb = self.a.view_box, self.b.view_box
         assert va is not None and vb is not None

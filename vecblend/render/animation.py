@@ -368,7 +368,7 @@ requestAnimationFrame(tick);
 def html_page(morph, *, frames: int = 30, fps: float = 30.0, pingpong: bool = True, size: int = 400) -> str:
     """A page that plays the morph and has a t slider (one SVG per frame, no dependencies)."""
     drawings = morph.frames(frames)
-    svgs = [to_svg(d) for d in drawings]
+    svgs = [to_svg(d, id_prefix=f"f{k}g") for k, d in enumerate(drawings)]  # one page: ids apart
     order = list(range(frames)) + (list(range(frames - 2, 0, -1)) if pingpong else [])
     a = drawings[0]
     w = size

@@ -92,16 +92,18 @@ def _gradient(g: LinearGradient | RadialGradient, gid: str) -> str:
 
 class Defs:
     """The gradients one document refers to, each written once under its own id
-    (``ref`` gives the ``url(#id)``; ``items`` the elements for ``<defs>``)."""
+    (``ref`` gives the ``url(#id)``; ``items`` the elements for ``<defs>``). Ids are
+    ``prefix`` and a number: documents that share a page need prefixes of their own."""
 
-    def __init__(self) -> None:
+    def __init__(self, prefix: str = "g") -> None:
+        self.prefix = prefix
         self.items: list[str] = []
         self.ids: dict[object, str] = {}
 
     def ref(self, g: LinearGradient | RadialGradient) -> str:
         key = g
         if key not in self.ids:
-            gid = f"g{len(self.ids)}"
+            gid = f"{self.prefix}{len(self.ids)}"
             self.ids[key] = gid
             self.items.append(_gradient(g, gid))
         return f"url(#{self.ids[key]})"
@@ -161,7 +163,7 @@ def shape_element(shape: Shape, defs: Defs) -> str:
     return f"<path {' '.join(attrs)}/>"
 
 
-def to_svg(drawing: Drawing) -> str:
+def to_svg(drawing: Drawing, id_prefix: str = "g") -> str:
     """The drawing as a standalone SVG document.
 
     >>> from vecblend import parse_svg
@@ -169,7 +171,7 @@ def to_svg(drawing: Drawing) -> str:
     ...                  '<rect width="2" height="2" fill="red"/></svg>'))  # doctest: +NORMALIZE_WHITESPACE
     '<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4" viewBox="0 0 4 4">\\n<path d="M0 0L2 0L2 2L0 2Z" fill="#ff0000"/>\\n</svg>\\n'
     """
-    defs = Defs()
+    defs = Defs(id_prefix)
     body: list[str] = []
     clip_defs: list[str] = []
     for close, opened, shape in drawing.layers():
