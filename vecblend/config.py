@@ -18,6 +18,9 @@ MAX_FONT_BYTES = 256 * 1024 * 1024
 MAX_DEPTH = 256
 #: Most characters that internal entity expansion may add to a document.
 MAX_ENTITY_EXPANSION = 1_000_000
+#: Largest coordinate magnitude a drawing may have (in its user space): far beyond any real
+#: drawing, small enough that areas, moments and the morph's arithmetic stay finite.
+MAX_COORDINATE = 1e100
 #: Most path segments in one document (after ``use`` expansion).
 MAX_SEGMENTS = 5_000_000
 

@@ -134,7 +134,9 @@ def _path_read(contours: tuple[Contour, ...] | list[Contour], fill_rule: str, m:
     if m is not None:
         pts = apply_affine(m, pts)
     head = struct.pack("<iiii", 5 | ((1 if fill_rule == "evenodd" else 0) << 8), len(pts), 0, nverbs)
-    data = head + pts.astype(np.float32).tobytes() + verbs
+    with np.errstate(over="ignore"):  # beyond float32: skia refuses it below, the slow path draws what it can
+        f32 = pts.astype(np.float32)
+    data = head + f32.tobytes() + verbs
     p = skia.Path()
     if p.readFromMemory(data) != len(data):
         return None

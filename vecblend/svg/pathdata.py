@@ -207,8 +207,23 @@ def arc_to_cubics(
     """Cubic segments (rows of 8 floats) approximating an SVG elliptical arc.
 
     Out-of-range radii are scaled up as F.6.6 prescribes; a zero radius makes a line;
-    identical end points make nothing.
+    identical end points make nothing. Radii so extreme against the chord that the
+    construction overflows (or gives no number) make the chord too.
     """
+    try:
+        out = _arc_to_cubics(x1, y1, rx, ry, phi_deg, large, sweep, x2, y2)
+        if all(math.isfinite(v) for row in out for v in row):
+            return out
+    except (OverflowError, ValueError, ZeroDivisionError):
+        pass
+    dx, dy = x2 - x1, y2 - y1
+    return [[x1, y1, x1 + dx / 3, y1 + dy / 3, x1 + 2 * dx / 3, y1 + 2 * dy / 3, x2, y2]]
+
+
+def _arc_to_cubics(
+    x1: float, y1: float, rx: float, ry: float, phi_deg: float, large: bool, sweep: bool, x2: float, y2: float
+) -> list[list[float]]:
+    """The construction of :func:`arc_to_cubics` (SVG 1.1 appendix F.6)."""
     if x1 == x2 and y1 == y2:
         return []
     rx, ry = abs(rx), abs(ry)

@@ -138,7 +138,8 @@ def _parse_bytes(data: bytes, source: str) -> Drawing:
             raise SVGError(f"more than {config.MAX_ELEMENTS} elements", source)
     if local_name(root.tag) != "svg":
         raise SVGError(f"root element is <{local_name(root.tag)}>, not <svg>", source)
-    return _Reader(root, source).read()
+    with np.errstate(over="ignore", invalid="ignore"):  # out-of-range values are refused by name, not warned of
+        return _Reader(root, source).read()
 
 
 # --- the walk ---------------------------------------------------------------------------
@@ -506,7 +507,10 @@ class _Reader:
         style = ctx.style
         if style.get("visibility") in ("hidden", "collapse"):
             return
-        subpaths = self.geometry(el, ctx)
+        try:
+            subpaths = self.geometry(el, ctx)
+        except ValueError:  # a contour of numbers so large that its cubics overflow
+            raise self.error(f"<{local_name(el.tag)}> has coordinates too large to represent") from None
         if not subpaths:
             return
         contours = []
@@ -516,8 +520,9 @@ class _Reader:
                 raise self.error(f"more than {config.MAX_SEGMENTS} path segments")
             with np.errstate(over="ignore", invalid="ignore"):
                 pts = apply_affine(ctx.transform, seg)
-            if not np.isfinite(pts).all():
-                raise self.error(f"<{local_name(el.tag)}> has coordinates too large to represent")
+                if not (np.abs(pts) <= config.MAX_COORDINATE).all():  # (NaN fails too)
+                    raise self.error(f"<{local_name(el.tag)}> has coordinates too large to represent "
+                                     f"(beyond {config.MAX_COORDINATE:g})")
             contours.append(Contour(pts, closed))
         paint = self.paint(el, ctx, subpaths)
         if paint is None or not paint.visible:
