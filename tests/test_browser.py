@@ -44,8 +44,11 @@ def screenshot(html: str, size: int) -> np.ndarray:
             return np.array(im.convert("RGB"))
 
 
-def test_animated_svg_matches_our_frames() -> None:
-    m = morph(read_svg(SAMPLES / "heart.svg"), read_svg(SAMPLES / "ring.svg"))
+@pytest.mark.parametrize("pair", [("heart", "ring"), ("heart", "star"), ("star", "ring")])
+def test_animated_svg_matches_our_frames(pair: tuple[str, str]) -> None:
+    """Colours, and a colour turning into a gradient (the gradient's stops and geometry
+    are what is animated: Chromium does not animate a switch between url() fills)."""
+    m = morph(read_svg(SAMPLES / f"{pair[0]}.svg"), read_svg(SAMPLES / f"{pair[1]}.svg"))
     frames, fps, size = 11, 10.0, 200
     svg = animated_svg(m, frames=frames, fps=fps, loop=False)
     duration = frames / fps

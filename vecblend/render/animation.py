@@ -25,7 +25,7 @@ import numpy as np
 
 from ..errors import OutputError
 from ..io import atomic_output, atomic_write
-from ..model import Color, Drawing
+from ..model import IDENTITY, Color, Drawing, GradientStop, LinearGradient, RadialGradient
 from ..progress import Progress
 from ..svg.write import Defs, fmt, to_svg
 from .containers import ApngWriter, GifWriter, WebpWriter, write_frames
@@ -255,6 +255,66 @@ def _colour(src) -> str | None:
     return None  # a gradient
 
 
+_GEOMETRY = {LinearGradient: ("x1", "y1", "x2", "y2"), RadialGradient: ("cx", "cy", "r", "fx", "fy", "fr")}
+
+
+def _stop_colour(stops: tuple[GradientStop, ...], x: float) -> Color:
+    """The colour a gradient's stops give at offset x (linear between stops, as SVG)."""
+    if x <= stops[0].offset:
+        return stops[0].color
+    for s0, s1 in zip(stops, stops[1:]):
+        if x <= s1.offset:
+            f = 0.0 if s1.offset == s0.offset else (x - s0.offset) / (s1.offset - s0.offset)
+            a, b = s0.color, s1.color
+            return Color(*((1 - f) * u + f * v for u, v in zip((a.r, a.g, a.b, a.a), (b.r, b.g, b.b, b.a))))
+    return stops[-1].color
+
+
+def _animated_gradient(sources: list, gid: str, key_times: str, dur: float, rep: str) -> str | None:
+    """One gradient element for a paint that is a gradient in some frames (a colour in the
+    others: a gradient of that one colour): its stops at every offset any frame uses, their
+    colours and the gradient's geometry animated frame by frame. ``None`` when the frames
+    hold gradients of different kinds (linear and radial, or different units), which no
+    one element can be."""
+    grads = [g for g in sources if isinstance(g, (LinearGradient, RadialGradient))]
+    kinds = {(type(g), g.units) for g in grads}
+    if len(kinds) != 1:
+        return None
+    (kind, units), = kinds
+    # a colour frame takes the geometry of the nearest gradient frame
+    shaped = _fill_gaps([g if isinstance(g, (LinearGradient, RadialGradient)) else None for g in sources])
+    offsets = sorted({s.offset for g in grads for s in g.stops})
+    colours = [[src if isinstance(src, Color) else _stop_colour(src.stops, x) for x in offsets] for src in sources]
+
+    def anim(attr: str, values: list[str]) -> str:
+        if len(set(values)) == 1:
+            return ""
+        return f'<animate attributeName="{attr}" values="{";".join(values)}" keyTimes="{key_times}" dur="{fmt(dur)}s" {rep}/>'
+
+    first = shaped[0]
+    attrs = [f'id="{gid}"']
+    if units != "objectBoundingBox":
+        attrs.append('gradientUnits="userSpaceOnUse"')
+    if first.transform != IDENTITY:  # SMIL cannot animate a matrix: the first frame's
+        attrs.append(f'gradientTransform="matrix({" ".join(fmt(v) for v in first.transform)})"')
+    if first.spread != "pad":
+        attrs.append(f'spreadMethod="{first.spread}"')
+    moves = []
+    for name in _GEOMETRY[kind]:
+        vals = [fmt(round(getattr(g, name), 6)) for g in shaped]
+        attrs.append(f'{name}="{vals[0]}"')
+        moves.append(anim(name, vals))
+    stops = []
+    for j, x in enumerate(offsets):
+        cs = [row[j] for row in colours]
+        hexes = [c.to_hex() for c in cs]
+        alphas = [fmt(round(c.a, 4)) for c in cs]
+        stops.append(f'<stop offset="{fmt(x)}" stop-color="{hexes[0]}" stop-opacity="{alphas[0]}">'
+                     f'{anim("stop-color", hexes)}{anim("stop-opacity", alphas)}</stop>')
+    tag = "linearGradient" if kind is LinearGradient else "radialGradient"
+    return f"<{tag} {' '.join(attrs)}>{''.join(moves)}{''.join(stops)}</{tag}>"
+
+
 def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = True, pingpong: bool = False) -> str:
     """One self-contained SVG that plays the morph with SMIL ``<animate>``."""
     seq = _times(frames, pingpong)
@@ -282,6 +342,7 @@ def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = Tru
                     f' dur="{fmt(dur)}s"{mode} {rep}/>'
                 )
 
+        starts: dict[str, str] = {}
         for name, get, op in (("fill", lambda p: p.fill, lambda p: p.fill_opacity), ("stroke", lambda p: p.stroke, lambda p: p.stroke_opacity)):
             sources = [get(p) for p in paints]
             if all(src is None for src in sources):
@@ -292,16 +353,21 @@ def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = Tru
             cols = [_colour(src) for src in filled]
             if all(c is not None for c in cols):
                 animate(name, cols)  # type: ignore[arg-type]
-            else:  # gradients: shown as they are at each end, switching half way
-                refs = [defs.ref(src) if _colour(src) is None else _colour(src) for src in filled]
-                animate(name, refs, discrete=True)  # type: ignore[arg-type]
+            else:
+                grad = _animated_gradient(filled, f"a{k}{name[0]}", key_times, dur, rep)
+                if grad is not None:  # one gradient whose stops and geometry move (browsers animate those)
+                    defs.items.append(grad)
+                    starts[name] = f"url(#a{k}{name[0]})"
+                else:  # linear <-> radial: each end's own, switching half way
+                    refs = [defs.ref(src) if _colour(src) is None else _colour(src) for src in filled]
+                    animate(name, refs, discrete=True)  # type: ignore[arg-type]
             animate(f"{name}-opacity", [fmt(round(op(p) if get(p) is not None else 0.0, 4)) for p in paints])
         animate("stroke-width", [fmt(round(p.stroke_width, 4)) for p in paints])
         animate("opacity", [fmt(round(p.opacity, 4)) for p in paints])
         animate("fill-rule", [p.fill_rule for p in paints], discrete=True)
         p0 = paints[0]
-        f0 = _colour(p0.fill) or defs.ref(p0.fill)
-        s0 = _colour(p0.stroke) or defs.ref(p0.stroke)
+        f0 = starts.get("fill") or _colour(p0.fill) or defs.ref(p0.fill)
+        s0 = starts.get("stroke") or _colour(p0.stroke) or defs.ref(p0.stroke)
         fo0 = p0.fill_opacity if p0.fill is not None else 0.0
         so0 = p0.stroke_opacity if p0.stroke is not None else 0.0
         attrs = (
