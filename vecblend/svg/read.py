@@ -60,6 +60,53 @@ XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
 _ENTITY_DECL = re.compile(rb"<!ENTITY\s+(%\s+)?([^\s>]+)\s+(\"[^\"]*\"|'[^']*'|[^>]*)>", re.S)
 _SHAPES = frozenset({"path", "rect", "circle", "ellipse", "line", "polyline", "polygon"})
 _CONTAINERS = frozenset({"g", "a", "switch"})
+_MARKABLE = frozenset({"path", "line", "polyline", "polygon"})
+
+
+def _marker_ref(value: str) -> str | None:
+    """The id in ``url(#id)``, or None."""
+    v = value.strip()
+    if not v.startswith("url(") or not v.endswith(")"):
+        return None
+    ref = v[4:-1].strip().strip("'\"")
+    return ref[1:] if ref.startswith("#") else None
+
+
+def _direction(d: np.ndarray) -> float | None:
+    """The angle of the first non-zero vector among ``d``'s rows, or None."""
+    for v in d:
+        if v[0] != 0 or v[1] != 0:
+            return math.atan2(float(v[1]), float(v[0]))
+    return None
+
+
+def _bisect(a: float | None, b: float | None) -> float:
+    if a is None:
+        return b or 0.0
+    if b is None:
+        return a
+    d = (b - a + math.pi) % (2 * math.pi) - math.pi
+    return a + d / 2
+
+
+def _vertices(subpaths: list[tuple[np.ndarray, bool]]) -> list[tuple[float, float, float]]:
+    """Every vertex of a path, in order, with the marker direction there (SVG 2 13.7.4):
+    the bisector of the incoming and outgoing directions; a subpath's open ends use the one
+    direction they have; a closed subpath's start and end use its closing and first
+    segments."""
+    out = []
+    for seg, closed in subpaths:
+        if not len(seg):
+            continue
+        starts = [_direction(s[1:] - s[0]) for s in seg]
+        ends = [_direction(s[3] - s[2::-1]) for s in seg]
+        first = _bisect(ends[-1], starts[0]) if closed else (starts[0] if starts[0] is not None else ends[0] or 0.0)
+        out.append((float(seg[0, 0, 0]), float(seg[0, 0, 1]), first))
+        for i in range(1, len(seg)):
+            out.append((float(seg[i, 0, 0]), float(seg[i, 0, 1]), _bisect(ends[i - 1], starts[i])))
+        last = first if closed else (ends[-1] if ends[-1] is not None else starts[-1] or 0.0)
+        out.append((float(seg[-1, 3, 0]), float(seg[-1, 3, 1]), last))
+    return out
 
 
 # --- loading and XML safety -------------------------------------------------------------
@@ -153,6 +200,7 @@ class _Ctx:
     groups: tuple[int, ...] = ()
     uses: frozenset[str] = frozenset()
     depth: int = 0
+    in_marker: bool = False  # marker content draws no markers of its own
 
 
 @dataclass
@@ -317,7 +365,7 @@ class _Reader:
         local = self.element_transform(el, style, ctx)
         if local is None:
             return
-        sub = _Ctx(compose(ctx.transform, local), style, ctx.viewport, ctx.groups, ctx.uses, ctx.depth + 1)
+        sub = _Ctx(compose(ctx.transform, local), style, ctx.viewport, ctx.groups, ctx.uses, ctx.depth + 1, ctx.in_marker)
         clip = self.clip_path(el, sub.transform)
         if clip is not None:
             if not clip:
@@ -416,7 +464,7 @@ class _Reader:
         if self.specified.get(el, {}).get("overflow", "hidden") not in ("visible", "auto"):
             rect = np.array([(x, y), (x + w, y), (x + w, y + h), (x, y + h)])
             clip = (Contour.polygon(apply_affine(sub.transform, rect)),)
-        sub = _Ctx(compose(sub.transform, inner), sub.style, vp, sub.groups, sub.uses, sub.depth)
+        sub = _Ctx(compose(sub.transform, inner), sub.style, vp, sub.groups, sub.uses, sub.depth, sub.in_marker)
         return sub, clip
 
     def clip_path(self, el: ET.Element, transform: Affine) -> tuple[Contour, ...] | None:
@@ -464,7 +512,8 @@ class _Reader:
         y = self.length(el, "y", ctx, "y") or 0.0
         opacity = _unit_float(ctx.style.get("opacity"), 1.0)
         uses = ctx.uses | {ref}
-        sub = _Ctx(compose(ctx.transform, (1.0, 0.0, 0.0, 1.0, x, y)), ctx.style, ctx.viewport, ctx.groups, uses, ctx.depth + 1)
+        sub = _Ctx(compose(ctx.transform, (1.0, 0.0, 0.0, 1.0, x, y)), ctx.style, ctx.viewport, ctx.groups, uses,
+                   ctx.depth + 1, ctx.in_marker)
         if opacity < 1.0:
             if opacity <= 0:
                 return
@@ -489,7 +538,8 @@ class _Reader:
             local = self.element_transform(target, style, sub) if tname == "svg" else IDENTITY
             if local is None:
                 return
-            inner = _Ctx(compose(sub.transform, local), style, sub.viewport, sub.groups, sub.uses, sub.depth + 1)
+            inner = _Ctx(compose(sub.transform, local), style, sub.viewport, sub.groups, sub.uses, sub.depth + 1,
+                         sub.in_marker)
             placed, clip = self.viewport(target, inner, sub, style, tname, size=size)
             if placed is None:
                 return
@@ -525,9 +575,74 @@ class _Reader:
                                      f"(beyond {config.MAX_COORDINATE:g})")
             contours.append(Contour(pts, closed))
         paint = self.paint(el, ctx, subpaths)
-        if paint is None or not paint.visible:
+        if paint is not None and paint.visible:
+            self.shapes.append(Shape(tuple(contours), paint, ctx.transform, ctx.groups, el.get("id")))
+        if local_name(el.tag) in _MARKABLE and not ctx.in_marker:
+            self.markers(el, ctx, subpaths)
+
+    # -- markers (SVG 1.1 11.6, SVG 2 13.7) ------------------------------------------------
+
+    def markers(self, el: ET.Element, ctx: _Ctx, subpaths: list[tuple[np.ndarray, bool]]) -> None:
+        """Draw the element's marker-start, -mid and -end at its vertices, after it."""
+        style = ctx.style
+        refs = {k: _marker_ref(style.get(f"marker-{k}", "none")) for k in ("start", "mid", "end")}
+        if not any(refs.values()):
             return
-        self.shapes.append(Shape(tuple(contours), paint, ctx.transform, ctx.groups, el.get("id")))
+        places = _vertices(subpaths)
+        if not places:
+            return
+        width = parse_length(style.get("stroke-width"), reference=math.hypot(*ctx.viewport) / math.sqrt(2),
+                             font_size=self.font_size(style), default=1.0)
+        width = 1.0 if width is None or width < 0 else width
+        for k, (x, y, angle) in enumerate(places):
+            which = "start" if k == 0 else "end" if k == len(places) - 1 else "mid"
+            ref = refs[which]
+            target = self.ids.get(ref) if ref else None
+            if target is None or local_name(target.tag) != "marker":
+                continue
+            self.marker(target, ctx, (x, y), angle, width, which == "start")
+
+    def marker(self, m: ET.Element, ctx: _Ctx, at: tuple[float, float], angle: float, stroke_width: float,
+               start: bool) -> None:
+        style = dict(PROPERTIES)
+        chain = []
+        p: ET.Element | None = m
+        while p is not None:
+            chain.append(p)
+            p = self.parent.get(p)
+        for anc in reversed(chain):  # marker content inherits from the marker's own ancestors
+            style = self.computed(anc, style)
+        outer = _Ctx(ctx.transform, style, ctx.viewport, ctx.groups, ctx.uses, ctx.depth + 1, in_marker=True)
+        mw = self.length(m, "markerWidth", outer, "x", default=3.0)
+        mh = self.length(m, "markerHeight", outer, "y", default=3.0)
+        if mw is None or mh is None or mw <= 0 or mh <= 0:
+            return
+        orient = (m.get("orient") or "0").strip()
+        if orient == "auto":
+            turn = angle
+        elif orient == "auto-start-reverse":
+            turn = angle + (math.pi if start else 0.0)
+        else:
+            try:
+                turn = math.radians(float(orient.removesuffix("deg")))
+            except ValueError:
+                turn = 0.0
+        scale = 1.0 if m.get("markerUnits") == "userSpaceOnUse" else stroke_width
+        vb = parse_view_box(m.get("viewBox"))
+        inner = viewbox_transform(vb, 0, 0, mw, mh, m.get("preserveAspectRatio")) if vb is not None else IDENTITY
+        rx = self.length(m, "refX", outer, "x") or 0.0
+        ry = self.length(m, "refY", outer, "y") or 0.0
+        ref = apply_affine(inner, np.array([rx, ry]))
+        c, s = math.cos(turn), math.sin(turn)
+        place = compose(ctx.transform, (c * scale, s * scale, -s * scale, c * scale, at[0], at[1]))
+        place = compose(place, (1.0, 0.0, 0.0, 1.0, -float(ref[0]), -float(ref[1])))
+        groups = ctx.groups
+        if self.specified.get(m, {}).get("overflow", "hidden") not in ("visible", "auto"):
+            rect = np.array([(0.0, 0.0), (mw, 0.0), (mw, mh), (0.0, mh)])
+            groups = self.new_group(groups, 1.0, (Contour.polygon(apply_affine(place, rect)),))
+        content = _Ctx(compose(place, inner), style, (vb[2], vb[3]) if vb is not None else (mw, mh), groups,
+                       ctx.uses, ctx.depth + 1, in_marker=True)
+        self.children(m, content)
 
     def geometry(self, el: ET.Element, ctx: _Ctx) -> list[tuple[np.ndarray, bool]]:
         name = local_name(el.tag)

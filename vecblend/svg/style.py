@@ -47,6 +47,10 @@ PROPERTIES: dict[str, str] = {
     "transform": "",
     "transform-origin": "0 0",
     "transform-box": "view-box",
+    "marker-start": "none",
+    "marker-mid": "none",
+    "marker-end": "none",
+    "marker": "",  # the shorthand: sets the three above
 }
 INHERITED = frozenset(
     {
@@ -64,6 +68,9 @@ INHERITED = frozenset(
         "color",
         "visibility",
         "font-size",
+        "marker-start",
+        "marker-mid",
+        "marker-end",
     }
 )
 # Properties that exist only as CSS (no presentation attribute of that name on the element)
@@ -153,5 +160,11 @@ def specified_styles(root: ET.Element) -> dict[ET.Element, dict[str, str]]:
         if not ranked:
             continue
         ranked.sort(key=lambda r: r[0])  # stable: source order breaks ties
-        result[el] = {name: value for _k, name, value in ranked}
+        values: dict[str, str] = {}
+        for _k, name, value in ranked:
+            if name == "marker":  # the shorthand, in its place in the cascade
+                values.update({"marker-start": value, "marker-mid": value, "marker-end": value})
+            else:
+                values[name] = value
+        result[el] = values
     return result
