@@ -200,12 +200,9 @@ def _shader(src: LinearGradient | RadialGradient, bbox: Any, to_canvas: Affine, 
         return skia.GradientShader.MakeLinear(
             [skia.Point(src.x1, src.y1), skia.Point(src.x2, src.y2)], colors, pos, mode, 0, local
         )
+    # SVG 2: a focal circle outside the end circle makes a cone, the rest left unpainted
+    # (what skia's two-point conical gradient draws; SVG 1.1 moved the focus onto the edge)
     fx, fy, fr = src.fx, src.fy, src.fr
-    # SVG 1.1: a focal point outside the end circle is moved onto it
-    d = math.hypot(fx - src.cx, fy - src.cy)
-    if d > src.r * 0.999:
-        k = src.r * 0.999 / d
-        fx, fy = src.cx + (fx - src.cx) * k, src.cy + (fy - src.cy) * k
     return skia.GradientShader.MakeTwoPointConical(
         skia.Point(fx, fy), fr, skia.Point(src.cx, src.cy), src.r, colors, pos, mode, 0, local
     )

@@ -48,6 +48,7 @@ from ..model import (
     Shape,
     apply_affine,
     compose,
+    invert,
 )
 from .pathdata import arc_to_cubics, parse_path_data
 from .style import INHERITED, PROPERTIES, local_name, specified_styles
@@ -320,9 +321,18 @@ class _Reader:
             height = vb[3] if vb else 100.0 if root.get("height") is None else None
         if width is None or height is None:
             raise self.error("the root <svg> has a zero or negative width or height")
+        if vb is not None and (root.get("width") is None) != (root.get("height") is None):
+            # one side given: the other keeps the viewBox's aspect ratio (SVG 2, CSS sizing)
+            if root.get("height") is None:
+                height = width * vb[3] / vb[2]
+            else:
+                width = height * vb[2] / vb[3]
         view_box = vb or (0.0, 0.0, width, height)
         ctx = _Ctx(IDENTITY, style, (view_box[2], view_box[3]))
-        if style.get("display") != "none":
+        opacity = _unit_float(style.get("opacity"), 1.0)
+        if opacity < 1.0:  # the root's own opacity: the whole picture as one layer
+            ctx.groups = self.new_group((), opacity, None)
+        if style.get("display") != "none" and opacity > 0.0:
             self.children(root, ctx)
         return Drawing(
             shapes=tuple(self.shapes),
@@ -832,6 +842,8 @@ class _Reader:
             return stops[0].color
         units = "userSpaceOnUse" if attr("gradientUnits") == "userSpaceOnUse" else "objectBoundingBox"
         t = parse_transform(attr("gradientTransform")) or IDENTITY
+        if invert(t) is None:  # a singular gradientTransform is ignored, as resvg and browsers do
+            t = IDENTITY
         origin = attr("transform-origin")
         if origin and t != IDENTITY:
             nums = parse_number_list(origin)
