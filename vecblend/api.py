@@ -146,8 +146,9 @@ def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", e
 
 def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None, paint_ease=None, frames=30,
                 size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
-                progress=False, features=None, warp_ease=None) -> str:
-    """Morph two SVG files and write the animation; returns the kind of output written."""
+                progress=False, features=None, warp_ease=None, threads=None) -> str:
+    """Morph two SVG files and write the animation; returns the kind of output written.
+    ``threads``: how many threads compress frames (default: one a core)."""
     from .progress import Progress
     from .render.animation import output_kind, write_animation
 
@@ -157,7 +158,7 @@ def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None,
         m = _morph(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
         bar.advance()
         return write_animation(m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop, pingpong=pingpong,
-                               background=background, frame_format=frame_format, progress=bar)
+                               background=background, frame_format=frame_format, progress=bar, threads=threads)
 
 
 def _lattice(path, d: Drawing):

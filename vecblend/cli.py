@@ -86,6 +86,17 @@ def _parser() -> argparse.ArgumentParser:
     mo.add_argument("--pingpong", action="store_true", help="play forwards then backwards")
     mo.add_argument("--format", choices=["svg", "png"], default="svg", help="frame files in a folder (default svg)")
     mo.add_argument("--background", metavar="COLOUR", help="background colour (GIF and video default to white)")
+    bt = sub.add_parser(
+        "batch", help="many morphs on a Dask cluster (local by default)",
+        description="Run the morphs of JOBS (one JSON object a line: {\"a\": ..., \"b\": ..., \"out\": ...} and any "
+                    "option of 'vecblend morph' by its long name) on Dask, writing OUTDIR/manifest.jsonl as jobs finish.",
+    )
+    bt.add_argument("jobs", metavar="JOBS.jsonl")
+    bt.add_argument("-o", "--output", metavar="OUTDIR", required=True)
+    bt.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, e.g. tcp://host:8786 "
+                                                         "(default: a local cluster)")
+    bt.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: one a core)")
+    bt.add_argument("--resume", action="store_true", help="skip jobs the manifest says are done")
     w = sub.add_parser(
         "warp",
         help="warp an SVG file (features, taper, twist, bend or a lattice)",
@@ -143,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
 COMPILING = "vecblend: compiling the correspondence kernels, once per install (a few seconds)..."
 
 
-def _run(args: argparse.Namespace) -> None:
+def _run(args: argparse.Namespace) -> int | None:
     from . import api
 
     if args.command in ("frame", "morph") and not api.kernels_cached():
@@ -160,6 +171,16 @@ def _run(args: argparse.Namespace) -> None:
         api.warp_file(args.input, args.output, features=args.features, taper=args.taper, twist=args.twist,
                       bend=args.bend, lattice=args.lattice, tolerance=args.tolerance,
                       scale_strokes=args.scale_strokes, size=api.parse_size(args.size), background=args.background)
+    elif args.command == "batch":
+        from .batch import run_file
+
+        records = run_file(args.jobs, args.output, scheduler=args.scheduler, workers=args.workers, resume=args.resume,
+                           progress=sys.stderr.isatty())
+        failed = [r for r in records if r.status != "ok"]
+        for r in failed:
+            print(f"vecblend: error: {r.error}", file=sys.stderr)
+        print(f"{len(records) - len(failed)} ok, {len(failed)} failed", file=sys.stderr)
+        return 1 if failed else 0
     elif args.command == "morph":
         kind = api.morph_files(
             args.a, args.b, args.output, method=args.method, path=args.path, ease=args.ease,
@@ -168,6 +189,7 @@ def _run(args: argparse.Namespace) -> None:
             progress=sys.stderr.isatty(), features=args.features, warp_ease=args.warp_ease,
         )
         print(f"wrote {args.output} ({kind})", file=sys.stderr)
+    return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

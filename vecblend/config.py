@@ -21,6 +21,8 @@ MAX_ENTITY_EXPANSION = 1_000_000
 #: Largest coordinate magnitude a drawing may have (in its user space): far beyond any real
 #: drawing, small enough that areas, moments and the morph's arithmetic stay finite.
 MAX_COORDINATE = 1e100
+#: How long ``vecblend batch --scheduler`` tries to reach the scheduler before it gives up.
+BATCH_CONNECT_SECONDS = 10
 #: Most path segments in one document (after ``use`` expansion).
 MAX_SEGMENTS = 5_000_000
 

@@ -78,13 +78,15 @@ def write_animation(
     background: str | None = None,
     frame_format: str = "svg",
     progress: bool | Progress = False,
+    threads: int | None = None,
 ) -> str:
     """Write a morph to ``path``; the output type comes from its extension (no extension:
     a folder of numbered frames, SVG or PNG). Returns the kind written.
 
     Frames are sampled, rendered and encoded one at a time, so memory does not grow with
     their number. ``progress``: show a bar (or advance the caller's
-    :class:`~vecblend.progress.Progress`, one step a frame and one to finish)."""
+    :class:`~vecblend.progress.Progress`, one step a frame and one to finish). ``threads``
+    compress frames (default: one a core)."""
     if frames < 2:
         raise ValueError(f"frames must be at least 2, got {frames}")
     if fps <= 0:
@@ -125,7 +127,7 @@ def write_animation(
                     writer.add(a)
                     bar.advance()
             else:
-                write_frames(writer, rasters, workers=os.cpu_count() or 1, done=bar.advance)
+                write_frames(writer, rasters, workers=threads or os.cpu_count() or 1, done=bar.advance)
             bar.stage("encoding")
             writer.close()
             bar.advance()

@@ -1,0 +1,151 @@
+"""Batch work on real Dask: a LocalCluster of worker processes, and a scheduler with two
+workers started as separate processes (one killed half-way)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from vecblend.batch import Job, JobError, read_jobs, run, run_file
+from vecblend.batch.manifest import read_manifest
+from vecblend.cli import main
+
+from .conftest import SAMPLES
+
+pytest.importorskip("distributed")
+# distributed leaves probing sockets to the garbage collector: not ours to fix
+pytestmark = pytest.mark.filterwarnings("ignore::ResourceWarning", "ignore::pytest.PytestUnraisableExceptionWarning")
+
+
+def _jobs(tmp_path: Path, lines: list[object]) -> Path:
+    for name in ("heart", "star", "ring"):
+        shutil.copy(SAMPLES / f"{name}.svg", tmp_path / f"{name}.svg")
+    p = tmp_path / "jobs.jsonl"
+    p.write_text("\n".join(x if isinstance(x, str) else json.dumps(x) for x in lines) + "\n")
+    return p
+
+
+def test_reading_jobs(tmp_path) -> None:
+    p = _jobs(tmp_path, [{"a": "heart.svg", "b": "star.svg", "out": "x.gif", "frames": 5, "paint-ease": "template"},
+                         "not json", {"a": "heart.svg", "out": "y.gif"}, {"a": "a", "b": "b", "out": "../up.gif"},
+                         {"a": "a", "b": "b", "out": "z.gif", "frames": "5"}, "", {"a": "a", "b": "b", "out": "w.gif", "oops": 1}])
+    jobs = read_jobs(p)
+    assert isinstance(jobs[0], Job) and jobs[0].a == str(tmp_path / "heart.svg") and jobs[0].options == {
+        "frames": 5, "paint_ease": "template"}
+    errors = [j for j in jobs if isinstance(j, JobError)]
+    assert [e.line for e in errors] == [2, 3, 4, 5, 7]  # the blank line 6 is no job
+    assert str(errors[0]).startswith(f"{p}: line 2: not JSON")
+    assert "'b'" in errors[1].message and "inside the output folder" in errors[2].message
+    assert "wrong type" in errors[3].message and "unknown option 'oops'" in errors[4].message
+
+
+@pytest.fixture(scope="module")
+def client():
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
+        with Client(cluster) as c:
+            yield c
+
+
+def test_a_batch_on_a_local_cluster(tmp_path, client) -> None:
+    p = _jobs(tmp_path, [{"a": "heart.svg", "b": "star.svg", "out": "hs.gif", "frames": 4, "size": 48},
+                         {"a": "ring.svg", "b": "heart.svg", "out": "sub/rh.webp", "frames": 3, "size": "40x30"},
+                         {"a": "missing.svg", "b": "star.svg", "out": "m.gif"}, "[1, 2]"])
+    out = tmp_path / "out"
+    records = run_file(p, out, client=client)
+    assert [(r.line, r.status) for r in records] == [(1, "ok"), (2, "ok"), (3, "error"), (4, "error")]
+    assert records[2].error == f"{tmp_path / 'missing.svg'}: no such file"
+    assert (out / "hs.gif").stat().st_size > 0 and (out / "sub" / "rh.webp").stat().st_size > 0
+    assert not list(out.rglob(".vecblend-*")) and not (out / "m.gif").exists()
+    assert sorted(r.line for r in read_manifest(out)) == [1, 2, 3, 4]
+    # resuming runs only what is not done (the two errors again)
+    again = run_file(p, out, client=client, resume=True)
+    assert [r.status for r in again] == ["ok", "ok", "error", "error"]
+    assert len(read_manifest(out)) == 6
+    # a changed job line is a new job
+    lines = p.read_text().splitlines()
+    lines[0] = lines[0].replace('"frames": 4', '"frames": 5')
+    p.write_text("\n".join(lines) + "\n")
+    run_file(p, out, client=client, resume=True)
+    assert [r.line for r in read_manifest(out)].count(1) == 2
+
+
+def test_the_command(tmp_path, capsys) -> None:
+    p = _jobs(tmp_path, [{"a": "heart.svg", "b": "star.svg", "out": "hs.png", "frames": 3, "size": 32}, "oops"])
+    assert main(["batch", str(p), "-o", str(tmp_path / "out"), "--workers", "1"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1] == "1 ok, 1 failed" and err[0].startswith("vecblend: error: ") and "line 2: not JSON" in err[0]
+
+
+def test_an_unreachable_scheduler_is_one_line(tmp_path, capsys, monkeypatch) -> None:
+    from vecblend import config
+
+    monkeypatch.setattr(config, "BATCH_CONNECT_SECONDS", 2)
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]  # nothing listens there once closed
+    p = _jobs(tmp_path, [{"a": "heart.svg", "b": "star.svg", "out": "hs.gif", "frames": 3}])
+    t0 = time.monotonic()
+    assert main(["batch", str(p), "-o", str(tmp_path / "out"), "--scheduler", f"tcp://127.0.0.1:{port}"]) == 1
+    assert time.monotonic() - t0 < 30
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "cannot reach the Dask scheduler" in err[0]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_a_real_scheduler_and_workers_and_one_dies(tmp_path) -> None:
+    """`dask scheduler` and two `dask worker` processes; one worker is killed half-way: its
+    jobs go to the other, every job ends ok or as a clear error, no file is half-written."""
+    dask = shutil.which("dask") or str(Path(sys.executable).parent / "dask")
+    port = _free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    env = dict(os.environ, DASK_DISTRIBUTED__WORKER__DAEMON="False")
+    procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)]
+    try:
+        for _ in range(2):
+            procs.append(subprocess.Popen([dask, "worker", address, "--nthreads", "1", "--nworkers", "1",
+                                           "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                          env=env))
+        from distributed import Client
+
+        with Client(address, timeout="30s") as c:
+            c.wait_for_workers(2, timeout=60)
+            jobs = [{"a": "heart.svg", "b": "star.svg", "out": f"j{k}.gif", "frames": 40, "size": 160} for k in range(8)]
+            p = _jobs(tmp_path, jobs)
+            out = tmp_path / "out"
+            result: dict[str, object] = {}
+            t = threading.Thread(target=lambda: result.update(records=run(read_jobs(p), out, client=c)))
+            t.start()
+            deadline = time.monotonic() + 120
+            while not read_manifest(out) and time.monotonic() < deadline:
+                time.sleep(0.1)
+            procs[1].kill()  # a worker dies half-way
+            t.join(timeout=300)
+            records = result["records"]
+        assert len(records) == 8  # type: ignore[arg-type]
+        for r in records:  # type: ignore[attr-defined]
+            assert r.status == "ok" or (r.error and "died" in r.error), r
+            if r.status == "ok":
+                assert (out / r.out).stat().st_size > 0
+        assert not list(out.rglob(".vecblend-*"))
+        assert sum(r.status == "ok" for r in records) >= 6  # type: ignore[attr-defined]
+    finally:
+        for pr in procs:
+            pr.kill()
+            pr.wait(timeout=30)

@@ -1,0 +1,160 @@
+"""Running jobs on Dask: a local cluster of worker processes by default, or any running
+cluster by its scheduler's address. Each job is one task; its output is written by the
+worker under a temporary name and renamed (never half-written); the manifest is written
+here, a record as each job finishes. A job whose worker dies is given to another worker up
+to Dask's ``distributed.scheduler.allowed-failures`` times, then ends as an error."""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from typing import Any, Sequence
+
+from ..errors import VecblendError
+from .jobs import Job, JobError, read_jobs
+from .manifest import MANIFEST, Record, append, read_manifest
+
+__all__ = ["run", "run_file", "run_job"]
+
+
+def run_job(job: Job, outdir: str) -> Record:
+    """Make one job's output (on a worker): ``vecblend morph`` with the job's options,
+    one thread inside (the cluster is the parallelism)."""
+    from .. import config
+    from ..api import morph_files, parse_size
+
+    config.THREADED_ENTRIES = 10**18  # the correspondence's own threads off: one core a task
+    t0 = time.perf_counter()
+    out = os.path.join(outdir, job.out)
+    opts = dict(job.options)
+    try:
+        size = opts.pop("size", None)
+        frame_format = opts.pop("format", "svg")
+        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+        morph_files(job.a, job.b, out, size=parse_size(str(size)) if size is not None else None,
+                    frame_format=frame_format, threads=1, **opts)
+        return Record(job.line, job.out, "ok", None, time.perf_counter() - t0, job.text)
+    except (VecblendError, ValueError, OSError) as e:
+        return Record(job.line, job.out, "error", str(e), time.perf_counter() - t0, job.text)
+
+
+def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
+    """A Dask client, and the local cluster made for it (None when connecting to one)."""
+    from distributed import Client, LocalCluster
+
+    from .. import config
+
+    if scheduler is not None:
+        try:
+            return Client(scheduler, timeout=f"{config.BATCH_CONNECT_SECONDS}s"), None
+        except (OSError, TimeoutError) as e:
+            raise VecblendError(f"cannot reach the Dask scheduler ({type(e).__name__}: {e})", scheduler) from None
+    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                           dashboard_address=":0")
+    return Client(cluster), cluster
+
+
+def run(jobs: Sequence[Job | JobError], outdir: str | os.PathLike[str], *, client: Any = None,
+        scheduler: str | None = None, workers: int | None = None, resume: bool = False,
+        progress: bool = False) -> list[Record]:
+    """Run ``jobs`` (from :func:`~vecblend.batch.jobs.read_jobs`) into ``outdir`` on Dask and
+    return a record per job, in line order.
+
+    ``client``: a ``distributed.Client`` of yours; else ``scheduler`` (an address such as
+    ``tcp://host:8786``: inputs and ``outdir`` must then be on storage the workers share);
+    else a ``LocalCluster`` of ``workers`` processes (default: one a core). ``resume``:
+    jobs whose output exists and whose last manifest record, for the same job line, says
+    ok are not run again (their old record is returned). Every finished job is appended to
+    ``outdir/manifest.jsonl`` as it finishes."""
+    outdir = os.path.abspath(os.fspath(outdir))
+    try:
+        os.makedirs(outdir, exist_ok=True)
+    except OSError as e:
+        raise VecblendError(f"cannot make the output folder: {e.strerror or e}", outdir) from None
+    done: dict[str, Record] = {}
+    if resume:
+        for r in read_manifest(outdir):
+            done[r.job] = r  # the last record of a job line wins
+    results: dict[int, Record] = {}
+    todo: list[Job] = []
+    for j in jobs:
+        if isinstance(j, JobError):
+            results[j.line] = Record(j.line, "", "error", str(j), 0.0, j.text)
+            continue
+        old = done.get(j.text)
+        if old is not None and old.status == "ok" and os.path.exists(os.path.join(outdir, j.out)):
+            results[j.line] = old
+            continue
+        todo.append(j)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(todo), desc="jobs", unit="job", file=sys.stderr, leave=False)
+    with open(os.path.join(outdir, MANIFEST), "a", encoding="utf-8") as manifest:
+        for j in jobs:
+            if isinstance(j, JobError):
+                append(manifest, results[j.line])
+        if todo:
+            own = client is None
+            cluster = None
+            if own:
+                client, cluster = _client(scheduler, workers)
+            started = time.time()
+            try:
+                _gather(client, todo, outdir, results, manifest, bar)
+            finally:
+                if own:
+                    client.close()
+                    if cluster is not None:
+                        cluster.close()
+                _remove_orphans(outdir, todo, started)
+    if bar is not None:
+        bar.close()
+    return [results[k] for k in sorted(results)]
+
+
+def _gather(client: Any, todo: list[Job], outdir: str, results: dict[int, Record], manifest: Any, bar: Any) -> None:
+    from distributed import as_completed
+
+    futures = client.map(run_job, todo, outdir=outdir, pure=False)
+    job_of = {f.key: j for f, j in zip(futures, todo)}
+    for fut in as_completed(futures):
+        j = job_of[fut.key]
+        try:
+            rec = fut.result()
+        except Exception as e:  # noqa: BLE001 - a worker that died, or Dask itself: this job fails, not the batch
+            name = type(e).__name__
+            why = "its workers died, too many times" if name == "KilledWorker" else f"{name}: {e}"
+            rec = Record(j.line, j.out, "error", f"{j.a}: {why}", 0.0, j.text)
+        results[j.line] = rec
+        append(manifest, rec)
+        fut.release()
+        if bar is not None:
+            bar.update(1)
+
+
+def _remove_orphans(outdir: str, jobs: list[Job], since: float) -> None:
+    """The temporary files of outputs whose worker was killed mid-write (every job has
+    ended, so nothing writes them any more); made during this run, in the jobs' folders."""
+    import shutil
+
+    folders = {os.path.dirname(os.path.join(outdir, j.out)) for j in jobs}
+    for folder in folders:
+        try:
+            names = os.listdir(folder)
+        except OSError:
+            continue
+        for name in names:
+            path = os.path.join(folder, name)
+            try:
+                if name.startswith(".vecblend-") and os.path.getmtime(path) >= since - 1:
+                    shutil.rmtree(path) if os.path.isdir(path) else os.unlink(path)
+            except OSError:
+                pass
+
+
+def run_file(jobs_file: str | os.PathLike[str], outdir: str | os.PathLike[str], **kw: Any) -> list[Record]:
+    """:func:`run` of the jobs of a JOBS file."""
+    return run(read_jobs(jobs_file), outdir, **kw)
