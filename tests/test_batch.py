@@ -50,9 +50,11 @@ def test_reading_jobs(tmp_path) -> None:
 
 @pytest.fixture(scope="module")
 def client():
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
+    from vecblend.batch.run import local_cluster
+
+    with local_cluster(2) as cluster:
         with Client(cluster) as c:
             yield c
 

@@ -15,7 +15,7 @@ from ..errors import VecblendError
 from .jobs import Job, JobError, read_jobs
 from .manifest import MANIFEST, Record, append, read_manifest
 
-__all__ = ["run", "run_file", "run_job"]
+__all__ = ["run", "run_file", "run_job", "local_cluster", "WORKER_ENV"]
 
 
 def run_job(job: Job, outdir: str) -> Record:
@@ -39,9 +39,27 @@ def run_job(job: Job, outdir: str) -> Record:
         return Record(job.line, job.out, "error", str(e), time.perf_counter() - t0, job.text)
 
 
+#: glibc settings for local workers. Dask starts workers with MALLOC_TRIM_THRESHOLD_=65536
+#: (memory back to the system early), which also pins the mmap threshold at 128 KiB: every
+#: frame buffer is then a fresh mapping, page-faulted in and unmapped. In a plain spawned
+#: process with that setting the batch's jobs ran 26-35% slower; keeping up to 256 MiB and
+#: mapping only blocks from 32 MiB gave plain-process speed back there. (Inside a Dask
+#: worker the same jobs still run ~20% slower than in a plain process: not found yet.)
+WORKER_ENV = {"MALLOC_TRIM_THRESHOLD_": str(1 << 28), "MALLOC_MMAP_THRESHOLD_": str(1 << 25)}
+
+
+def local_cluster(workers: int | None = None) -> Any:
+    """A ``distributed.LocalCluster`` for batch work: ``workers`` processes (default: one a
+    core) of one thread each, with :data:`WORKER_ENV`, no dashboard port taken."""
+    from distributed import LocalCluster
+
+    return LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                        dashboard_address=":0", env=dict(WORKER_ENV))
+
+
 def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
     """A Dask client, and the local cluster made for it (None when connecting to one)."""
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     from .. import config
 
@@ -50,8 +68,7 @@ def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
             return Client(scheduler, timeout=f"{config.BATCH_CONNECT_SECONDS}s"), None
         except (OSError, TimeoutError) as e:
             raise VecblendError(f"cannot reach the Dask scheduler ({type(e).__name__}: {e})", scheduler) from None
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                           dashboard_address=":0")
+    cluster = local_cluster(workers)
     return Client(cluster), cluster
 
 
