@@ -19,3 +19,24 @@ def shared_path(*parts: str) -> Path:
     if not p.exists():
         pytest.skip(f"{p} is not present (the shared corpus sits beside the checkout on developer machines and CI)")
     return p
+
+
+def resvg_pixels(doc: str, size: int | None = None):
+    """resvg's rendering of an SVG document over white (resvg-py, the reference renderer),
+    ``(h, w, 3)`` ints; at ``size`` x ``size`` pixels, or the document's own size."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    resvg_py = pytest.importorskip("resvg_py")
+    kw = {"width": size, "height": size} if size else {}
+    png = bytes(resvg_py.svg_to_bytes(svg_string=doc, background="#ffffff", **kw))
+    return np.array(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
+
+
+def differing(a, b, threshold: int = 64) -> float:
+    """The share of pixels whose channels differ by more than ``threshold`` (the resvg suite's rule)."""
+    import numpy as np
+
+    return float((np.abs(np.asarray(a, dtype=int) - np.asarray(b, dtype=int)).max(-1) > threshold).mean())

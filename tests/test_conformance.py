@@ -4,13 +4,11 @@ outside its radial gradient (SVG 2: a cone), comments in style."""
 
 from __future__ import annotations
 
-import io
-
-import numpy as np
 import pytest
-from PIL import Image
 
 from vecblend import parse_svg, render_array
+
+from .conftest import differing, resvg_pixels
 
 NS = 'xmlns="http://www.w3.org/2000/svg"'
 GRAD = '<stop offset="0" stop-color="red"/><stop offset="1" stop-color="blue"/>'
@@ -35,11 +33,8 @@ DOCS = {
 
 @pytest.mark.parametrize("name", list(DOCS))
 def test_as_resvg_draws_it(name: str) -> None:
-    resvg_py = pytest.importorskip("resvg_py")
     doc = DOCS[name]
-    ref = np.array(Image.open(io.BytesIO(bytes(resvg_py.svg_to_bytes(svg_string=doc, background="#ffffff"))))
-                   .convert("RGB")).astype(int)
-    d = parse_svg(doc)
-    ours = render_array(d, background="white")[..., :3].astype(int)
+    ref = resvg_pixels(doc)
+    ours = render_array(parse_svg(doc), background="white")[..., :3]
     assert ours.shape == ref.shape  # the same intrinsic size
-    assert (np.abs(ref - ours).max(-1) > 64).mean() < 0.005
+    assert differing(ref, ours) < 0.005

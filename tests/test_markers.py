@@ -3,13 +3,11 @@ the reference renderer, in the same test), and never recursive."""
 
 from __future__ import annotations
 
-import io
-
-import numpy as np
 import pytest
-from PIL import Image
 
 from vecblend import parse_svg, render_array
+
+from .conftest import differing, resvg_pixels
 
 NS = 'xmlns="http://www.w3.org/2000/svg"'
 ARROW = ('<marker id="a" viewBox="0 0 10 10" refX="5" refY="5" markerWidth="6" markerHeight="6" orient="auto">'
@@ -40,12 +38,9 @@ DOCS = {
 
 @pytest.mark.parametrize("name", list(DOCS))
 def test_markers_as_resvg_draws_them(name: str) -> None:
-    resvg_py = pytest.importorskip("resvg_py")
     doc = f'<svg {NS} width="200" height="200">{DOCS[name]}</svg>'
-    ref = Image.open(io.BytesIO(bytes(resvg_py.svg_to_bytes(svg_string=doc, width=200, height=200, background="#ffffff"))))
-    ref_px = np.array(ref.convert("RGB")).astype(int)
-    ours = render_array(parse_svg(doc), 200, 200, background="white")[..., :3].astype(int)
-    assert (np.abs(ref_px - ours).max(-1) > 64).mean() < 0.005
+    ours = render_array(parse_svg(doc), 200, 200, background="white")[..., :3]
+    assert differing(resvg_pixels(doc, 200), ours) < 0.005
     # and the markers are there: more ink than the bare line
     bare = render_array(parse_svg(doc.replace("url(#", "url(#none-")), 200, 200, background="white")[..., :3]
     assert (ours.min(-1) < 200).sum() > (bare.min(-1) < 200).sum()

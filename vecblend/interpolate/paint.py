@@ -16,7 +16,7 @@ import numpy as np
 from ..color import color_to_oklab, oklab_to_color, oklab_to_srgb, srgb_to_oklab
 from ..model import Color, GradientStop, LinearGradient, Paint, RadialGradient
 
-__all__ = ["blend_color", "blend_paint", "fade"]
+__all__ = ["blend_color", "blend_paint", "fade", "stop_color"]
 
 
 def _lerp(a: float, b: float, t: float) -> float:
@@ -41,7 +41,8 @@ def _mean_color(src) -> Color:
     return Color(float(r), float(g), float(b), float(np.mean([s.color.a for s in src.stops])))
 
 
-def _color_at(stops: tuple[GradientStop, ...], x: float) -> Color:
+def stop_color(stops: tuple[GradientStop, ...], x: float) -> Color:
+    """The colour a gradient's stops give at offset x (linear between stops, as SVG)."""
     if x <= stops[0].offset:
         return stops[0].color
     for s0, s1 in zip(stops, stops[1:]):
@@ -54,7 +55,7 @@ def _color_at(stops: tuple[GradientStop, ...], x: float) -> Color:
 
 def _merge_stops(a: tuple[GradientStop, ...], b: tuple[GradientStop, ...], t: float) -> tuple[GradientStop, ...]:
     offsets = sorted({s.offset for s in a} | {s.offset for s in b})
-    return tuple(GradientStop(o, blend_color(_color_at(a, o), _color_at(b, o), t)) for o in offsets)
+    return tuple(GradientStop(o, blend_color(stop_color(a, o), stop_color(b, o), t)) for o in offsets)
 
 
 def _as_gradient(src, like):

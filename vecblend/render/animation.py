@@ -24,8 +24,9 @@ from typing import Any, BinaryIO, Iterable, Iterator
 import numpy as np
 
 from ..errors import OutputError
+from ..interpolate.paint import stop_color
 from ..io import atomic_output, atomic_write
-from ..model import IDENTITY, Color, Drawing, GradientStop, LinearGradient, RadialGradient
+from ..model import IDENTITY, Color, Drawing, LinearGradient, RadialGradient
 from ..progress import Progress
 from ..svg.write import Defs, fmt, to_svg
 from .containers import ApngWriter, GifWriter, WebpWriter, write_frames
@@ -260,18 +261,6 @@ def _colour(src) -> str | None:
 _GEOMETRY = {LinearGradient: ("x1", "y1", "x2", "y2"), RadialGradient: ("cx", "cy", "r", "fx", "fy", "fr")}
 
 
-def _stop_colour(stops: tuple[GradientStop, ...], x: float) -> Color:
-    """The colour a gradient's stops give at offset x (linear between stops, as SVG)."""
-    if x <= stops[0].offset:
-        return stops[0].color
-    for s0, s1 in zip(stops, stops[1:]):
-        if x <= s1.offset:
-            f = 0.0 if s1.offset == s0.offset else (x - s0.offset) / (s1.offset - s0.offset)
-            a, b = s0.color, s1.color
-            return Color(*((1 - f) * u + f * v for u, v in zip((a.r, a.g, a.b, a.a), (b.r, b.g, b.b, b.a))))
-    return stops[-1].color
-
-
 def _animated_gradient(sources: list, gid: str, key_times: str, dur: float, rep: str) -> str | None:
     """One gradient element for a paint that is a gradient in some frames (a colour in the
     others: a gradient of that one colour): its stops at every offset any frame uses, their
@@ -286,7 +275,7 @@ def _animated_gradient(sources: list, gid: str, key_times: str, dur: float, rep:
     # a colour frame takes the geometry of the nearest gradient frame
     shaped = _fill_gaps([g if isinstance(g, (LinearGradient, RadialGradient)) else None for g in sources])
     offsets = sorted({s.offset for g in grads for s in g.stops})
-    colours = [[src if isinstance(src, Color) else _stop_colour(src.stops, x) for x in offsets] for src in sources]
+    colours = [[src if isinstance(src, Color) else stop_color(src.stops, x) for x in offsets] for src in sources]
 
     def anim(attr: str, values: list[str]) -> str:
         if len(set(values)) == 1:
