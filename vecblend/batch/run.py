@@ -22,9 +22,17 @@ def run_job(job: Job, outdir: str) -> Record:
     """Make one job's output (on a worker): ``vecblend morph`` with the job's options,
     one thread inside (the cluster is the parallelism)."""
     from .. import config
+
+    threaded, config.THREADED_ENTRIES = config.THREADED_ENTRIES, 10**18  # one core a task: no table threads
+    try:
+        return _run_job(job, outdir)
+    finally:
+        config.THREADED_ENTRIES = threaded
+
+
+def _run_job(job: Job, outdir: str) -> Record:
     from ..api import morph_files, parse_size
 
-    config.THREADED_ENTRIES = 10**18  # the correspondence's own threads off: one core a task
     t0 = time.perf_counter()
     out = os.path.join(outdir, job.out)
     opts = dict(job.options)
