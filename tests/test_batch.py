@@ -151,3 +151,28 @@ def test_a_real_scheduler_and_workers_and_one_dies(tmp_path) -> None:
         for pr in procs:
             pr.kill()
             pr.wait(timeout=30)
+
+
+@pytest.mark.parametrize("ext", ["gif", "png", "webp"])
+def test_a_long_sequence_on_the_cluster_is_the_same_file(tmp_path, client, ext) -> None:
+    """The morph scattered once, frames made on the workers in chunks, put in order here:
+    byte for byte the file one process writes."""
+    from vecblend import morph, read_svg
+    from vecblend.batch.frames import write_animation_on
+    from vecblend.render.animation import write_animation
+
+    m = morph(read_svg(SAMPLES / "heart.svg"), read_svg(SAMPLES / "star.svg"))
+    here, there = tmp_path / f"here.{ext}", tmp_path / f"there.{ext}"
+    write_animation(m, str(here), frames=21, size=(64, None), pingpong=True)
+    write_animation_on(client, m, str(there), frames=21, size=(64, None), pingpong=True, chunk=4)
+    assert here.read_bytes() == there.read_bytes()
+
+
+def test_morph_on_a_local_cluster_from_the_command_line(tmp_path, capsys) -> None:
+    out = tmp_path / "x.webp"
+    assert main(["morph", str(SAMPLES / "heart.svg"), str(SAMPLES / "ring.svg"), "-o", str(out), "--frames", "6",
+                 "--size", "48", "--workers", "2"]) == 0
+    assert out.stat().st_size > 0
+    assert main(["morph", str(SAMPLES / "heart.svg"), str(SAMPLES / "ring.svg"), "-o", str(tmp_path / "x.svg"),
+                 "--workers", "1"]) == 1
+    assert "for GIF, APNG and WebP output" in capsys.readouterr().err

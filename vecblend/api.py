@@ -14,7 +14,7 @@ from .svg.write import fmt
 
 __all__ = [
     "render_file", "describe", "read_svg", "frame_file", "morph_files", "parse_size", "warp_file", "write_picture",
-    "kernels_cached",
+    "kernels_cached", "morph_of_files",
 ]
 
 
@@ -87,8 +87,10 @@ def parse_size(text: str | None) -> tuple[int | None, int | None] | None:
     return (vals[0], vals[1] if len(vals) == 2 else None)
 
 
-def _morph(a_path, b_path, method: str, path: str, ease: str | None, paint_ease: str | None, features=None,
-           warp_ease: str | None = None):
+def morph_of_files(a_path, b_path, method: str = "work", path: str = "linear", ease: str | None = None,
+                   paint_ease: str | None = None, features=None, warp_ease: str | None = None):
+    """The morph of two SVG files, with the CLI's timing options (``paint_ease="template"``:
+    the course notes' template); a feature file's errors name it."""
     from .interpolate.schedule import TEMPLATE, Schedule
     from .morph.sample import morph
 
@@ -136,7 +138,7 @@ def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", e
     """Write the in-between at t as SVG (or PNG, by the output's extension)."""
     from .svg.write import to_svg
 
-    m = _morph(a_path, b_path, method, path, ease, paint_ease, kw.get("features"), kw.get("warp_ease"))
+    m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, kw.get("features"), kw.get("warp_ease"))
     d = m.at(t)
     if os.fspath(out).lower().endswith(".png"):
         write_picture(d, out, size=kw.get("size"), background=kw.get("background"))
@@ -148,14 +150,15 @@ def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None,
                 size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
                 progress=False, features=None, warp_ease=None, threads=None) -> str:
     """Morph two SVG files and write the animation; returns the kind of output written.
-    ``threads``: how many threads compress frames (default: one a core)."""
+    ``threads``: how many threads compress frames (default: one a core). (On a Dask
+    cluster: :func:`vecblend.batch.frames.morph_files_on`.)"""
     from .progress import Progress
     from .render.animation import output_kind, write_animation
 
     output_kind(os.fspath(out))  # refuse an unknown extension before any work
     with Progress(1, progress) as bar:  # one bar: planning, then each frame, then the end
         bar.stage("planning")
-        m = _morph(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
+        m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
         bar.advance()
         return write_animation(m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop, pingpong=pingpong,
                                background=background, frame_format=frame_format, progress=bar, threads=threads)

@@ -86,6 +86,8 @@ def _parser() -> argparse.ArgumentParser:
     mo.add_argument("--pingpong", action="store_true", help="play forwards then backwards")
     mo.add_argument("--format", choices=["svg", "png"], default="svg", help="frame files in a folder (default svg)")
     mo.add_argument("--background", metavar="COLOUR", help="background colour (GIF and video default to white)")
+    mo.add_argument("--scheduler", metavar="ADDRESS", help="make the frames on this Dask cluster (GIF, APNG, WebP)")
+    mo.add_argument("--workers", type=int, metavar="N", help="make the frames on a local Dask cluster of N processes")
     bt = sub.add_parser(
         "batch", help="many morphs on a Dask cluster (local by default)",
         description="Run the morphs of JOBS (one JSON object a line: {\"a\": ..., \"b\": ..., \"out\": ...} and any "
@@ -182,12 +184,16 @@ def _run(args: argparse.Namespace) -> int | None:
         print(f"{len(records) - len(failed)} ok, {len(failed)} failed", file=sys.stderr)
         return 1 if failed else 0
     elif args.command == "morph":
-        kind = api.morph_files(
-            args.a, args.b, args.output, method=args.method, path=args.path, ease=args.ease,
-            paint_ease=args.paint_ease, frames=args.frames, size=api.parse_size(args.size), fps=args.fps,
-            loop=args.loop, pingpong=args.pingpong, background=args.background, frame_format=args.format,
-            progress=sys.stderr.isatty(), features=args.features, warp_ease=args.warp_ease,
-        )
+        common = dict(method=args.method, path=args.path, ease=args.ease, paint_ease=args.paint_ease, frames=args.frames,
+                      size=api.parse_size(args.size), fps=args.fps, loop=args.loop, pingpong=args.pingpong,
+                      background=args.background, progress=sys.stderr.isatty(), features=args.features,
+                      warp_ease=args.warp_ease)
+        if args.scheduler is not None or args.workers is not None:
+            from .batch.frames import morph_files_on
+
+            kind = morph_files_on(args.a, args.b, args.output, scheduler=args.scheduler, workers=args.workers, **common)
+        else:
+            kind = api.morph_files(args.a, args.b, args.output, frame_format=args.format, **common)
         print(f"wrote {args.output} ({kind})", file=sys.stderr)
     return 0
 

@@ -6,16 +6,17 @@ to Dask's ``distributed.scheduler.allowed-failures`` times, then ends as an erro
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import time
-from typing import Any, Sequence
+from typing import Any, Iterator, Sequence
 
 from ..errors import VecblendError
 from .jobs import Job, JobError, read_jobs
 from .manifest import MANIFEST, Record, append, read_manifest
 
-__all__ = ["run", "run_file", "run_job", "local_cluster", "WORKER_ENV"]
+__all__ = ["run", "run_file", "run_job", "local_cluster", "connect", "WORKER_ENV"]
 
 
 def run_job(job: Job, outdir: str) -> Record:
@@ -78,6 +79,19 @@ def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
             raise VecblendError(f"cannot reach the Dask scheduler ({type(e).__name__}: {e})", scheduler) from None
     cluster = local_cluster(workers)
     return Client(cluster), cluster
+
+
+@contextlib.contextmanager
+def connect(scheduler: str | None = None, workers: int | None = None) -> Iterator[Any]:
+    """A Dask client for the cluster at ``scheduler``, or for a local cluster of
+    ``workers`` processes made for the block and closed after it."""
+    client, cluster = _client(scheduler, workers)
+    try:
+        yield client
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
 
 
 def run(jobs: Sequence[Job | JobError], outdir: str | os.PathLike[str], *, client: Any = None,

@@ -32,7 +32,8 @@ from ..svg.write import Defs, fmt, to_svg
 from .containers import ApngWriter, GifWriter, WebpWriter, write_frames
 from .raster import render_array
 
-__all__ = ["FORMATS", "output_kind", "write_animation", "animated_svg", "html_page"]
+__all__ = ["FORMATS", "output_kind", "write_animation", "animated_svg", "html_page", "frame_times", "raster_writer",
+           "COMPRESSORS"]
 
 FORMATS = {
     ".gif": "gif",
@@ -57,7 +58,7 @@ def output_kind(path: str) -> str:
     return "folder"
 
 
-def _times(frames: int, pingpong: bool) -> list[float]:
+def frame_times(frames: int, pingpong: bool) -> list[float]:
     """The t of every frame written, in order (forwards, then back without repeating the ends)."""
     ts = [k / (frames - 1) for k in range(frames)]
     return ts + ts[-2:0:-1] if pingpong and frames > 2 else ts
@@ -93,7 +94,7 @@ def write_animation(
     if fps <= 0:
         raise ValueError(f"fps must be positive, got {fps}")
     kind = output_kind(path)
-    ts = _times(frames, pingpong)
+    ts = frame_times(frames, pingpong)
     bar = progress if isinstance(progress, Progress) else Progress(0, bool(progress))
     try:
         if kind in ("svg", "html"):
@@ -112,17 +113,8 @@ def write_animation(
             bg = "white"  # no alpha in these formats
         bar.stage("rendering", len(ts) + 1)
         rasters = (render_array(d, *(size or (None, None)), background=bg) for d in _drawings(morph, ts))
-        delay = 1000 / fps
         with atomic_output(path) as f:
-            writer: Any
-            if kind == "video":
-                writer = _VideoWriter(f, fps, os.path.splitext(path)[1].lower(), path)
-            elif kind == "gif":
-                writer = GifWriter(f, round(delay), loop)
-            elif kind == "apng":
-                writer = ApngWriter(f, len(ts), round(delay), loop)
-            else:
-                writer = WebpWriter(f, round(delay), loop)
+            writer = raster_writer(kind, f, len(ts), fps, loop, path)
             if kind == "video":
                 for a in rasters:
                     writer.add(a)
@@ -136,6 +128,23 @@ def write_animation(
     finally:
         if bar is not progress:
             bar.close()
+
+
+#: the raster animation kinds whose frames compress on their own (in any thread or process)
+COMPRESSORS = {"gif": GifWriter.compress, "apng": ApngWriter.compress, "webp": WebpWriter.compress}
+
+
+def raster_writer(kind: str, f: BinaryIO, count: int, fps: float, loop: bool, path: str) -> Any:
+    """The writer of a raster animation of ``count`` frames onto ``f``: ``add`` a frame (or
+    ``put`` one :data:`COMPRESSORS` made), then ``close``."""
+    delay = round(1000 / fps)
+    if kind == "video":
+        return _VideoWriter(f, fps, os.path.splitext(path)[1].lower(), path)
+    if kind == "gif":
+        return GifWriter(f, delay, loop)
+    if kind == "apng":
+        return ApngWriter(f, count, delay, loop)
+    return WebpWriter(f, delay, loop)
 
 
 def _write_folder(path: str, drawings: Iterable[Drawing], count: int, frame_format: str, size, background,
@@ -308,7 +317,7 @@ def _animated_gradient(sources: list, gid: str, key_times: str, dur: float, rep:
 
 def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = True, pingpong: bool = False) -> str:
     """One self-contained SVG that plays the morph with SMIL ``<animate>``."""
-    seq = _times(frames, pingpong)
+    seq = frame_times(frames, pingpong)
     dur = len(seq) / fps
     key_times = ";".join(fmt(round(k / (len(seq) - 1), 6)) for k in range(len(seq)))
     rep = 'repeatCount="indefinite"' if loop else 'fill="freeze"'
