@@ -36,15 +36,28 @@ def main(argv: Sequence[str] | None = None) -> int:
                    help="the masters' places on the axis (default: their OS/2 weight classes)")
     p.add_argument("--max-err", type=float, default=1.0, help="cubic-to-quadratic tolerance, font units (default: %(default)s)")
     p.add_argument("--method", choices=["work", "merge"], default="work", help="correspondence for incompatible glyphs")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="make the glyphs compatible on this Dask cluster "
+                                                        "(the fonts must be readable there under the same paths)")
+    p.add_argument("--workers", type=int, metavar="N", help="... or on a local Dask cluster of N processes")
     args = p.parse_args(argv)
 
     from tqdm import tqdm
 
     from vecblend.fonts.build import compatible_fonts
 
-    r = compatible_fonts(args.font_a, args.font_b, args.output, chars=args.chars, axis=args.axis,
-                         values=tuple(args.values) if args.values else None, max_err=args.max_err, method=args.method,
-                         progress=lambda names: tqdm(names, desc="glyphs", unit="glyph", leave=False, disable=None))
+    def build(executor=None):
+        return compatible_fonts(args.font_a, args.font_b, args.output, chars=args.chars, axis=args.axis,
+                                values=tuple(args.values) if args.values else None, max_err=args.max_err,
+                                method=args.method, executor=executor,
+                                progress=lambda names: tqdm(names, desc="glyphs", unit="glyph", leave=False, disable=None))
+
+    if args.scheduler is not None or args.workers is not None:
+        from vecblend.batch.run import connect
+
+        with connect(args.scheduler, args.workers) as client:
+            r = build(client.get_executor())
+    else:
+        r = build()
     print(f"{len(r.changed)} glyphs made compatible, {r.kept} kept as they were")
     for name, probs in sorted(r.changed.items()):
         print(f"  {name}: {', '.join(sorted(set(probs)))}")

@@ -176,3 +176,24 @@ def test_morph_on_a_local_cluster_from_the_command_line(tmp_path, capsys) -> Non
     assert main(["morph", str(SAMPLES / "heart.svg"), str(SAMPLES / "ring.svg"), "-o", str(tmp_path / "x.svg"),
                  "--workers", "1"]) == 1
     assert "for GIF, APNG and WebP output" in capsys.readouterr().err
+
+
+def test_fonts_made_compatible_on_the_cluster_are_the_same(tmp_path, client) -> None:
+    """The glyphs made compatible on the workers: the masters have the same glyphs and
+    tables as the ones built in one process (timestamps aside)."""
+    from fontTools.ttLib import TTFont
+
+    from vecblend.fonts.build import compatible_fonts
+
+    fonts = Path(__file__).parent / "data" / "fonts"
+    a, b = fonts / "DejaVuSans-subset.ttf", fonts / "DejaVuSans-Bold-subset.ttf"
+    chars = ':"+AgQ8o@&D'
+    here = compatible_fonts(a, b, tmp_path / "here", chars=chars)
+    there = compatible_fonts(a, b, tmp_path / "there", chars=chars, executor=client.get_executor())
+    assert here.changed == there.changed and here.kept == there.kept and here.changed
+    for p, q in zip(here.masters, there.masters):
+        fa, fb = TTFont(p), TTFont(q)
+        assert sorted(fa.keys()) == sorted(fb.keys())
+        for tag in fa.keys():
+            if tag not in ("head", "GlyphOrder"):  # (its timestamps; not a table)
+                assert fa[tag].compile(fa) == fb[tag].compile(fb), tag

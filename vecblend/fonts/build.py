@@ -16,6 +16,7 @@ then checks the two masters; its findings are returned with ours.
 
 from __future__ import annotations
 
+import functools
 import logging
 import os
 from dataclasses import dataclass, field
@@ -27,7 +28,7 @@ from ..io import atomic_write
 from .masters import compatible_glyphs
 from .pens import glyph_drawing, load_font, tt_glyphs
 
-__all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts"]
+__all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts", "glyph_pair"]
 
 ASCII = "".join(chr(c) for c in range(0x20, 0x7F))
 # interpolatable's findings that make masters unusable for a variable font
@@ -127,6 +128,31 @@ def _weight(font: Any, fallback: float) -> float:
     return float(font["OS/2"].usWeightClass) if "OS/2" in font else fallback
 
 
+def _font(path: str) -> Any:
+    """A font read once per process while the file is unchanged (a worker builds many
+    glyphs of the same masters)."""
+    st = os.stat(path)
+    return _font_at(path, st.st_mtime_ns, st.st_size)
+
+
+@functools.lru_cache(maxsize=8)
+def _font_at(path: str, _mtime: int, _size: int) -> Any:
+    return load_font(path)
+
+
+def glyph_pair(paths: tuple[str, str], name: str, same: bool, max_err: float,
+               params: dict[str, Any]) -> tuple[list[str], Any, Any] | None:
+    """One glyph of two masters made compatible: ``None`` when it already is (``same``:
+    its TrueType structures agree) and nothing needs changing; else the problems fixed and
+    the two new TrueType glyphs. Runs anywhere the font files are (a pool's worker)."""
+    da, db = glyph_drawing(_font(paths[0]), name), glyph_drawing(_font(paths[1]), name)
+    cg = compatible_glyphs(da, db, **params)
+    if not cg.problems and same:
+        return None
+    na, nb = tt_glyphs([cg.a, cg.b], max_err=max_err)
+    return [p["type"] for p in cg.problems] or ["components"], na, nb
+
+
 def compatible_fonts(
     font_a: Any,
     font_b: Any,
@@ -137,13 +163,17 @@ def compatible_fonts(
     values: tuple[float, float] | None = None,
     max_err: float = 1.0,
     progress: Callable[[Sequence[str]], Any] | None = None,
+    executor: Any = None,
     **params: Any,
 ) -> BuildReport:
     """Write two point-compatible master fonts, a designspace and a variable font.
 
     ``font_a`` is the default master. ``values`` are the masters' positions on ``axis``
     (default: their OS/2 weight classes). ``progress`` wraps the glyph list (e.g. ``tqdm``).
-    ``params`` go to the morph. Returns a :class:`BuildReport`."""
+    ``executor``: a ``concurrent.futures.Executor`` (a process pool, or a Dask client's
+    ``get_executor()``) the glyphs are made compatible on, each with :func:`glyph_pair`
+    (the font files must be readable there under the same paths); the fonts written are the
+    same. ``params`` go to the morph. Returns a :class:`BuildReport`."""
     from fontTools.designspaceLib import AxisDescriptor, DesignSpaceDocument, SourceDescriptor
     from fontTools.varLib import build as varlib_build
     from fontTools.varLib import interpolatable
@@ -167,20 +197,25 @@ def compatible_fonts(
     report_changed: dict[str, list[str]] = {}
     kept = 0
     glyf_a, glyf_b = fa["glyf"], fb["glyf"]
-    originals = (load_font(paths[0]), load_font(paths[1]))  # unsubset: drawing needs every component
-    for name in progress(order) if progress else order:
-        ga, gb = glyf_a[name], glyf_b[name]
-        try:
-            da, db = glyph_drawing(originals[0], name), glyph_drawing(originals[1], name)
-            cg = compatible_glyphs(da, db, **params)
-            if not cg.problems and _same_structure(ga, gb):
+    # drawn from the unsubset fonts (drawing needs every component)
+    pair = (os.path.abspath(paths[0]), os.path.abspath(paths[1]))
+    same = [_same_structure(glyf_a[name], glyf_b[name]) for name in order]
+    if executor is None:
+        results: Any = map(glyph_pair, [pair] * len(order), order, same, [max_err] * len(order), [params] * len(order))
+    else:
+        results = executor.map(glyph_pair, [pair] * len(order), order, same, [max_err] * len(order),
+                               [params] * len(order))
+    names = iter(progress(order) if progress else order)
+    try:
+        for name, result in zip(names, results):
+            if result is None:
                 kept += 1  # compatible already, start points and contour order included
                 continue
-            na, nb = tt_glyphs([cg.a, cg.b], max_err=max_err)
-        except VecblendError as e:
-            raise FontError(f"glyph {name!r}: {e}", paths[0]) from None
-        glyf_a[name], glyf_b[name] = na, nb
-        report_changed[name] = [p["type"] for p in cg.problems] or ["components"]
+            problems, na, nb = result
+            glyf_a[name], glyf_b[name] = na, nb
+            report_changed[name] = problems
+    except VecblendError as e:
+        raise FontError(f"glyph {name!r}: {e}", paths[0]) from None
     for ft in fonts:
         _modern_os2(ft)
         glyf, hmtx = ft["glyf"], ft["hmtx"]
