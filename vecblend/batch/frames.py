@@ -5,13 +5,12 @@ here, in order, with a bounded number of chunks in flight (memory stays flat).""
 from __future__ import annotations
 
 import os
-from collections import deque
-from concurrent.futures import Future
 from typing import Any
 
 from ..io import atomic_output
 from ..progress import Progress
-from ..render.animation import COMPRESSORS, frame_times, output_kind, raster_writer
+from ..render.animation import COMPRESSORS, default_background, frame_times, output_kind, raster_writer
+from ..render.containers import in_order
 from ..render.raster import render_array
 
 __all__ = ["write_animation_on", "render_chunk", "morph_files_on"]
@@ -39,7 +38,7 @@ def write_animation_on(client: Any, morph: Any, path: str, *, frames: int = 30,
     if kind not in COMPRESSORS:
         raise ValueError(f"frames are made on a cluster for GIF, APNG and WebP output, not {kind}")
     ts = frame_times(frames, pingpong)
-    bg = "white" if kind == "gif" and background is None else background
+    bg = default_background(kind, background)
     bar = progress if isinstance(progress, Progress) else Progress(0, bool(progress))
     try:
         bar.stage("rendering on the cluster", len(ts) + 1)
@@ -48,13 +47,8 @@ def write_animation_on(client: Any, morph: Any, path: str, *, frames: int = 30,
         ahead = 2 * max(1, len(client.scheduler_info().get("workers", {})))
         with atomic_output(path) as f:
             writer = raster_writer(kind, f, len(ts), fps, loop, os.fspath(path))
-            pending: deque[Future[Any]] = deque()
-            for piece in pieces:
-                pending.append(client.submit(render_chunk, remote, piece, size, bg, kind, pure=False))
-                while len(pending) > ahead:
-                    _put(writer, pending.popleft(), bar)
-            while pending:
-                _put(writer, pending.popleft(), bar)
+            chunks = (client.submit(render_chunk, remote, piece, size, bg, kind, pure=False) for piece in pieces)
+            in_order(chunks, ahead, lambda frames_: _put(writer, frames_, bar))
             bar.stage("encoding")
             writer.close()
             bar.advance()
@@ -64,11 +58,10 @@ def write_animation_on(client: Any, morph: Any, path: str, *, frames: int = 30,
             bar.close()
 
 
-def _put(writer: Any, fut: Any, bar: Progress) -> None:
-    for frame in fut.result():
+def _put(writer: Any, frames: list[Any], bar: Progress) -> None:
+    for frame in frames:
         writer.put(frame)
         bar.advance()
-    fut.release()
 
 
 def morph_files_on(a_path: str, b_path: str, out: str, *, scheduler: str | None = None, workers: int | None = None,

@@ -57,8 +57,6 @@ class _ColourLerp:
     numbers linearly, the discrete properties switching at half time. Every other paint
     pair goes through ``blend_paint`` itself."""
 
-    NUMBERS = ("fill_opacity", "stroke_opacity", "stroke_width", "stroke_miterlimit", "stroke_dashoffset", "opacity")
-
     def __init__(self, pairs: list[tuple[Paint, Paint]]) -> None:
         from ..color import srgb_to_oklab
 
@@ -175,8 +173,9 @@ class Morph:
                             np.array([s.transform_b for s in shapes], dtype=np.float64).reshape(-1, 6))
         self._still = [s.transform_a == s.transform_b for s in shapes]
         contours = plan.contours
-        self._shrink_early = np.array([c.early and c.kind == "shrinks" for c in contours], dtype=bool)
-        self._grow_early = np.array([c.early and c.kind == "grows" for c in contours], dtype=bool)
+        shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool)
+        self._shrink_early = plan.early & shrinks
+        self._grow_early = plan.early & ~shrinks  # an early contour that does not shrink grows
         self._groups = {path: np.arange(len(contours), dtype=np.int64)}
         off = plan.contour_offsets
         self._starts = off[:-1]

@@ -33,7 +33,7 @@ from .containers import ApngWriter, GifWriter, WebpWriter, write_frames
 from .raster import render_array
 
 __all__ = ["FORMATS", "output_kind", "write_animation", "animated_svg", "html_page", "frame_times", "raster_writer",
-           "COMPRESSORS"]
+           "COMPRESSORS", "default_background"]
 
 FORMATS = {
     ".gif": "gif",
@@ -108,9 +108,7 @@ def write_animation(
             bar.stage("writing frames", len(ts) + 1)
             _write_folder(path, _drawings(morph, ts), len(ts), frame_format, size, background, bar)
             return kind
-        bg = background
-        if kind in ("gif", "video") and bg is None:
-            bg = "white"  # no alpha in these formats
+        bg = default_background(kind, background)
         bar.stage("rendering", len(ts) + 1)
         rasters = (render_array(d, *(size or (None, None)), background=bg) for d in _drawings(morph, ts))
         with atomic_output(path) as f:
@@ -128,6 +126,11 @@ def write_animation(
     finally:
         if bar is not progress:
             bar.close()
+
+
+def default_background(kind: str, background: str | None) -> str | None:
+    """``background``, or white for the kinds without alpha (GIF, video)."""
+    return "white" if background is None and kind in ("gif", "video") else background
 
 
 #: the raster animation kinds whose frames compress on their own (in any thread or process)

@@ -23,13 +23,13 @@ import struct
 import threading
 import zlib
 from collections import deque
-from concurrent.futures import Future, ThreadPoolExecutor
-from typing import Any, BinaryIO, Iterable, Protocol
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any, BinaryIO, Callable, Iterable, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["FrameWriter", "GifWriter", "ApngWriter", "WebpWriter", "gif_palette_image", "write_frames"]
+__all__ = ["FrameWriter", "GifWriter", "ApngWriter", "WebpWriter", "gif_palette_image", "in_order", "write_frames"]
 
 
 _LOCAL = threading.local()  # each thread's colour table (frames are compressed in parallel)
@@ -270,25 +270,33 @@ class FrameWriter(Protocol):
     def close(self) -> None: ...
 
 
+def in_order(futures: Iterable[Any], ahead: int, use: Callable[[Any], None]) -> None:
+    """``use`` each future's result in the order the futures come, while at most ``ahead``
+    of them run ahead of the one being used (memory stays flat). Futures are
+    ``concurrent.futures`` or Dask ones (``result``, ``done``, ``cancel``)."""
+    pending: deque[Any] = deque()
+    try:
+        for fut in futures:
+            pending.append(fut)
+            while len(pending) > ahead or (pending and pending[0].done()):
+                use(pending.popleft().result())
+        while pending:
+            use(pending.popleft().result())
+    finally:
+        for fut in pending:
+            fut.cancel()
+
+
 def write_frames(writer: FrameWriter, frames: Iterable[NDArray[np.uint8]], workers: int = 2,
                  done: Any = None) -> None:
     """Feed ``frames`` to ``writer``: each is compressed in a pool of ``workers`` threads
     (Pillow's compressors release the GIL) while the next ones are rendered, and put in
     order; at most ``2 * workers`` frames are in flight, so memory stays flat. ``done()`` is
     called after each frame is put."""
-    pending: deque[Future[Any]] = deque()
+    def put(compressed: Any) -> None:
+        writer.put(compressed)
+        if done is not None:
+            done()
+
     with ThreadPoolExecutor(max(1, workers)) as pool:
-        try:
-            for f in frames:
-                pending.append(pool.submit(writer.compress, f))
-                while len(pending) > 2 * max(1, workers) or (pending and pending[0].done()):
-                    writer.put(pending.popleft().result())
-                    if done is not None:
-                        done()
-            while pending:
-                writer.put(pending.popleft().result())
-                if done is not None:
-                    done()
-        finally:
-            for fut in pending:
-                fut.cancel()
+        in_order((pool.submit(writer.compress, f) for f in frames), 2 * max(1, workers), put)
