@@ -371,6 +371,16 @@ def draw_drawing(canvas: Any, drawing: Drawing, width: int, height: int) -> None
     canvas.restore()
 
 
+def _background(background: str | Color | None) -> Color | None:
+    """The background colour asked for (a CSS colour or a Color), or None."""
+    if background is None or isinstance(background, Color):
+        return background
+    bg = parse_color(background)
+    if not isinstance(bg, Color):
+        raise ValueError(f"background {background!r} is not a colour")
+    return bg
+
+
 def _surface(drawing: Drawing, width: int | None, height: int | None, background: str | Color | None, pixels=None):
     """Draw onto a new raster surface (onto ``pixels``, a zeroed premultiplied RGBA array of
     the right size, when given)."""
@@ -381,10 +391,8 @@ def _surface(drawing: Drawing, width: int | None, height: int | None, background
     else:
         surface = skia.Surface(pixels, colorType=skia.ColorType.kRGBA_8888_ColorType, alphaType=skia.AlphaType.kPremul_AlphaType)
     canvas = surface.getCanvas()
-    if background is not None:
-        bg = parse_color(background) if isinstance(background, str) else background
-        if not isinstance(bg, Color):
-            raise ValueError(f"background {background!r} is not a colour")
+    bg = _background(background)
+    if bg is not None:
         canvas.clear(skia.Color4f(bg.r, bg.g, bg.b, bg.a))
     elif pixels is None:  # given pixels are zeros already: transparent
         canvas.clear(skia.ColorTRANSPARENT)
@@ -410,9 +418,10 @@ def render_array(
     """
     w, h = canvas_size(drawing, width, height)
     px = np.zeros((h, w, 4), dtype=np.uint8)
-    surface = _surface(drawing, w, h, background, px)
+    bg = _background(background)
+    surface = _surface(drawing, w, h, bg, px)
     del surface
-    if premultiplied or _opaque(background):
+    if premultiplied or (bg is not None and bg.a >= 1.0):
         return px  # (over an opaque background every pixel is opaque: nothing to divide)
     # skia draws premultiplied; only partly covered pixels need dividing by their alpha
     flat = px.reshape(-1, 4)
@@ -424,11 +433,6 @@ def render_array(
     return px
 
 
-def _opaque(background: str | Color | None) -> bool:
-    if background is None:
-        return False
-    bg = parse_color(background) if isinstance(background, str) else background
-    return isinstance(bg, Color) and bg.a >= 1.0
 
 
 def render_png(
