@@ -121,3 +121,12 @@ if __name__ == "__main__":
     print(f"{len(failures)} failures")
     for a, b, tb in failures[:10]:
         print("----", a, b, tb, sep="\n")
+
+
+def test_a_rect_too_small_for_any_segment_is_left_out() -> None:
+    """Found by the fuzzer: a rounded rect of width 3e-16 and height 1e-300 flattens to no
+    segment at all; it draws nothing (as in browsers) instead of failing the document."""
+    d = vecblend.parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
+                           '<rect x="4" y="1" width="3.4298046534476305e-16" height="1e-300" rx="1" fill="red"/>'
+                           '<rect x="10" y="10" width="5" height="5"/></svg>')
+    assert len(d.shapes) == 1 and d.shapes[0].bounds() == (10, 10, 15, 15)

@@ -62,6 +62,20 @@ WORK_START_PRUNE = 1.5
 THREADED_ENTRIES = 20_000
 #: Samples per contour for the circle-projection alignment.
 MERGE_SAMPLES = 512
+#: Points spaced along each drawing's outlines to estimate the alignment (four times as
+#: many make the outline they are measured against).
+ALIGN_POINTS = 128
+#: Step of the search over turns after whitening, in degrees.
+ALIGN_STEP_DEGREES = 10.0
+#: Turns (the best local minima of the search) refined by ICP.
+ALIGN_CANDIDATES = 4
+#: ICP rounds per candidate.
+ALIGN_ROUNDS = 10
+#: Largest RMS distance, over B's diagonal, left between A carried by the alignment and B
+#: for the alignment to be used; above it the drawings are different, not moved.
+ALIGN_RESIDUAL = 0.015
+#: Largest turn (degrees) an alignment may have.
+ALIGN_MAX_TURN = 95.0
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.
 SAMPLE_TOLERANCE = 0.01
 

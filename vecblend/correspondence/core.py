@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 
 from ..errors import CorrespondenceError
 from ..options import choice
-from ..geometry.bezier import Samples, sample_contour
+from ..geometry.bezier import Samples, sample_contour, with_places
 from ..model import Contour
 from .result import Correspondence
 from .cyclic import Lattice, pin_band, search_exhaustive, search_fast, search_open
@@ -73,6 +73,7 @@ def correspond(
     start: Literal["fast", "exact"] = "fast",
     allow_reverse: bool = False,
     tolerance: float | None = None,
+    overlaid: bool = False,
     **params: Any,
 ) -> Correspondence:
     """Vertex correspondence between two contours.
@@ -88,6 +89,9 @@ def correspond(
         ``"exact"`` (every start pair).
     allow_reverse : open contours: also try B backwards and keep the better.
     tolerance : sampling flatness for Contours, relative to their size.
+    overlaid : Contours laid over each other (B, and A carried onto B by an alignment):
+        each is also sampled at the places nearest the other's nodes, so that a node of
+        one can go exactly where it lies on the other.
     **params : :class:`~vecblend.correspondence.work.WorkParams` fields (``k_s``, ``k_d``, ...)
         for ``"work"``; ``samples``/``mapping`` for ``"merge"``.
 
@@ -108,6 +112,10 @@ def correspond(
         closed = a.closed
     pa, sa = _vertices(a, "a", closed, tolerance)
     pb, sb = _vertices(b, "b", closed, tolerance)
+    if overlaid and isinstance(a, Contour) and isinstance(b, Contour):
+        assert sa is not None and sb is not None
+        sa, sb = with_places(a, sa, b.segments[:, 0]), with_places(b, sb, a.segments[:, 0])
+        pa, pb = sa.points, sb.points
     pin_idx = _pins(pins, pa, pb)
     if method == "merge":
         from .merge import merge_correspond

@@ -150,6 +150,46 @@ def sample_contour(c: Contour, tolerance: float | None = None) -> Samples:
     return Samples(pts, segs.astype(np.int64), ts.astype(np.float64), ts == 0.0 if c.closed else (ts == 0.0) | (ts == 1.0), c.closed)
 
 
+def with_places(c: Contour, s: Samples, points: NDArray[np.float64]) -> Samples:
+    """``s`` (samples of ``c``) with the places of ``c`` nearest each of ``points`` added:
+    the nodes of another contour laid over this one (an aligned partner), so that a
+    correspondence can match each of them exactly. A place is found on the sampled polygon
+    and its parameter interpolated between the two samples about it; places that fall on a
+    sample already there add nothing."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    n = len(s)
+    if n < 2 or not len(pts):
+        return s
+    nxt = np.arange(1, n + 1) % n if s.closed else np.minimum(np.arange(1, n + 1), n - 1)
+    p0, p1 = s.points, s.points[nxt]
+    d = p1 - p0
+    dd = np.maximum((d * d).sum(axis=1), 1e-300)
+    # every point against every edge: (k, n)
+    f = np.clip(((pts[:, None, :] - p0[None]) * d[None]).sum(axis=2) / dd[None], 0.0, 1.0)
+    foot = p0[None] + f[..., None] * d[None]
+    k = np.argmin(((pts[:, None, :] - foot) ** 2).sum(axis=2), axis=1)
+    f = f[np.arange(len(pts)), k]
+    seg0, t0 = s.segment[k], s.t[k]
+    seg1, t1 = s.segment[nxt[k]], s.t[nxt[k]]
+    t1 = np.where((seg1 != seg0) | (t1 < t0), 1.0, t1)  # the next sample starts the next segment
+    t = t0 + f * (t1 - t0)
+    x0, y0, x1, y1 = c.bounds()
+    eps = 1e-6 * max(x1 - x0, y1 - y0, 1e-300)
+    new_seg = np.concatenate([s.segment, seg0])
+    new_t = np.concatenate([s.t, t])
+    keep = (t < 1.0) & (f * np.sqrt(dd[k]) > eps) & ((1.0 - f) * np.sqrt(dd[k]) > eps)
+    keep = np.concatenate([np.ones(n, dtype=bool), keep])
+    new_seg, new_t = new_seg[keep], new_t[keep]
+    node = np.concatenate([s.is_node, np.zeros(len(pts), dtype=bool)])[keep]
+    order = np.lexsort((new_t, new_seg))
+    if not s.closed:  # the open end (last segment, t = 1) stays last
+        order = np.concatenate([order[order != n - 1], [n - 1]])
+    new_seg, new_t, node = new_seg[order], new_t[order], node[order]
+    dup = np.concatenate([[False], (np.diff(new_seg) == 0) & (np.diff(new_t) <= 0)])
+    new_seg, new_t, node = new_seg[~dup], new_t[~dup], node[~dup]
+    return Samples(_evaluate_many(c.segments[new_seg], new_t), new_seg.astype(np.int64), new_t, node, s.closed)
+
+
 def _evaluate_many(segs: NDArray[np.float64], t: NDArray[np.float64]) -> NDArray[np.float64]:
     """Point k of cubic ``segs[k]`` at ``t[k]``."""
     t = t[:, None]

@@ -35,6 +35,7 @@ from typing import Any, Literal, Mapping, Sequence, Union
 import numpy as np
 from numpy.typing import NDArray
 
+from ..correspondence.align import ALIGNMENTS, NO_ALIGNMENT, Alignment, estimate_alignment
 from ..correspondence.compatible import Piece, compatible_pieces, cut
 from ..correspondence.pairing import ShapeInfo, pair_contours, pair_shapes, points_correspond, shape_info
 from ..errors import CorrespondenceError
@@ -116,7 +117,9 @@ class ContourPlan:
 class ShapePlan:
     """One shape of the morph: shape ``a`` of A with shape ``b`` of B (``None``: it has no
     partner and fades ``"in"`` or ``"out"``), both sides' paint (group opacity folded in)
-    and stroke space, and its contours (``start``, ``stop``: their indices in the plan)."""
+    and stroke space, and its contours (``start``, ``stop``: their indices in the plan).
+    ``alignment``: the map carrying A's shape onto B's that its contours were paired and
+    matched under (:mod:`vecblend.correspondence.align`)."""
 
     a: int | None
     b: int | None
@@ -129,6 +132,7 @@ class ShapePlan:
     contours: tuple[ContourPlan, ...]
     start: int
     stop: int
+    alignment: Alignment = NO_ALIGNMENT
 
 
 def _frozen(x: NDArray[Any]) -> NDArray[Any]:
@@ -293,12 +297,20 @@ def plan_morph(
     contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
     pins: object = None,
     align: Any = None,
+    alignment: Literal["auto", "none"] = "auto",
     **params: Any,
 ) -> MorphPlan:
     """Plan the morph from ``a`` to ``b`` (see :func:`vecblend.morph` for the arguments).
 
     ``align``: a warp carrying A onto B (a feature morph's full warp): pairing and matching
-    see A so carried, and ``pins`` are then in B's coordinates on both sides."""
+    see A so carried, and ``pins`` are then in B's coordinates on both sides. Otherwise,
+    with ``alignment="auto"``, each shape pair's contours are paired and matched with A's
+    shape carried onto B's by the affine map that fits them, when one does
+    (:func:`vecblend.correspondence.align.estimate_alignment`); ``"none"`` matches them
+    where they are drawn."""
+    from ..options import choice
+
+    choice("alignment", alignment, ALIGNMENTS)
     pin_pts = _pins_array(pins)
     notes: list[str] = []
     if any(s.groups for s in a.shapes) or any(s.groups for s in b.shapes):
@@ -326,7 +338,8 @@ def plan_morph(
     for i, j in _ordered(pairs):
         if i is not None and j is not None:
             shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_pts, carried,
-                                      overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j]))
+                                      overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j],
+                                      alignment == "auto" and align is None))
         elif i is not None:
             shapes.append(_lone_shape(a, i, True))
         else:
@@ -450,13 +463,31 @@ _NO_PINS.flags.writeable = False
 def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: Literal["work", "merge"],
                 params: dict[str, Any], pins: Pins, carried: Any, override: list[tuple[int, int]] | None,
                 seen: Shape, flat_a: list[NDArray[np.float64]],
-                flat_b: list[NDArray[np.float64]]) -> tuple[dict[str, Any], list[_Planned]]:
+                flat_b: list[NDArray[np.float64]], auto_align: bool) -> tuple[dict[str, Any], list[_Planned]]:
     """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
     and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
-    carried."""
+    carried. With ``auto_align``, the alignment of the two shapes is estimated and A's
+    contours are carried by it too."""
     sa, sb = a.shapes[i], b.shapes[j]
     ca = [_oriented(c, r, f) for c, r, f in zip(sa.contours, ia.roles, flat_a)]
     cb = [_oriented(c, r, f) for c, r, f in zip(sb.contours, ib.roles, flat_b)]
+    al = NO_ALIGNMENT
+    if auto_align:
+        al = estimate_alignment(flat_a, flat_b, [-1.0 if r == "hole" else 1.0 for r in ia.roles],
+                                [-1.0 if r == "hole" else 1.0 for r in ib.roles], [c.closed for c in sa.contours],
+                                [c.closed for c in sb.contours])
+    if al.aligned:
+        m = al.matrix
+        feature_carried = carried
+
+        def carried(c: Contour) -> Contour:
+            return feature_carried(c).transformed(m)
+
+        seen = Shape(tuple(carried(c) for c in sa.contours), sa.paint, sa.transform, sa.groups, sa.id)
+        ia = replace(shape_info(b, seen, [apply_affine(m, f) for f in flat_a]), roles=ia.roles)
+        if len(pins):
+            pins = pins.copy()
+            pins[:, 0] = apply_affine(m, pins[:, 0])
     cpairs = sorted(override if override is not None else pair_contours(ia, ib))  # A's contour order
     planned: list[_Planned] = []
     # compatible masters keep their contours as drawn (direction and start), but only all
@@ -467,6 +498,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         kw = dict(params)
         if not ca[p].closed:
             kw.setdefault("allow_reverse", True)
+        if al.aligned:
+            kw["overlaid"] = True
         flip_a, flip_b = ca[p] is not sa.contours[p], cb[q] is not sb.contours[q]
         cost = 0.0  # compatible already: no correspondence to pay for
         used = _NO_PINS
@@ -514,7 +547,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
             recipe_a=AtPoint(_point(source)), recipe_b=FromContour(q, c is not sb.contours[q], None))))
     shape = dict(a=i, b=j, paint_a=flat_opacity(a, sa), paint_b=flat_opacity(b, sb), transform_a=sa.transform,
-                 transform_b=sb.transform, fade=None, id=sa.id or sb.id)
+                 transform_b=sb.transform, fade=None, id=sa.id or sb.id, alignment=al)
     return shape, planned
 
 

@@ -369,6 +369,7 @@ def morph(
     contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
     pins: Sequence[tuple[tuple[float, float], tuple[float, float]]] | None = None,
     features: Any = None,
+    alignment: Literal["auto", "none"] = "auto",
     **params: Any,
 ) -> Morph:
     """Prepare a morph from drawing ``a`` to drawing ``b``.
@@ -392,6 +393,12 @@ def morph(
         morph. At time t both drawings are warped to the features interpolated to t (A
         forwards, B backwards) and the warped drawings blended; the feature points also
         pin the correspondence of the contours they lie on. ``schedule.warp`` times the warp.
+    alignment : ``"auto"``: when a shape of B is its partner in A moved by an affine map
+        (turned up to 95°, stretched, sheared, shifted), that map is found first and the
+        contours are paired and matched with A carried onto B, so that each point goes
+        where it belongs rather than to whatever lies nearest on the canvas (the map is in
+        the report, :attr:`ShapePlan.alignment`); drawings that differ are matched where
+        they are drawn. ``"none"``: always where they are drawn.
     **params : passed to :func:`vecblend.correspond` (work constants, tolerance).
 
     Examples
@@ -426,5 +433,5 @@ def morph(
         fp[:, 0] = align(fp[:, 0])
         pin_list = fp
     plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
-                      align=align, **params)
+                      align=align, alignment=alignment, **params)
     return Morph(a, b, plan, path, schedule, features)

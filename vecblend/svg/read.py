@@ -571,6 +571,7 @@ class _Reader:
             subpaths = self.geometry(el, ctx)
         except ValueError:  # a contour of numbers so large that its cubics overflow
             raise self.error(f"<{local_name(el.tag)}> has coordinates too large to represent") from None
+        subpaths = [sp for sp in subpaths if len(sp[0])]  # a rect or arc so small it has no segment left
         if not subpaths:
             return
         contours = []
