@@ -151,7 +151,7 @@ _TURNS = np.stack([_rot(t) for t in np.radians(np.arange(0.0, 360.0, config.ALIG
 def _fit(src: NDArray[np.float64], dst: NDArray[np.float64]) -> NDArray[np.float64]:
     """Least-squares affine (2, 3) taking src onto dst."""
     x = np.column_stack([src, np.ones(len(src))])
-    sol: NDArray[np.float64] = np.linalg.lstsq(x, dst, rcond=None)[0]
+    sol = np.asarray(np.linalg.lstsq(x, dst, rcond=None)[0], dtype=np.float64)
     return sol.T
 
 
