@@ -74,8 +74,14 @@ ALIGN_ROUNDS = 10
 #: Largest RMS distance, over B's diagonal, left between A carried by the alignment and B
 #: for the alignment to be used; above it the drawings are different, not moved.
 ALIGN_RESIDUAL = 0.015
+#: Largest |log| ratio of the two shapes' first affine moment invariants for an alignment
+#: to be looked for (an affine image has the same invariant; flattening moves it ~1e-3).
+ALIGN_INVARIANT = 0.1
 #: Largest turn (degrees) an alignment may have.
 ALIGN_MAX_TURN = 95.0
+#: Largest distance, over the shape's diagonal, between a shape and its mirror image for it
+#: to count as mirror-symmetric (its correspondence and in-betweens are then kept so).
+SYMMETRY_TOLERANCE = 0.003
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.
 SAMPLE_TOLERANCE = 0.01
 

@@ -196,7 +196,13 @@ def estimate_alignment(polys_a: Sequence[NDArray[np.float64]], polys_b: Sequence
         return NO_ALIGNMENT
     area_a, ca, sa = _moments(polys_a, signs_a)
     area_b, cb, sb = _moments(polys_b, signs_b)
-    if area_a <= 0 or area_b <= 0:  # strokes: the moments of the outline points
+    if area_a > 0 and area_b > 0:
+        # the first affine moment invariant, det Σ / area² (Flusser & Suk), is the same for
+        # A and any affine image of it: a cheap "no" for most pairs of different drawings
+        ia, ib = np.linalg.det(sa) / area_a**2, np.linalg.det(sb) / area_b**2
+        if ia <= 0 or ib <= 0 or abs(np.log(ia / ib)) > config.ALIGN_INVARIANT:
+            return NO_ALIGNMENT
+    else:  # strokes: the moments of the outline points
         ca, cb = pa.mean(axis=0), pb.mean(axis=0)
         sa, sb = np.cov(pa.T), np.cov(pb.T)
     scale = diag**2

@@ -23,7 +23,7 @@ from ..model import Contour
 from .core import correspond
 from .result import Correspondence
 
-__all__ = ["compatible_pieces", "cut", "make_compatible", "matched_locations"]
+__all__ = ["compatible_pieces", "cut", "make_compatible", "matched_locations", "pieces_from_locations", "Loc"]
 
 Loc = tuple[int, float]
 
@@ -160,9 +160,17 @@ def compatible_pieces(
         raise IncompatibleError("an open contour cannot be made compatible with a closed one")
     if corr is None:
         corr = correspond(ca, cb, **kw)  # type: ignore[arg-type]
-    closed = ca.closed
     na, nb = len(ca), len(cb)
-    locs = matched_locations(corr, na, nb)
+    pa, pb = pieces_from_locations(matched_locations(corr, na, nb), na, nb, ca.closed, simplify)
+    return pa, pb, bool(corr.reversed)
+
+
+def pieces_from_locations(locs: list[tuple[Loc, Loc]], na: int, nb: int, closed: bool,
+                          simplify: bool = True) -> tuple[list[Piece], list[Piece]]:
+    """The pieces of A and of B between consecutive matched places ``locs`` (monotone,
+    each ``((segment, t), (segment, t))``, every node of both contours among them; see
+    :func:`matched_locations`), consecutive pieces in the same pair of segments joined
+    when ``simplify``. ``na``, ``nb``: the contours' segment counts."""
     if closed:
         spans = [(locs[k], locs[(k + 1) % len(locs)]) for k in range(len(locs))]
     else:
@@ -189,7 +197,7 @@ def compatible_pieces(
             pieces[side].append((int(s), float(first[1]), float(last[2])))
     if not pieces[0]:
         raise IncompatibleError("the correspondence is empty")
-    return pieces[0], pieces[1], bool(corr.reversed)
+    return pieces[0], pieces[1]
 
 
 def cut(c: Contour, pieces: list[Piece]) -> Contour:

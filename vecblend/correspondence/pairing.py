@@ -25,7 +25,7 @@ from ..color import color_to_oklab
 from ..geometry.polygon import centroid, contour_roles, flatten_all, signed_area
 from ..model import Color, Contour, Drawing, Shape
 
-__all__ = ["ShapeInfo", "shape_info", "pair_shapes", "pair_contours", "assign", "points_correspond"]
+__all__ = ["ShapeInfo", "shape_info", "pair_shapes", "pair_contours", "contour_costs", "assign", "points_correspond"]
 
 BIG = 1e9
 
@@ -121,8 +121,9 @@ def pair_shapes(
     return assign(cost, config.PAIR_UNMATCHED)
 
 
-def pair_contours(ia: ShapeInfo, ib: ShapeInfo) -> list[tuple[int, int]]:
-    """Pairs of contour indices within two paired shapes; roles never mix."""
+def contour_costs(ia: ShapeInfo, ib: ShapeInfo) -> NDArray[np.float64]:
+    """The cost of pairing each contour of one shape with each of the other (BIG across
+    roles)."""
     m, n = len(ia.roles), len(ib.roles)
     cost = np.full((m, n), BIG)
     for i in range(m):
@@ -137,6 +138,12 @@ def pair_contours(ia: ShapeInfo, ib: ShapeInfo) -> list[tuple[int, int]]:
             wb, hb = np.maximum(ib.extents[j], 1e-9)
             c += config.PAIR_SIZE_WEIGHT * abs(np.log((wa / ha) / (wb / hb)))
             cost[i, j] = c
+    return cost
+
+
+def pair_contours(ia: ShapeInfo, ib: ShapeInfo) -> list[tuple[int, int]]:
+    """Pairs of contour indices within two paired shapes; roles never mix."""
+    cost = contour_costs(ia, ib)
     # one outline each: always pair them, however far apart
     outers_a = [i for i, r in enumerate(ia.roles) if r == "outer"]
     outers_b = [j for j, r in enumerate(ib.roles) if r == "outer"]

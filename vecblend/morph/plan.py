@@ -36,9 +36,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..correspondence.align import ALIGNMENTS, NO_ALIGNMENT, Alignment, estimate_alignment
-from ..correspondence.compatible import Piece, compatible_pieces, cut
-from ..correspondence.pairing import ShapeInfo, pair_contours, pair_shapes, points_correspond, shape_info
-from ..errors import CorrespondenceError
+from ..correspondence.compatible import Piece, compatible_pieces, cut, matched_locations, pieces_from_locations
+from ..correspondence.pairing import (ShapeInfo, contour_costs, pair_contours, pair_shapes, points_correspond,
+                                      shape_info)
+from ..correspondence.result import Correspondence
+from ..correspondence.symmetry import Mirror, mirror_of, mirror_partners, symmetric_locations, symmetric_pairs
+from .. import config
+from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area
 from ..model import Affine, Contour, Drawing, Paint, Shape, apply_affine
 
@@ -385,11 +389,11 @@ def _near(points: NDArray[np.float64], c: Contour, radius: float) -> NDArray[np.
     return d <= radius
 
 
-def _pinned_pieces(ca: Contour, cb: Contour, method: Literal["work", "merge"], kw: dict[str, Any],
-                   pins: Pins) -> tuple[float, list[Piece], list[Piece], bool, Pins]:
-    """The correspondence's cost and its compatible pieces, with the pins that lie on both
-    contours (within 3% of each one's diagonal); if those cannot all be kept (they cross),
-    without them. Also the pins kept."""
+def _pinned_correspondence(ca: Contour, cb: Contour, method: Literal["work", "merge"], kw: dict[str, Any],
+                           pins: Pins) -> tuple[Correspondence, Pins]:
+    """The correspondence of two contours with the pins that lie on both (within 3% of
+    each one's diagonal); if those cannot all be kept (they cross), without them. Also
+    the pins kept."""
     from ..correspondence.core import correspond
 
     corr = None
@@ -407,8 +411,23 @@ def _pinned_pieces(ca: Contour, cb: Contour, method: Literal["work", "merge"], k
                 corr, chosen = None, np.zeros((0, 2, 2))
     if corr is None:
         corr = correspond(ca, cb, method=method, **kw)
-    pa, pb, rev = compatible_pieces(ca, cb, corr)
-    return float(corr.cost), pa, pb, rev, chosen
+    return corr, chosen
+
+
+def _symmetry(flat_a: list[NDArray[np.float64]], flat_b: list[NDArray[np.float64]], closed_a: list[bool],
+              closed_b: list[bool]) -> tuple[Mirror, Mirror, list[int], list[int]] | None:
+    """The mirror both shapes share (the same axis through each one's box) and, per
+    contour, the contour that is its mirror image; None when they share none."""
+    if not (all(closed_a) and all(closed_b)) or not flat_a or not flat_b:
+        return None
+    for axis in ("vertical", "horizontal"):
+        ma, mb = mirror_of(flat_a, axis), mirror_of(flat_b, axis)
+        if ma is None or mb is None:
+            continue
+        perm_a, perm_b = mirror_partners(flat_a, ma), mirror_partners(flat_b, mb)
+        if perm_a is not None and perm_b is not None:
+            return ma, mb, perm_a, perm_b
+    return None
 
 
 def _contour_overrides(contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None,
@@ -488,18 +507,32 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         if len(pins):
             pins = pins.copy()
             pins[:, 0] = apply_affine(m, pins[:, 0])
-    cpairs = sorted(override if override is not None else pair_contours(ia, ib))  # A's contour order
+    sym = None
+    if override is None and not al.aligned and carried(sa.contours[0]) is sa.contours[0]:
+        sym = _symmetry(flat_a, flat_b, [c.closed for c in sa.contours], [c.closed for c in sb.contours])
+    if sym is not None:
+        cpairs = symmetric_pairs(contour_costs(ia, ib), sym[2], sym[3], config.PAIR_UNMATCHED)
+        if not any(ia.roles[p] == "outer" for p, _ in cpairs) and "outer" in ia.roles and "outer" in ib.roles:
+            sym, cpairs = None, pair_contours(ia, ib)  # the outlines cannot pair symmetrically
+    else:
+        cpairs = pair_contours(ia, ib) if override is None else list(override)
+    cpairs = sorted(cpairs)  # A's contour order
     planned: list[_Planned] = []
     # compatible masters keep their contours as drawn (direction and start), but only all
     # together: turning some contours and not others would break the fill's winding
     as_drawn = len(sa.contours) == len(sb.contours) == len(cpairs) and all(
         points_correspond(seen.contours[p], sb.contours[q]) for p, q in cpairs)
+    matched: dict[tuple[int, int], tuple[Correspondence, Pins]] = {}
     for p, q in cpairs:
-        kw = dict(params)
-        if not ca[p].closed:
-            kw.setdefault("allow_reverse", True)
-        if al.aligned:
-            kw["overlaid"] = True
+        if not as_drawn and not points_correspond(carried(ca[p]), cb[q]):
+            kw = dict(params)
+            if not ca[p].closed:
+                kw.setdefault("allow_reverse", True)
+            if al.aligned:
+                kw["overlaid"] = True
+            matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, pins)
+    mirrored = _mirrored_pieces(matched, ca, cb, sym) if sym is not None else {}
+    for p, q in cpairs:
         flip_a, flip_b = ca[p] is not sa.contours[p], cb[q] is not sb.contours[q]
         cost = 0.0  # compatible already: no correspondence to pay for
         used = _NO_PINS
@@ -510,13 +543,18 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             # start kept, so the in-between has the masters' structure)
             xa, xb = sa.contours[p], sb.contours[q]
             ra, rb = FromContour(p, False, None), FromContour(q, False, None)
-        elif points_correspond(aligned := carried(ca[p]), cb[q]):
+        elif (p, q) not in matched:
             xa, xb = ca[p], cb[q]
             ra, rb = FromContour(p, flip_a, None), FromContour(q, flip_b, None)
         else:
-            # matched where A is aligned to B by the features (same segments, so the
-            # pieces cut A itself)
-            cost, pa, pb, rev, used = _pinned_pieces(aligned, cb[q], method, kw, pins)
+            # matched where A is aligned to B (same segments, so the pieces cut A itself)
+            corr, used = matched[(p, q)]
+            cost = float(corr.cost)
+            if (p, q) in mirrored:
+                pa, pb = mirrored[(p, q)]
+                rev = False
+            else:
+                pa, pb, rev = compatible_pieces(carried(ca[p]), cb[q], corr)
             xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
             ra, rb = FromContour(p, flip_a, tuple(pa)), FromContour(q, flip_b != rev, tuple(pb))
         planned.append((xa.segments, xb.segments, dict(kind="matched", closed=xa.closed, pair=(p, q), cost=cost,
@@ -549,6 +587,37 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     shape = dict(a=i, b=j, paint_a=flat_opacity(a, sa), paint_b=flat_opacity(b, sb), transform_a=sa.transform,
                  transform_b=sb.transform, fade=None, id=sa.id or sb.id, alignment=al)
     return shape, planned
+
+
+def _mirrored_pieces(matched: dict[tuple[int, int], tuple[Correspondence, Pins]], ca: list[Contour],
+                     cb: list[Contour], sym: tuple[Mirror, Mirror, list[int], list[int]]) -> dict[
+                         tuple[int, int], tuple[list[Piece], list[Piece]]]:
+    """Pieces for the matched contour pairs whose correspondence is made to commute with
+    the shapes' mirror (:func:`vecblend.correspondence.symmetry.symmetric_locations`): each
+    pair with its mirror-image pair (itself, on the axis). Pairs with pins, or whose
+    positions do not mirror, keep their own."""
+    ma, mb, perm_a, perm_b = sym
+    out: dict[tuple[int, int], tuple[list[Piece], list[Piece]]] = {}
+    for (p, q), (corr, used) in matched.items():
+        partner = (perm_a[p], perm_b[q])
+        if (p, q) in out or partner not in matched or len(used) or len(matched[partner][1]):
+            continue
+        if not ca[p].closed or corr.reversed or matched[partner][0].reversed:
+            continue
+        try:
+            locs1 = matched_locations(corr, len(ca[p]), len(cb[q]))
+            locs2 = matched_locations(matched[partner][0], len(ca[partner[0]]), len(cb[partner[1]]))
+            both = symmetric_locations(locs1, locs2, ca[p], cb[q], ca[partner[0]], cb[partner[1]], ma, mb)
+            if both is None:
+                continue
+            # not simplified: joining pieces greedily would not join mirror images alike
+            first = pieces_from_locations(both[0], len(ca[p]), len(cb[q]), True, simplify=False)
+            second = pieces_from_locations(both[1], len(ca[partner[0]]), len(cb[partner[1]]), True, simplify=False)
+        except IncompatibleError:
+            continue
+        out[(p, q)] = first
+        out[partner] = second if partner != (p, q) else first
+    return out
 
 
 def _lone_shape(d: Drawing, k: int, in_a: bool) -> tuple[dict[str, Any], list[_Planned]]:

@@ -1,0 +1,357 @@
+"""Mirror symmetry kept: when both shapes are mirror-symmetric about corresponding axes, so
+are their correspondence and every in-between.
+
+Why the least-work path breaks symmetry by itself: its vertices are samples, and its
+answer is one monotone lattice path among many of nearly equal work. The mirror image of
+the best path is another path of the same work (the model has no handedness), and which
+of the two (or of the near-ties around them) the search returns is decided by tie-breaking
+and by where the samples happen to fall — a vertex's worth to one side. Each choice is
+small; on the two halves of a symmetric drawing they differ, and the middle frame leans.
+Pairing has the same flaw: the assignment between contours that mirror each other is a
+tie broken one way.
+
+So symmetry is imposed where it holds, at the two places it can break:
+
+* **pairing** (:func:`symmetric_pairs`): contours are grouped into mirror orbits (a
+  contour its own mirror image, or two contours mirroring each other), and orbits are
+  paired with orbits — a contour on the axis only with one on the axis, a mirrored couple
+  only with a couple, the two ways round compared;
+* **correspondence** (:func:`symmetric_locations`): a correspondence is a monotone curve
+  of arc-length positions ``(u on A, v on B)``. The mirror maps positions by
+  ``u ↦ k − u``, so the mirror image of the curve found for a pair (or for its mirrored
+  partner pair) is another such curve; the two are averaged along ``s = u + v``. The
+  average of two monotone curves is monotone, and it is its own mirror image, and when the
+  search already returned a symmetric answer it is that answer unchanged.
+
+Detection (:func:`mirror_of`) tries the vertical and the horizontal line through the
+centre of the shape's box, to ``config.SYMMETRY_TOLERANCE`` of its diagonal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .. import config
+from ..model import Affine, Contour, apply_affine
+from .pairing import BIG, assign
+
+__all__ = ["Mirror", "mirror_of", "mirror_partners", "symmetric_pairs", "ArcTable", "symmetric_locations"]
+
+Loc = tuple[int, float]
+
+
+@dataclass(frozen=True)
+class Mirror:
+    """A reflection, as an affine map, about the line ``axis`` (``"vertical"`` or
+    ``"horizontal"``) through ``at``."""
+
+    axis: str
+    at: float
+
+    @property
+    def matrix(self) -> Affine:
+        if self.axis == "vertical":
+            return (-1.0, 0.0, 0.0, 1.0, 2.0 * self.at, 0.0)
+        return (1.0, 0.0, 0.0, -1.0, 0.0, 2.0 * self.at)
+
+
+def _hausdorff(p: NDArray[np.float64], q: NDArray[np.float64]) -> float:
+    from scipy.spatial import cKDTree
+
+    return float(max(cKDTree(q).query(p)[0].max(), cKDTree(p).query(q)[0].max()))
+
+
+def _dense(polys: Sequence[NDArray[np.float64]], step: float) -> NDArray[np.float64]:
+    out = []
+    for p in polys:
+        q = np.vstack([p, p[:1]])
+        seg = np.hypot(*np.diff(q, axis=0).T)
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        s = np.arange(0.0, cum[-1], step) if cum[-1] > 0 else np.zeros(1)
+        out.append(np.column_stack([np.interp(s, cum, q[:, 0]), np.interp(s, cum, q[:, 1])]))
+    return np.vstack(out)
+
+
+def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str) -> Mirror | None:
+    """The reflection about the ``axis`` line through the centre of the polygons' box that
+    maps them onto themselves (within tolerance), or None."""
+    if not polys:
+        return None
+    allp = np.vstack(polys)
+    lo, hi = allp.min(axis=0), allp.max(axis=0)
+    diag = float(np.hypot(*(hi - lo)))
+    if diag <= 0:
+        return None
+    k = 0 if axis == "vertical" else 1
+    m = Mirror(axis, float((lo[k] + hi[k]) / 2))
+    tol = config.SYMMETRY_TOLERANCE * diag
+    # necessary, and cheap: the vertices' mean on the axis, and their spread across it
+    # not tilted (most drawings are not symmetric, and are told so here)
+    c = allp.mean(axis=0)
+    if abs(c[k] - m.at) > 0.1 * diag:
+        return None
+    mirrored = apply_affine(m.matrix, allp[:: max(1, len(allp) // 64)])
+    pts = _dense(polys, diag / 300)
+    from scipy.spatial import cKDTree
+
+    tree = cKDTree(pts)
+    if tree.query(mirrored, distance_upper_bound=4 * tol)[0].max() > 4 * tol:
+        return None
+    if _hausdorff(pts, apply_affine(m.matrix, pts)) > tol:
+        return None
+    return m
+
+
+def mirror_partners(polys: Sequence[NDArray[np.float64]], m: Mirror) -> list[int] | None:
+    """For each polygon, the polygon its mirror image is (itself, for one on the axis), or
+    None when some polygon has no mirror partner."""
+    allp = np.vstack(polys)
+    diag = float(np.hypot(*np.ptp(allp, axis=0)))
+    tol = config.SYMMETRY_TOLERANCE * diag
+    dense = [_dense([p], diag / 300) for p in polys]
+    cents = np.array([d.mean(axis=0) for d in dense])
+    out: list[int] = []
+    for d in dense:
+        md = apply_affine(m.matrix, d)
+        order = np.argsort(np.hypot(*(cents - md.mean(axis=0)).T))
+        for j in order[:3]:
+            if _hausdorff(md, dense[j]) <= 2 * tol:
+                out.append(int(j))
+                break
+        else:
+            return None
+    if any(out[out[k]] != k for k in range(len(out))):
+        return None
+    return out
+
+
+def symmetric_pairs(cost: NDArray[np.float64], perm_a: list[int], perm_b: list[int],
+                    unmatched: float) -> list[tuple[int, int]]:
+    """A minimum-cost contour assignment that commutes with the mirror: orbits (a contour
+    on the axis, or a mirrored couple) pair with orbits of the same kind. ``cost``: the
+    contour pairing costs (BIG: never)."""
+    orb_a = sorted({tuple(sorted({k, perm_a[k]})) for k in range(len(perm_a))})
+    orb_b = sorted({tuple(sorted({k, perm_b[k]})) for k in range(len(perm_b))})
+    oc = np.full((len(orb_a), len(orb_b)), BIG)
+    how: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    for x, oa in enumerate(orb_a):
+        for y, ob in enumerate(orb_b):
+            if len(oa) != len(ob):
+                continue
+            if len(oa) == 1:
+                ways = [[(oa[0], ob[0])]]
+            else:
+                ways = [[(oa[0], ob[0]), (oa[1], ob[1])], [(oa[0], ob[1]), (oa[1], ob[0])]]
+            best = min(ways, key=lambda w: sum(cost[i, j] for i, j in w))
+            c = sum(cost[i, j] for i, j in best) / len(best)
+            if c < BIG:
+                oc[x, y] = c
+                how[(x, y)] = best
+    return sorted(p for x, y in assign(oc, unmatched) for p in how[(x, y)])
+
+
+class ArcTable:
+    """A contour tabulated by arc length: positions ``u`` in [0, 1) along it (from the
+    start of segment 0) to and from places ``(segment, t)``."""
+
+    PER = 32
+
+    def __init__(self, c: Contour) -> None:
+        n = len(c)
+        t = np.tile(np.arange(self.PER) / self.PER, n)
+        seg = np.repeat(np.arange(n), self.PER)
+        s = c.segments[seg]
+        tt = t[:, None]
+        uu = 1.0 - tt
+        pts = uu**3 * s[:, 0] + 3 * uu * uu * tt * s[:, 1] + 3 * uu * tt * tt * s[:, 2] + tt**3 * s[:, 3]
+        q = np.vstack([pts, pts[:1]])
+        cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(q, axis=0).T))])
+        self.length = float(cum[-1])
+        self.u = cum / self.length if self.length > 0 else np.linspace(0.0, 1.0, len(cum))
+        self.points = pts
+        self.nseg = n
+
+    def position(self, loc: Loc) -> float:
+        """The position of a place."""
+        x = (loc[0] + loc[1]) * self.PER
+        return float(np.interp(x, np.arange(len(self.u)), self.u))
+
+    def place(self, u: float) -> Loc:
+        """The place at position ``u`` (taken modulo 1)."""
+        u = u % 1.0
+        x = float(np.interp(u, self.u, np.arange(len(self.u))))
+        seg = min(int(x // self.PER), self.nseg - 1)
+        return (seg, min(max(x / self.PER - seg, 0.0), 1.0))
+
+    def locate(self, pts: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The positions of the places nearest ``pts``."""
+        p0 = self.points
+        p1 = np.roll(p0, -1, axis=0)
+        d = p1 - p0
+        dd = np.maximum((d * d).sum(axis=1), 1e-300)
+        f = np.clip(((pts[:, None] - p0[None]) * d[None]).sum(axis=2) / dd[None], 0.0, 1.0)
+        dist = ((pts[:, None] - p0[None] - f[..., None] * d[None]) ** 2).sum(axis=2)
+        k = np.argmin(dist, axis=1)
+        fk = f[np.arange(len(pts)), k]
+        return self.u[k] + fk * (self.u[k + 1] - self.u[k])
+
+
+def _offset(tx: ArcTable, ty: ArcTable, m: Mirror) -> float | None:
+    """``k`` with ``position on y = k − position on x`` for mirror-image points (``y`` the
+    mirror image of ``x``), or None when the positions do not line up so."""
+    sample = np.arange(0, len(tx.points), max(1, len(tx.points) // 64))
+    ux = tx.u[sample]
+    uy = ty.locate(apply_affine(m.matrix, tx.points[sample]))
+    ang = 2 * np.pi * (ux + uy)
+    mean = np.angle(np.mean(np.exp(1j * ang)))
+    spread = np.abs(np.angle(np.exp(1j * (ang - mean))))
+    if spread.max() > 2 * np.pi * 0.02:
+        return None
+    return float(mean / (2 * np.pi)) % 1.0
+
+
+def _curve(locs: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable) -> tuple[NDArray, NDArray]:
+    """The lifted monotone curve (U, V) of a closed correspondence's matched places."""
+    u = np.array([ta.position(la) for la, _ in locs])
+    v = np.array([tb.position(lb) for _, lb in locs])
+    return _lift(u), _lift(v)
+
+
+def _lift(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    step = np.diff(x)
+    step = np.where(step < -0.5, step + 1.0, step)
+    return np.concatenate([[x[0]], x[0] + np.cumsum(np.maximum(step, 0.0))])
+
+
+def _on_s(u: NDArray, v: NDArray, s: NDArray) -> NDArray[np.float64]:
+    """U at diagonal positions ``s`` of the periodic monotone curve (u, v)."""
+    reps = np.arange(-2, 3)
+    uu = (u[None] + reps[:, None]).ravel()
+    ss = (u + v)[None] + 2.0 * reps[:, None]
+    return np.interp(s, ss.ravel(), uu)
+
+
+def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc]], x1: Contour, y1: Contour,
+                        x2: Contour, y2: Contour, ma: Mirror, mb: Mirror) -> tuple[
+                            list[tuple[Loc, Loc]], list[tuple[Loc, Loc]]] | None:
+    """Matched places for the closed pairs (x1, y1) and (x2, y2) — x2 the mirror image of x1
+    under ``ma``, y2 of y1 under ``mb`` (x2 may be x1 itself) — that are mirror images of
+    each other: the average of the first pair's correspondence ``locs1`` and the mirror
+    image of the second's ``locs2``. None when the contours' positions do not mirror."""
+    t = [ArcTable(c) for c in (x1, y1, x2, y2)]
+    kx, ky = _offset(t[0], t[2], ma), _offset(t[1], t[3], mb)
+    if kx is None or ky is None:
+        return None
+    u1, v1 = _curve(locs1, t[0], t[1])
+    u2, v2 = _curve(locs2, t[2], t[3])
+    # the second curve on the first pair: positions mirrored, order reversed
+    u2m, v2m = (kx - u2)[::-1], (ky - v2)[::-1]
+    u2m, v2m = _lift(u2m % 1.0), _lift(v2m % 1.0)
+    # the same winding of B against A as the first curve (an integer shift of v)
+    probe = np.linspace(u1[0], u1[0] + 1, 64, endpoint=False)
+    va = np.interp(probe, _tile(u1), _tile(v1))
+    vb = np.interp(probe, _tile(u2m), _tile(v2m))
+    v2m = v2m + np.round(np.mean(va - vb))
+    s0 = u1[0] + v1[0]
+    grid = np.unique(np.concatenate([u1 + v1, _wrap(u2m + v2m, s0)]))
+    grid = grid[(grid >= s0) & (grid < s0 + 2.0)]
+    ua = 0.5 * (_on_s(u1, v1, grid) + _on_s(u2m, v2m, grid))
+    va_ = grid - ua
+    # cuts at every node of all four contours, each also at its mirror image, so that the
+    # pieces of the two pairs are mirror images too
+    nx1, ny1, nx2, ny2 = (_node_positions(tb_) for tb_ in t)
+    first = _places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0)
+    mu, mv = _lift((kx - ua[::-1]) % 1.0), _lift((ky - va_[::-1]) % 1.0)
+    second = _places(mu, mv, t[2], t[3], nx2, (kx - nx1) % 1.0, ny2, (ky - ny1) % 1.0)
+    return first, second
+
+
+def _node_positions(t: ArcTable) -> NDArray[np.float64]:
+    return np.array([t.position((k, 0.0)) for k in range(t.nseg)])
+
+
+def _tile(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    return np.concatenate([x - 1, x, x + 1])
+
+
+def _wrap(s: NDArray[np.float64], s0: float) -> NDArray[np.float64]:
+    return s0 + np.mod(s - s0, 2.0)
+
+
+def _partner(x: NDArray[np.float64], xs: NDArray[np.float64], ys: NDArray[np.float64]) -> tuple[
+        NDArray[np.float64], NDArray[np.float64]]:
+    """Where the periodic monotone curve (xs, ys) is when its first coordinate passes each
+    of ``x`` (the first such place, where the curve stands still in x)."""
+    xx, yy = _tile(xs), _tile(ys)
+    x = np.asarray(xs[0] + np.mod(x - xs[0], 1.0), dtype=np.float64)
+    i = np.clip(np.searchsorted(xx, x, side="left"), 1, len(xx) - 1)
+    dx = xx[i] - xx[i - 1]
+    f = np.where(dx > 0, (x - xx[i - 1]) / np.where(dx > 0, dx, 1.0), 0.0)
+    return x, yy[i - 1] + f * (yy[i] - yy[i - 1])
+
+
+def _places(u: NDArray[np.float64], v: NDArray[np.float64], ta: ArcTable, tb: ArcTable, nodes_a: NDArray,
+            extra_a: NDArray, nodes_b: NDArray, extra_b: NDArray) -> list[tuple[Loc, Loc]]:
+    """Matched places along the monotone curve (u, v) at the given positions of A (its
+    nodes, and ``extra_a``) and of B (likewise), each with its partner on the curve."""
+    events: list[tuple[float, Loc, Loc]] = []
+    for pos, nodes, own, other, swap in ((np.concatenate([nodes_a, extra_a]), len(nodes_a), ta, tb, False),
+                                         (np.concatenate([nodes_b, extra_b]), len(nodes_b), tb, ta, True)):
+        xs, ys = (v, u) if swap else (u, v)
+        x, y = _partner(pos, xs, ys)
+        for k in range(len(pos)):
+            mine = (k, 0.0) if k < nodes else own.place(float(x[k]))
+            theirs = other.place(float(y[k]))
+            la, lb = (theirs, mine) if swap else (mine, theirs)
+            events.append((float(x[k] + y[k]), la, lb))
+    ta_nodes = {(k, 0.0) for k in range(ta.nseg)}
+    tb_nodes = {(k, 0.0) for k in range(tb.nseg)}
+    s0 = u[0] + v[0]
+    # at equal s, a node's own (exact) place first
+    events.sort(key=lambda e: (s0 + (e[0] - s0) % 2.0, e[1] not in ta_nodes and e[2] not in tb_nodes))
+    # rounding may put a place a hair behind the one before it: hold it there instead
+    a_side = _monotone([la for _, la, _ in events], ta.nseg)
+    b_side = _monotone([lb for _, _, lb in events], tb.nseg)
+    out: list[tuple[Loc, Loc]] = []
+    last = (-1.0, -1.0)
+    for la, lb in zip(a_side, b_side):
+        here = (ta.position(la), tb.position(lb))
+        if out and abs(here[0] - last[0]) < 1e-12 and abs(here[1] - last[1]) < 1e-12:
+            # the same two places written twice (a node's own, and found on the curve):
+            # one match, with the node's exact place
+            pa, pb = out[-1]
+            out[-1] = (la if la[1] == 0.0 else pa, lb if lb[1] == 0.0 else pb)
+            continue
+        out.append((la, lb))
+        last = here
+    while len(out) > 1 and abs(ta.position(out[-1][0]) - ta.position(out[0][0])) < 1e-9 and abs(
+            tb.position(out[-1][1]) - tb.position(out[0][1])) < 1e-9:
+        out.pop()
+    return out
+
+
+def _monotone(places: list[Loc], nseg: int) -> list[Loc]:
+    """Places along a closed contour, each moved up to the one before it where it falls a
+    rounding error behind (in the lifted order ``segment + t``, one turn at most)."""
+    out: list[Loc] = []
+    last = None
+    turn = 0
+    for seg, t in places:
+        if t >= 1.0 - 1e-9:
+            seg, t = (seg + 1) % nseg, 0.0
+        elif t <= 1e-9:
+            t = 0.0
+        x = seg + t + turn * nseg
+        if last is not None and x < last - 0.5 * nseg:  # passed the start: next turn
+            turn += 1
+            x += nseg
+        if last is not None and x < last:
+            out.append(out[-1])
+            continue
+        last = x
+        out.append((seg, t))
+    return out
