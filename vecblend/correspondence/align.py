@@ -35,6 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
+from ..geometry.polygon import area_moments
 from ..model import Affine
 
 __all__ = ["Alignment", "ALIGNMENTS", "estimate_alignment", "pose_cost", "polar", "NO_ALIGNMENT"]
@@ -82,34 +83,6 @@ def pose_cost(m: NDArray[np.float64]) -> float:
     theta, s = polar(m)
     ev = np.linalg.eigvalsh(s)
     return float(2.0 * abs(np.log(ev[1] / ev[0])) + abs(theta))
-
-
-def _moments(polys: Sequence[NDArray[np.float64]], signs: Sequence[float]) -> tuple[float, NDArray, NDArray]:
-    """Total signed area, centroid and covariance of the region the polygons bound (each
-    counted with its sign: outlines +1, holes -1), by Green's theorem."""
-    polys = [p for p in polys if len(p) >= 3]
-    signs = [sg for p, sg in zip(polys, signs) if len(p) >= 3]
-    if not polys:
-        return 0.0, np.zeros(2), np.zeros((2, 2))
-    p = np.concatenate(polys)
-    ends = np.cumsum([len(q) for q in polys])
-    nxt = np.arange(1, len(p) + 1)
-    nxt[ends - 1] = ends - np.array([len(q) for q in polys])  # each polygon closes on itself
-    x, y = p[:, 0], p[:, 1]
-    xn, yn = x[nxt], y[nxt]
-    cr = x * yn - xn * y
-    owner = np.repeat(np.arange(len(polys)), [len(q) for q in polys])
-    raw = np.bincount(owner, cr, len(polys)) / 2
-    f = np.asarray(signs, dtype=np.float64) * np.sign(raw)  # the sign the role gives, whatever the winding
-    w = f[owner] * cr
-    area = float(np.sum(f * raw))
-    if area == 0:
-        return 0.0, np.zeros(2), np.zeros((2, 2))
-    c = np.array([((x + xn) * w).sum(), ((y + yn) * w).sum()]) / 6 / area
-    sxx = ((x * x + x * xn + xn * xn) * w).sum() / 12
-    syy = ((y * y + y * yn + yn * yn) * w).sum() / 12
-    sxy = ((x * yn + 2 * x * y + 2 * xn * yn + xn * y) * w).sum() / 24
-    return area, c, np.array([[sxx, sxy], [sxy, syy]]) / area - np.outer(c, c)
 
 
 def _even_points(polys: Sequence[NDArray[np.float64]], closed: Sequence[bool], n: int) -> NDArray[np.float64]:
@@ -188,21 +161,21 @@ def estimate_alignment(polys_a: Sequence[NDArray[np.float64]], polys_b: Sequence
         return NO_ALIGNMENT
     from scipy.spatial import cKDTree
 
-    da = _even_points(polys_a, closed_a, 4 * config.ALIGN_POINTS)
-    db = _even_points(polys_b, closed_b, 4 * config.ALIGN_POINTS)
-    pa, pb = da[::4], db[::4]
-    diag = float(np.hypot(*np.ptp(pb, axis=0)))
-    if diag <= 0 or float(np.hypot(*np.ptp(pa, axis=0))) <= 0:
-        return NO_ALIGNMENT
-    area_a, ca, sa = _moments(polys_a, signs_a)
-    area_b, cb, sb = _moments(polys_b, signs_b)
+    area_a, ca, sa = area_moments(polys_a, signs_a)
+    area_b, cb, sb = area_moments(polys_b, signs_b)
     if area_a > 0 and area_b > 0:
         # the first affine moment invariant, det Σ / area² (Flusser & Suk), is the same for
         # A and any affine image of it: a cheap "no" for most pairs of different drawings
         ia, ib = np.linalg.det(sa) / area_a**2, np.linalg.det(sb) / area_b**2
         if ia <= 0 or ib <= 0 or abs(np.log(ia / ib)) > config.ALIGN_INVARIANT:
             return NO_ALIGNMENT
-    else:  # strokes: the moments of the outline points
+    da = _even_points(polys_a, closed_a, 4 * config.ALIGN_POINTS)
+    db = _even_points(polys_b, closed_b, 4 * config.ALIGN_POINTS)
+    pa, pb = da[::4], db[::4]
+    diag = float(np.hypot(*np.ptp(pb, axis=0)))
+    if diag <= 0 or float(np.hypot(*np.ptp(pa, axis=0))) <= 0:
+        return NO_ALIGNMENT
+    if not (area_a > 0 and area_b > 0):  # strokes: the moments of the outline points
         ca, cb = pa.mean(axis=0), pb.mean(axis=0)
         sa, sb = np.cov(pa.T), np.cov(pb.T)
     scale = diag**2

@@ -36,6 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
+from ..geometry.polygon import area_moments
 from ..model import Affine, Contour, apply_affine
 from .pairing import BIG, assign
 
@@ -76,9 +77,11 @@ def _dense(polys: Sequence[NDArray[np.float64]], step: float) -> NDArray[np.floa
     return np.vstack(out)
 
 
-def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str) -> Mirror | None:
+def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str, signs: Sequence[float] | None = None) -> Mirror | None:
     """The reflection about the ``axis`` line through the centre of the polygons' box that
-    maps them onto themselves (within tolerance), or None."""
+    maps them onto themselves (within tolerance), or None. ``signs``: +1 for an outline,
+    -1 for a hole (for the cheap test first: a mirror-symmetric region has its centroid on
+    the axis and no covariance across it)."""
     if not polys:
         return None
     allp = np.vstack(polys)
@@ -89,11 +92,10 @@ def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str) -> Mirror | None:
     k = 0 if axis == "vertical" else 1
     m = Mirror(axis, float((lo[k] + hi[k]) / 2))
     tol = config.SYMMETRY_TOLERANCE * diag
-    # necessary, and cheap: the vertices' mean on the axis, and their spread across it
-    # not tilted (most drawings are not symmetric, and are told so here)
-    c = allp.mean(axis=0)
-    if abs(c[k] - m.at) > 0.1 * diag:
-        return None
+    if signs is not None:
+        area, c, cov = area_moments(polys, signs)
+        if area > 0 and (abs(c[k] - m.at) > 2 * tol or abs(cov[0, 1]) > 0.02 * np.sqrt(cov[0, 0] * cov[1, 1])):
+            return None  # most drawings are not symmetric, and are told so here
     mirrored = apply_affine(m.matrix, allp[:: max(1, len(allp) // 64)])
     pts = _dense(polys, diag / 300)
     from scipy.spatial import cKDTree

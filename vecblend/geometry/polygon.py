@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from ..model import Contour
 
 __all__ = ["flatten", "flatten_all", "signed_area", "centroid", "winding_number", "winding_numbers", "contour_roles",
-           "fit_affine"]
+           "fit_affine", "area_moments"]
 
 
 def flatten(c: Contour, per_segment: int = 8) -> NDArray[np.float64]:
@@ -140,3 +140,31 @@ def fit_affine(src: NDArray[np.float64], dst: NDArray[np.float64]) -> tuple[floa
             (a, b), (c, d), (e, f) = sol
             return (float(a), float(b), float(c), float(d), float(e), float(f))
     return (1.0, 0.0, 0.0, 1.0, float(t[0]), float(t[1]))
+
+
+def area_moments(polys: Sequence[NDArray[np.float64]], signs: Sequence[float]) -> tuple[float, NDArray, NDArray]:
+    """Total signed area, centroid and covariance of the region the polygons bound (each
+    counted with its sign: outlines +1, holes -1), by Green's theorem."""
+    polys = [p for p in polys if len(p) >= 3]
+    signs = [sg for p, sg in zip(polys, signs) if len(p) >= 3]
+    if not polys:
+        return 0.0, np.zeros(2), np.zeros((2, 2))
+    p = np.concatenate(polys)
+    ends = np.cumsum([len(q) for q in polys])
+    nxt = np.arange(1, len(p) + 1)
+    nxt[ends - 1] = ends - np.array([len(q) for q in polys])  # each polygon closes on itself
+    x, y = p[:, 0], p[:, 1]
+    xn, yn = x[nxt], y[nxt]
+    cr = x * yn - xn * y
+    owner = np.repeat(np.arange(len(polys)), [len(q) for q in polys])
+    raw = np.bincount(owner, cr, len(polys)) / 2
+    f = np.asarray(signs, dtype=np.float64) * np.sign(raw)  # the sign the role gives, whatever the winding
+    w = f[owner] * cr
+    area = float(np.sum(f * raw))
+    if area == 0:
+        return 0.0, np.zeros(2), np.zeros((2, 2))
+    c = np.array([((x + xn) * w).sum(), ((y + yn) * w).sum()]) / 6 / area
+    sxx = ((x * x + x * xn + xn * xn) * w).sum() / 12
+    syy = ((y * y + y * yn + yn * yn) * w).sum() / 12
+    sxy = ((x * yn + 2 * x * y + 2 * xn * yn + xn * y) * w).sum() / 24
+    return area, c, np.array([[sxx, sxy], [sxy, syy]]) / area - np.outer(c, c)

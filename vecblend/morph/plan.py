@@ -415,13 +415,15 @@ def _pinned_correspondence(ca: Contour, cb: Contour, method: Literal["work", "me
 
 
 def _symmetry(flat_a: list[NDArray[np.float64]], flat_b: list[NDArray[np.float64]], closed_a: list[bool],
-              closed_b: list[bool]) -> tuple[Mirror, Mirror, list[int], list[int]] | None:
+              closed_b: list[bool], signs_a: list[float],
+              signs_b: list[float]) -> tuple[Mirror, Mirror, list[int], list[int]] | None:
     """The mirror both shapes share (the same axis through each one's box) and, per
     contour, the contour that is its mirror image; None when they share none."""
     if not (all(closed_a) and all(closed_b)) or not flat_a or not flat_b:
         return None
     for axis in ("vertical", "horizontal"):
-        ma, mb = mirror_of(flat_a, axis), mirror_of(flat_b, axis)
+        ma = mirror_of(flat_a, axis, signs_a)
+        mb = mirror_of(flat_b, axis, signs_b) if ma is not None else None
         if ma is None or mb is None:
             continue
         perm_a, perm_b = mirror_partners(flat_a, ma), mirror_partners(flat_b, mb)
@@ -509,7 +511,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             pins[:, 0] = apply_affine(m, pins[:, 0])
     sym = None
     if override is None and not al.aligned and carried(sa.contours[0]) is sa.contours[0]:
-        sym = _symmetry(flat_a, flat_b, [c.closed for c in sa.contours], [c.closed for c in sb.contours])
+        sym = _symmetry(flat_a, flat_b, [c.closed for c in sa.contours], [c.closed for c in sb.contours],
+                        [-1.0 if r == "hole" else 1.0 for r in ia.roles], [-1.0 if r == "hole" else 1.0 for r in ib.roles])
     if sym is not None:
         cpairs = symmetric_pairs(contour_costs(ia, ib), sym[2], sym[3], config.PAIR_UNMATCHED)
         if not any(ia.roles[p] == "outer" for p, _ in cpairs) and "outer" in ia.roles and "outer" in ib.roles:

@@ -1,0 +1,105 @@
+"""Alignment before matching and mirror symmetry (issue: morphs a designer would pick)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from vecblend import morph, parse_svg, read_svg
+from vecblend.geometry.polygon import flatten
+from vecblend.model import Contour, Drawing, apply_affine
+from vecblend.geometry.bezier import split
+
+SAMPLES = Path(__file__).resolve().parent.parent / "svg_samples"
+
+
+def _points(d: Drawing, per: int = 24) -> np.ndarray:
+    return np.vstack([flatten(c, per) for s in d.shapes for c in s.contours])
+
+
+def _hausdorff(p: np.ndarray, q: np.ndarray) -> float:
+    return float(max(cKDTree(q).query(p)[0].max(), cKDTree(p).query(q)[0].max()))
+
+
+def _diag(p: np.ndarray) -> float:
+    return float(np.hypot(*np.ptp(p, axis=0)))
+
+
+def _moved(d: Drawing, m: tuple[float, ...], seed: int) -> Drawing:
+    """``d`` moved by the affine ``m`` and re-noded: a segment split, the start rotated."""
+    rng = np.random.default_rng(seed)
+    shapes = []
+    for s in d.shapes:
+        cs = []
+        for c in s.contours:
+            seg = [x for x in apply_affine(m, c.segments)]
+            k = int(rng.integers(len(seg)))
+            seg[k:k + 1] = list(split(seg[k], float(rng.uniform(0.3, 0.7))))
+            r = int(rng.integers(len(seg)))
+            cs.append(Contour(np.array(seg[r:] + seg[:r]), c.closed))
+        shapes.append(s.__class__(tuple(cs), s.paint, s.transform, s.groups, s.id))
+    return d.replace(shapes=tuple(shapes))
+
+
+def test_an_affine_copy_blends_as_the_map_halfway() -> None:
+    a = read_svg(SAMPLES / "heart.svg")
+    th = np.radians(35)
+    lin = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]]) @ np.array([[1.2, 0.1], [0.0, 0.85]])
+    c = np.array([120.0, 120.0])
+    off = c - lin @ c + [7, -4]
+    m = (lin[0, 0], lin[1, 0], lin[0, 1], lin[1, 1], off[0], off[1])
+    b = _moved(a, m, 1)
+    mo = morph(a, b)
+    assert mo.plan.shapes[0].alignment.aligned
+    half = tuple((np.array(m) + np.array([1, 0, 0, 1, 0, 0])) / 2)
+    ideal = apply_affine(half, _points(a))
+    err = _hausdorff(_points(mo.at(0.5)), ideal) / _diag(ideal)
+    assert err < 0.01
+    # the same drawings matched where they are drawn are further off
+    plain = morph(a, b, alignment="none")
+    assert not plain.plan.shapes[0].alignment.aligned
+    assert _hausdorff(_points(plain.at(0.5)), ideal) / _diag(ideal) > 2 * err
+
+
+def test_different_drawings_are_not_aligned() -> None:
+    mo = morph(read_svg(SAMPLES / "heart.svg"), read_svg(SAMPLES / "star.svg"))
+    assert not mo.plan.shapes[0].alignment.aligned
+
+
+def test_heart_to_star_stays_symmetric() -> None:
+    mo = morph(read_svg(SAMPLES / "heart.svg"), read_svg(SAMPLES / "star.svg"))
+    for t in (0.25, 0.5, 0.75):
+        p = _points(mo.at(t))
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        mirrored = p * [-1, 1] + [lo[0] + hi[0], 0]
+        assert _hausdorff(p, mirrored) / _diag(p) < 0.01, t
+
+
+def _bar(x: float, y: float, w: float, h: float) -> Drawing:
+    return parse_svg(f'<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200">'
+                     f'<rect x="{x}" y="{y}" width="{w}" height="{h}"/></svg>')
+
+
+def test_a_bar_turned_a_quarter_turns_with_the_intrinsic_path() -> None:
+    a, b = _bar(50, 90, 100, 20), _bar(90, 50, 20, 100)
+    mo = morph(a, b, path="intrinsic")
+    assert abs(abs(mo.plan.shapes[0].alignment.angle) - np.pi / 2) < 0.05
+    p = _points(mo.at(0.5))
+    # turned rigidly, the bar keeps its length (the diagonal of 100 x 20); squashed, it
+    # would pass through a square of about 60 x 60
+    span = max(np.hypot(*(p - q).T).max() for q in p)
+    assert abs(span - np.hypot(100, 20)) < 3
+
+
+def test_symmetric_pairs_pair_mirror_images() -> None:
+    # A: one dot on the axis; B: two dots mirroring each other: neither B dot may take the
+    # A dot alone (the in-between would lean); both grow and the A dot shrinks
+    a = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
+                  '<path d="M10 10H90V90H10Z M45 45H55V55H45Z" fill-rule="evenodd"/></svg>')
+    b = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
+                  '<path d="M10 10H90V90H10Z M25 45H35V55H25Z M65 45H75V55H65Z" fill-rule="evenodd"/></svg>')
+    mo = morph(a, b)
+    p = _points(mo.at(0.5))
+    assert _hausdorff(p, p * [-1, 1] + [100, 0]) / _diag(p) < 0.01
