@@ -176,9 +176,21 @@ class ArcTable:
         self.u = cum / self.length if self.length > 0 else np.linspace(0.0, 1.0, len(cum))
         self.points = pts
         self.nseg = n
+        # the nodes' positions, strictly increasing below 1 (a segment of no length still
+        # has its two nodes in order: the last node of a closing segment of no length is
+        # not the first node)
+        nodes = self.u[: n * self.PER : self.PER].copy()
+        step = 1e-10
+        for k in range(1, n):
+            nodes[k] = max(nodes[k], nodes[k - 1] + step)
+        over = nodes >= 1.0 - step * (n - np.arange(n))
+        nodes[over] = 1.0 - step * (n - np.arange(n))[over]
+        self.nodes = nodes
 
     def position(self, loc: Loc) -> float:
         """The position of a place."""
+        if loc[1] == 0.0:
+            return float(self.nodes[loc[0]])
         x = (loc[0] + loc[1]) * self.PER
         return float(np.interp(x, np.arange(len(self.u)), self.u))
 
@@ -187,7 +199,8 @@ class ArcTable:
         u = u % 1.0
         x = float(np.interp(u, self.u, np.arange(len(self.u))))
         seg = min(int(x // self.PER), self.nseg - 1)
-        return (seg, min(max(x / self.PER - seg, 0.0), 1.0))
+        # rounded, so that one place found twice by different arithmetic compares equal
+        return (seg, round(min(max(x / self.PER - seg, 0.0), 1.0), 11))
 
     def locate(self, pts: NDArray[np.float64]) -> NDArray[np.float64]:
         """The positions of the places nearest ``pts``."""
@@ -273,7 +286,7 @@ def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc
 
 
 def _node_positions(t: ArcTable) -> NDArray[np.float64]:
-    return np.array([t.position((k, 0.0)) for k in range(t.nseg)])
+    return t.nodes
 
 
 def _tile(x: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -322,9 +335,11 @@ def _places(u: NDArray[np.float64], v: NDArray[np.float64], ta: ArcTable, tb: Ar
     last = (-1.0, -1.0)
     for la, lb in zip(a_side, b_side):
         here = (ta.position(la), tb.position(lb))
-        if out and abs(here[0] - last[0]) < 1e-12 and abs(here[1] - last[1]) < 1e-12:
+        if out and abs(here[0] - last[0]) < 1e-12 and abs(here[1] - last[1]) < 1e-12 and all(
+                x == y or x[1] != 0.0 or y[1] != 0.0 for x, y in zip((la, lb), out[-1])):
             # the same two places written twice (a node's own, and found on the curve):
-            # one match, with the node's exact place
+            # one match, with the node's exact place (two nodes at one place, the ends of a
+            # segment of no length, stay two)
             pa, pb = out[-1]
             out[-1] = (la if la[1] == 0.0 else pa, lb if lb[1] == 0.0 else pb)
             continue

@@ -150,6 +150,33 @@ def sample_contour(c: Contour, tolerance: float | None = None) -> Samples:
     return Samples(pts, segs.astype(np.int64), ts.astype(np.float64), ts == 0.0 if c.closed else (ts == 0.0) | (ts == 1.0), c.closed)
 
 
+def straightened(segments: NDArray[np.float64], tol: float = 1e-9) -> NDArray[np.float64]:
+    """The segments with every straight one written with its handles at the thirds of its
+    chord: a cubic whose handles lie on its chord, in order, traces that line at an uneven
+    speed (editors write lines so), and a blend pairs points by parameter, so the uneven
+    speed bends the in-between. The same points, traced evenly; ``tol`` is relative to each
+    chord's length. Returns the input itself when nothing changes."""
+    p0, p1, p2, p3 = segments[:, 0], segments[:, 1], segments[:, 2], segments[:, 3]
+    d = p3 - p0
+    ln2 = (d * d).sum(axis=1)
+    ok = ln2 > 0
+    safe = np.where(ok, ln2, 1.0)
+    s1 = ((p1 - p0) * d).sum(axis=1) / safe
+    s2 = ((p2 - p0) * d).sum(axis=1) / safe
+    off1 = np.abs((p1 - p0)[:, 0] * d[:, 1] - (p1 - p0)[:, 1] * d[:, 0]) / np.sqrt(safe)
+    off2 = np.abs((p2 - p0)[:, 0] * d[:, 1] - (p2 - p0)[:, 1] * d[:, 0]) / np.sqrt(safe)
+    line = ok & (off1 <= tol * np.sqrt(safe)) & (off2 <= tol * np.sqrt(safe)) & (s1 >= 0) & (s2 <= 1) & (s1 <= s2 + tol)
+    thirds_1, thirds_2 = p0 + d / 3, p0 + 2 * d / 3
+    line &= ~(np.all(np.abs(p1 - thirds_1) <= 1e-12 * (1 + np.abs(p1)), axis=1)
+              & np.all(np.abs(p2 - thirds_2) <= 1e-12 * (1 + np.abs(p2)), axis=1))
+    if not line.any():
+        return segments
+    out = segments.copy()
+    out[line, 1] = thirds_1[line]
+    out[line, 2] = thirds_2[line]
+    return out
+
+
 def with_places(c: Contour, s: Samples, points: NDArray[np.float64]) -> Samples:
     """``s`` (samples of ``c``) with the places of ``c`` nearest each of ``points`` added:
     the nodes of another contour laid over this one (an aligned partner), so that a

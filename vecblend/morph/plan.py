@@ -43,6 +43,7 @@ from ..correspondence.result import Correspondence
 from ..correspondence.symmetry import Mirror, mirror_of, mirror_partners, symmetric_locations, symmetric_pairs
 from .. import config
 from ..errors import CorrespondenceError, IncompatibleError
+from ..geometry.bezier import straightened
 from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area
 from ..model import Affine, Contour, Drawing, Paint, Shape, apply_affine
 
@@ -245,14 +246,21 @@ def closed_for_fill(s: Shape) -> Shape:
     return replace(s, contours=tuple(out))
 
 
-def _oriented(c: Contour, role: str, poly: NDArray[np.float64]) -> Contour:
-    """Outlines positive (clockwise on screen), holes negative (``poly``: ``c`` flattened)."""
+def _oriented(c: Contour, role: str, poly: NDArray[np.float64]) -> tuple[Contour, bool]:
+    """Outlines positive (clockwise on screen), holes negative (``poly``: ``c`` flattened),
+    and whether that reversed it."""
     if not c.closed or role == "open":
-        return c
+        return c, False
     a = signed_area(poly)
     if (role == "outer" and a < 0) or (role == "hole" and a > 0):
-        return c.reversed()
-    return c
+        return c.reversed(), True
+    return c, False
+
+
+def _straight(c: Contour) -> Contour:
+    """:func:`vecblend.geometry.bezier.straightened`, as a contour."""
+    seg = straightened(c.segments, 1e-3)
+    return c if seg is c.segments else Contour(seg, c.closed)
 
 
 def _point_contour(c: Contour, p: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -302,6 +310,7 @@ def plan_morph(
     pins: object = None,
     align: Any = None,
     alignment: Literal["auto", "none"] = "auto",
+    symmetry: Literal["auto", "none"] = "auto",
     **params: Any,
 ) -> MorphPlan:
     """Plan the morph from ``a`` to ``b`` (see :func:`vecblend.morph` for the arguments).
@@ -311,10 +320,12 @@ def plan_morph(
     with ``alignment="auto"``, each shape pair's contours are paired and matched with A's
     shape carried onto B's by the affine map that fits them, when one does
     (:func:`vecblend.correspondence.align.estimate_alignment`); ``"none"`` matches them
-    where they are drawn."""
+    where they are drawn. ``symmetry="auto"`` keeps shapes that are both mirror-symmetric
+    about the same axis so in every frame (:mod:`vecblend.correspondence.symmetry`)."""
     from ..options import choice
 
     choice("alignment", alignment, ALIGNMENTS)
+    choice("symmetry", symmetry, ALIGNMENTS)
     pin_pts = _pins_array(pins)
     notes: list[str] = []
     if any(s.groups for s in a.shapes) or any(s.groups for s in b.shapes):
@@ -343,7 +354,7 @@ def plan_morph(
         if i is not None and j is not None:
             shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_pts, carried,
                                       overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j],
-                                      alignment == "auto" and align is None))
+                                      alignment == "auto" and align is None, symmetry == "auto"))
         elif i is not None:
             shapes.append(_lone_shape(a, i, True))
         else:
@@ -484,14 +495,17 @@ _NO_PINS.flags.writeable = False
 def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: Literal["work", "merge"],
                 params: dict[str, Any], pins: Pins, carried: Any, override: list[tuple[int, int]] | None,
                 seen: Shape, flat_a: list[NDArray[np.float64]],
-                flat_b: list[NDArray[np.float64]], auto_align: bool) -> tuple[dict[str, Any], list[_Planned]]:
+                flat_b: list[NDArray[np.float64]], auto_align: bool,
+                keep_symmetry: bool) -> tuple[dict[str, Any], list[_Planned]]:
     """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
     and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
     carried. With ``auto_align``, the alignment of the two shapes is estimated and A's
     contours are carried by it too."""
     sa, sb = a.shapes[i], b.shapes[j]
-    ca = [_oriented(c, r, f) for c, r, f in zip(sa.contours, ia.roles, flat_a)]
-    cb = [_oriented(c, r, f) for c, r, f in zip(sb.contours, ib.roles, flat_b)]
+    oa = [_oriented(c, r, f) for c, r, f in zip(sa.contours, ia.roles, flat_a)]
+    ob = [_oriented(c, r, f) for c, r, f in zip(sb.contours, ib.roles, flat_b)]
+    ca, cb = [c for c, _ in oa], [c for c, _ in ob]
+    rev_a, rev_b = [r for _, r in oa], [r for _, r in ob]
     al = NO_ALIGNMENT
     if auto_align:
         al = estimate_alignment(flat_a, flat_b, [-1.0 if r == "hole" else 1.0 for r in ia.roles],
@@ -510,10 +524,13 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             pins = pins.copy()
             pins[:, 0] = apply_affine(m, pins[:, 0])
     sym = None
-    if override is None and not al.aligned and carried(sa.contours[0]) is sa.contours[0]:
+    if keep_symmetry and override is None and not al.aligned and carried(sa.contours[0]) is sa.contours[0]:
         sym = _symmetry(flat_a, flat_b, [c.closed for c in sa.contours], [c.closed for c in sb.contours],
                         [-1.0 if r == "hole" else 1.0 for r in ia.roles], [-1.0 if r == "hole" else 1.0 for r in ib.roles])
     if sym is not None:
+        # straight segments traced evenly (editors write lines with handles off the thirds,
+        # and a blend pairs points by parameter: the uneven side would bend, the other not)
+        ca, cb = [_straight(c) for c in ca], [_straight(c) for c in cb]
         cpairs = symmetric_pairs(contour_costs(ia, ib), sym[2], sym[3], config.PAIR_UNMATCHED)
         if not any(ia.roles[p] == "outer" for p, _ in cpairs) and "outer" in ia.roles and "outer" in ib.roles:
             sym, cpairs = None, pair_contours(ia, ib)  # the outlines cannot pair symmetrically
@@ -535,58 +552,78 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 kw["overlaid"] = True
             matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, pins)
     mirrored = _mirrored_pieces(matched, ca, cb, sym) if sym is not None else {}
-    for p, q in cpairs:
-        flip_a, flip_b = ca[p] is not sa.contours[p], cb[q] is not sb.contours[q]
-        cost = 0.0  # compatible already: no correspondence to pay for
-        used = _NO_PINS
-        ra: Recipe
-        rb: Recipe
-        if as_drawn:
-            # compatible masters: the points already correspond, as drawn (direction and
-            # start kept, so the in-between has the masters' structure)
-            xa, xb = sa.contours[p], sb.contours[q]
-            ra, rb = FromContour(p, False, None), FromContour(q, False, None)
-        elif (p, q) not in matched:
-            xa, xb = ca[p], cb[q]
-            ra, rb = FromContour(p, flip_a, None), FromContour(q, flip_b, None)
-        else:
-            # matched where A is aligned to B (same segments, so the pieces cut A itself)
-            corr, used = matched[(p, q)]
-            cost = float(corr.cost)
-            if (p, q) in mirrored:
-                pa, pb = mirrored[(p, q)]
-                rev = False
+
+    def build(mirrored: dict[tuple[int, int], tuple[list[Piece], list[Piece]]]) -> list[_Planned]:
+        out: list[_Planned] = []
+        for p, q in cpairs:
+            flip_a, flip_b = rev_a[p], rev_b[q]
+            cost = 0.0  # compatible already: no correspondence to pay for
+            used = _NO_PINS
+            ra: Recipe
+            rb: Recipe
+            if as_drawn:
+                # compatible masters: the points already correspond, as drawn (direction and
+                # start kept, so the in-between has the masters' structure)
+                xa, xb = sa.contours[p], sb.contours[q]
+                ra, rb = FromContour(p, False, None), FromContour(q, False, None)
+            elif (p, q) not in matched:
+                xa, xb = ca[p], cb[q]
+                ra, rb = FromContour(p, flip_a, None), FromContour(q, flip_b, None)
             else:
-                pa, pb, rev = compatible_pieces(carried(ca[p]), cb[q], corr)
-            xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
-            ra, rb = FromContour(p, flip_a, tuple(pa)), FromContour(q, flip_b != rev, tuple(pb))
-        planned.append((xa.segments, xb.segments, dict(kind="matched", closed=xa.closed, pair=(p, q), cost=cost,
-                                                         early=False, pins=used, recipe_a=ra, recipe_b=rb)))
-    fwd = back = None
-    done_a = {p for p, _ in cpairs}
-    done_b = {q for _, q in cpairs}
-    if planned and (len(done_a) < len(ca) or len(done_b) < len(cb)):  # only unmatched contours need it
-        src = np.vstack([x[0][:, 0] for x in planned])
-        dst = np.vstack([x[1][:, 0] for x in planned])
-        fwd, back = fit_affine(src, dst), fit_affine(dst, src)
-    for p, c in enumerate(ca):
-        if p in done_a:
-            continue
-        cen = centroid(flatten(c))
-        target = apply_affine(fwd, cen) if fwd is not None else cen
-        planned.append((c.segments, _point_contour(c, target), dict(
-            kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0,
-            early=_leaves_early(ia.roles[p], sa.paint.fill_rule), pins=_NO_PINS,
-            recipe_a=FromContour(p, c is not sa.contours[p], None), recipe_b=AtPoint(_point(target)))))
-    for q, c in enumerate(cb):
-        if q in done_b:
-            continue
-        cen = centroid(flatten(c))
-        source = apply_affine(back, cen) if back is not None else cen
-        planned.append((_point_contour(c, source), c.segments, dict(
-            kind="grows", closed=c.closed, pair=(None, q), cost=0.0,
-            early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
-            recipe_a=AtPoint(_point(source)), recipe_b=FromContour(q, c is not sb.contours[q], None))))
+                # matched where A is aligned to B (same segments, so the pieces cut A itself)
+                corr, used = matched[(p, q)]
+                cost = float(corr.cost)
+                if (p, q) in mirrored:
+                    pa, pb = mirrored[(p, q)]
+                    rev = False
+                else:
+                    pa, pb, rev = compatible_pieces(carried(ca[p]), cb[q], corr)
+                xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
+                ra, rb = FromContour(p, flip_a, tuple(pa)), FromContour(q, flip_b != rev, tuple(pb))
+            out.append((xa.segments, xb.segments, dict(kind="matched", closed=xa.closed, pair=(p, q), cost=cost,
+                                                       early=False, pins=used, recipe_a=ra, recipe_b=rb)))
+        return out
+
+    def with_leftovers(planned: list[_Planned]) -> list[_Planned]:
+        planned = list(planned)
+        fwd = back = None
+        done_a = {p for p, _ in cpairs}
+        done_b = {q for _, q in cpairs}
+        if planned and (len(done_a) < len(ca) or len(done_b) < len(cb)):  # only unmatched contours need it
+            src = np.vstack([x[0][:, 0] for x in planned])
+            dst = np.vstack([x[1][:, 0] for x in planned])
+            fwd, back = fit_affine(src, dst), fit_affine(dst, src)
+        for p, c in enumerate(ca):
+            if p in done_a:
+                continue
+            cen = centroid(flatten(c))
+            target = apply_affine(fwd, cen) if fwd is not None else cen
+            planned.append((c.segments, _point_contour(c, target), dict(
+                kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0,
+                early=_leaves_early(ia.roles[p], sa.paint.fill_rule), pins=_NO_PINS,
+                recipe_a=FromContour(p, rev_a[p], None), recipe_b=AtPoint(_point(target)))))
+        for q, c in enumerate(cb):
+            if q in done_b:
+                continue
+            cen = centroid(flatten(c))
+            source = apply_affine(back, cen) if back is not None else cen
+            planned.append((_point_contour(c, source), c.segments, dict(
+                kind="grows", closed=c.closed, pair=(None, q), cost=0.0,
+                early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
+                recipe_a=AtPoint(_point(source)), recipe_b=FromContour(q, rev_b[q], None))))
+        return planned
+
+    planned = with_leftovers(build(mirrored))
+    if mirrored:
+        # averaging two good correspondences can make a worse one (a fold, or a contour
+        # crossing its sibling, where the two disagree most): the symmetric contours are
+        # kept only when their frames knot no more often than the search's own
+        plain = with_leftovers(build({}))
+        rule = sa.paint.fill_rule
+        base = max(_knots([_ring_points(c.segments) for c in ca if c.closed], rule),
+                   _knots([_ring_points(c.segments) for c in cb if c.closed], sb.paint.fill_rule))
+        if _tangles(planned, rule, base) > _tangles(plain, rule, base):
+            planned = plain
     shape = dict(a=i, b=j, paint_a=flat_opacity(a, sa), paint_b=flat_opacity(b, sb), transform_a=sa.transform,
                  transform_b=sb.transform, fade=None, id=sa.id or sb.id, alignment=al)
     return shape, planned
@@ -621,6 +658,55 @@ def _mirrored_pieces(matched: dict[tuple[int, int], tuple[Correspondence, Pins]]
         out[(p, q)] = first
         out[partner] = second if partner != (p, q) else first
     return out
+
+
+def _ring_points(seg: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Eight points per segment of a (k, 4, 2) contour, in order."""
+    t = np.arange(8)[:, None, None] / 8.0
+    u = 1.0 - t
+    pts = u**3 * seg[:, 0] + 3 * u * u * t * seg[:, 1] + 3 * u * t * t * seg[:, 2] + t**3 * seg[:, 3]
+    return pts.transpose(1, 0, 2).reshape(-1, 2)
+
+
+def _knots(rings: list[NDArray[np.float64]], fill_rule: str) -> int:
+    """Rings crossing themselves, and two crossing where it changes what is filled (under
+    evenodd always, under nonzero when their windings differ)."""
+    import shapely
+
+    if not rings:
+        return 0
+    eps = 1e-9 * max(float(np.ptp(np.vstack(rings), axis=0).max()), 1e-300)
+    rings = [r for r in (_distinct(r, eps) for r in rings) if len(r) >= 3]  # points are not rings
+    geoms = [shapely.LinearRing(r) for r in rings]
+    areas = [signed_area(r) for r in rings]
+    n = sum(not g.is_simple for g in geoms)
+    for i in range(len(geoms)):
+        for j in range(i + 1, len(geoms)):
+            if (fill_rule == "evenodd" or (areas[i] > 0) != (areas[j] > 0)) and geoms[i].crosses(geoms[j]):
+                n += 1
+    return n
+
+
+def _tangles(planned: list[_Planned], fill_rule: str, base: int) -> int:
+    """How many of the linear frames t = 0.1, ..., 0.9 of a shape's planned contours have
+    more knots (:func:`_knots`) than ``base``, the more knotted of the two drawings."""
+    ends = [(_ring_points(xa), _ring_points(xb), rec) for xa, xb, rec in planned if rec["closed"]]
+
+    def local(w: float, rec: dict[str, Any]) -> float:  # the early contours' own time (as sampled)
+        if rec["early"]:
+            return min(1.0, 2.0 * w) if rec["kind"] == "shrinks" else max(0.0, 2.0 * w - 1.0)
+        return w
+
+    return sum(_knots([(1 - local(w, rec)) * fa + local(w, rec) * fb for fa, fb, rec in ends], fill_rule) > base
+               for w in np.linspace(0.1, 0.9, 9))
+
+
+def _distinct(ring: NDArray[np.float64], eps: float) -> NDArray[np.float64]:
+    """A ring without its runs of points within ``eps`` of each other: the pieces that
+    collapse to a point would otherwise make rounding-size zigzags that count as crossings."""
+    step = np.hypot(*np.diff(np.vstack([ring[-1:], ring]), axis=0).T)
+    keep = step > eps
+    return ring[keep] if keep.any() else ring[:1]
 
 
 def _lone_shape(d: Drawing, k: int, in_a: bool) -> tuple[dict[str, Any], list[_Planned]]:

@@ -370,6 +370,7 @@ def morph(
     pins: Sequence[tuple[tuple[float, float], tuple[float, float]]] | None = None,
     features: Any = None,
     alignment: Literal["auto", "none"] = "auto",
+    symmetry: Literal["auto", "none"] = "auto",
     **params: Any,
 ) -> Morph:
     """Prepare a morph from drawing ``a`` to drawing ``b``.
@@ -399,6 +400,10 @@ def morph(
         where it belongs rather than to whatever lies nearest on the canvas (the map is in
         the report, :attr:`ShapePlan.alignment`); drawings that differ are matched where
         they are drawn. ``"none"``: always where they are drawn.
+    symmetry : ``"auto"``: when both shapes of a pair are mirror-symmetric about the same
+        axis (the vertical or horizontal line through each one's box), their contours pair
+        mirror image with mirror image and their correspondence is made symmetric, so every
+        in-between is symmetric too. ``"none"``: as the search finds it.
     **params : passed to :func:`vecblend.correspond` (work constants, tolerance).
 
     Examples
@@ -433,5 +438,5 @@ def morph(
         fp[:, 0] = align(fp[:, 0])
         pin_list = fp
     plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
-                      align=align, alignment=alignment, **params)
+                      align=align, alignment=alignment, symmetry=symmetry, **params)
     return Morph(a, b, plan, path, schedule, features)
