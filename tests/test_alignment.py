@@ -103,3 +103,26 @@ def test_symmetric_pairs_pair_mirror_images() -> None:
     mo = morph(a, b)
     p = _points(mo.at(0.5))
     assert _hausdorff(p, p * [-1, 1] + [100, 0]) / _diag(p) < 0.01
+
+
+def test_leftover_contours_shrink_inside_their_partner() -> None:
+    """Three squares in one path to one drop: the two squares left over shrink to points
+    inside the drop, and no frame leaves the two drawings' boxes (the affine fit from the
+    one matched pair used to carry one of them to y = -155)."""
+    a = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="240" height="240">'
+                  '<path d="M20 20H80V80H20Z M160 20H220V80H160Z M90 150H150V210H90Z"/></svg>')
+    b = parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="240" height="240">'
+                  '<path d="M120 20C120 20 190 110 190 150A70 70 0 0 1 50 150C50 110 120 20 120 20Z"/></svg>')
+    mo = morph(a, b)
+    left = [c for c in mo.plan.contours if c.kind == "shrinks"]
+    assert len(left) == 2
+    from vecblend.geometry.polygon import winding_numbers
+
+    drop = flatten(b.shapes[0].contours[0], 32)
+    for c in left:
+        assert winding_numbers(np.array([c.recipe_b.point]), [drop])[0, 0] != 0
+    box = np.array([min(a.bounds()[0], b.bounds()[0]), min(a.bounds()[1], b.bounds()[1]),
+                    max(a.bounds()[2], b.bounds()[2]), max(a.bounds()[3], b.bounds()[3])])
+    for t in np.linspace(0, 1, 21):
+        x0, y0, x1, y1 = mo.at(float(t)).bounds()
+        assert x0 >= box[0] - 1e-9 and y0 >= box[1] - 1e-9 and x1 <= box[2] + 1e-9 and y1 <= box[3] + 1e-9

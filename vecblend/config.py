@@ -93,6 +93,10 @@ PAIR_COLOUR_WEIGHT = 0.3
 #: Cost of leaving a shape or contour without a partner.
 PAIR_UNMATCHED = 0.5
 
+#: Grid (per side) over a shape's box on which the point inside it nearest a leftover
+#: contour's carried centroid is looked for, when that centroid falls outside the shape.
+LEFTOVER_GRID = 48
+
 # --- Vertex paths -----------------------------------------------------------------------
 #: Floor of the closing weights of the intrinsic path, relative to the mean edge length,
 #: so that a pure rotation (no length changes) is not singular.

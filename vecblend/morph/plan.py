@@ -44,7 +44,7 @@ from ..correspondence.symmetry import Mirror, mirror_of, mirror_partners, symmet
 from .. import config
 from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.bezier import straightened
-from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area
+from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area, winding_numbers
 from ..model import Affine, Contour, Drawing, Paint, Shape, apply_affine
 
 __all__ = [
@@ -255,6 +255,41 @@ def _oriented(c: Contour, role: str, poly: NDArray[np.float64]) -> tuple[Contour
     if (role == "outer" and a < 0) or (role == "hole" and a > 0):
         return c.reversed(), True
     return c, False
+
+
+def _union_box(a: Drawing, b: Drawing) -> tuple[float, float, float, float]:
+    """The box around both drawings' contents (their viewBoxes where they have none)."""
+    boxes = []
+    for d in (a, b):
+        x, y, w, h = d.view_box or (0.0, 0.0, d.width, d.height)
+        boxes.append(d.bounds() or (x, y, x + w, y + h))
+    return (min(x[0] for x in boxes), min(x[1] for x in boxes), max(x[2] for x in boxes), max(x[3] for x in boxes))
+
+
+def _inside(p: NDArray[np.float64], polys: list[NDArray[np.float64]]) -> NDArray[np.float64]:
+    """``p`` if it lies inside one of the outlines ``polys``; else the point inside them
+    nearest it, found on a grid over their box. A contour that grows from, or shrinks to, a
+    point does so inside its partner shape's outline, never off the canvas: the affine fit
+    that carries it may be made from one small matched pair, and extrapolate far. (Inside
+    the outline, not the fill: a hole may well vanish into another hole.)"""
+    closed = [q for q in polys if len(q) >= 3]
+    if not closed:
+        return p
+
+    def filled(pts: NDArray[np.float64]) -> NDArray[np.bool_]:
+        return np.asarray((winding_numbers(pts, closed) != 0).any(axis=1))
+
+    if filled(p[None])[0]:
+        return p
+    allp = np.vstack(closed)
+    lo, hi = allp.min(axis=0), allp.max(axis=0)
+    n = config.LEFTOVER_GRID
+    gx, gy = np.meshgrid(np.linspace(lo[0], hi[0], n + 2)[1:-1], np.linspace(lo[1], hi[1], n + 2)[1:-1])
+    grid = np.column_stack([gx.ravel(), gy.ravel()])
+    grid = grid[filled(grid)]
+    if not len(grid):
+        return centroid(max(closed, key=lambda q: abs(signed_area(q))))
+    return grid[int(np.argmin(np.hypot(*(grid - p).T)))]
 
 
 def _straight(c: Contour) -> Contour:
@@ -584,7 +619,18 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                                                        early=False, pins=used, recipe_a=ra, recipe_b=rb)))
         return out
 
-    def with_leftovers(planned: list[_Planned]) -> list[_Planned]:
+    # where leftover contours may grow from or shrink to: inside the other side's outlines
+    outlines_a = [f for f, r in zip(flat_a, ia.roles) if r == "outer"]
+    outlines_b = [f for f, r in zip(flat_b, ib.roles) if r == "outer"]
+
+    # and never outside both drawings' boxes together
+    box = _union_box(a, b)
+
+    def place(p: NDArray[np.float64], outlines: list[NDArray[np.float64]], inside: bool) -> NDArray[np.float64]:
+        out_of_box = not (box[0] <= p[0] <= box[2] and box[1] <= p[1] <= box[3])
+        return _inside(p, outlines) if inside or out_of_box else p
+
+    def with_leftovers(planned: list[_Planned], inside: bool = True) -> list[_Planned]:
         planned = list(planned)
         fwd = back = None
         done_a = {p for p, _ in cpairs}
@@ -597,7 +643,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             if p in done_a:
                 continue
             cen = centroid(flatten(c))
-            target = apply_affine(fwd, cen) if fwd is not None else cen
+            target = place(apply_affine(fwd, cen), outlines_b, inside) if fwd is not None else cen
             planned.append((c.segments, _point_contour(c, target), dict(
                 kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0,
                 early=_leaves_early(ia.roles[p], sa.paint.fill_rule), pins=_NO_PINS,
@@ -606,24 +652,40 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             if q in done_b:
                 continue
             cen = centroid(flatten(c))
-            source = apply_affine(back, cen) if back is not None else cen
+            source = place(apply_affine(back, cen), outlines_a, inside) if back is not None else cen
             planned.append((_point_contour(c, source), c.segments, dict(
                 kind="grows", closed=c.closed, pair=(None, q), cost=0.0,
                 early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
                 recipe_a=AtPoint(_point(source)), recipe_b=FromContour(q, rev_b[q], None))))
         return planned
 
-    planned = with_leftovers(build(mirrored))
+    rule = sa.paint.fill_rule
+    knotted = None
+
+    def tangles(planned: list[_Planned]) -> int:
+        nonlocal knotted
+        if knotted is None:  # the more knotted of the two drawings, as drawn
+            knotted = max(_knots([_ring_points(c.segments) for c in ca if c.closed], rule),
+                          _knots([_ring_points(c.segments) for c in cb if c.closed], sb.paint.fill_rule))
+        return _tangles(planned, rule, knotted)
+
+    matched_planned = build(mirrored)
+    planned = with_leftovers(matched_planned)
     if mirrored:
         # averaging two good correspondences can make a worse one (a fold, or a contour
         # crossing its sibling, where the two disagree most): the symmetric contours are
         # kept only when their frames knot no more often than the search's own
         plain = with_leftovers(build({}))
-        rule = sa.paint.fill_rule
-        base = max(_knots([_ring_points(c.segments) for c in ca if c.closed], rule),
-                   _knots([_ring_points(c.segments) for c in cb if c.closed], sb.paint.fill_rule))
-        if _tangles(planned, rule, base) > _tangles(plain, rule, base):
-            planned = plain
+        if tangles(planned) > tangles(plain):
+            planned, matched_planned = plain, plain[:len(matched_planned)]
+    moved = [x for x in planned[len(matched_planned):]]
+    if moved:
+        # a leftover moved inside its partner's outline may cross what it did not cross
+        # before: moved only where that knots no more often (or it would leave the canvas)
+        free = with_leftovers(matched_planned, inside=False)
+        if any(not np.array_equal(x[0], y[0]) or not np.array_equal(x[1], y[1]) for x, y in zip(moved, free[
+                len(matched_planned):])) and tangles(planned) > tangles(free):
+            planned = free
     shape = dict(a=i, b=j, paint_a=flat_opacity(a, sa), paint_b=flat_opacity(b, sb), transform_a=sa.transform,
                  transform_b=sb.transform, fade=None, id=sa.id or sb.id, alignment=al)
     return shape, planned
