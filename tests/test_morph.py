@@ -88,7 +88,7 @@ def test_a_ring_stays_a_ring(method: str, path: str) -> None:
 def test_holes_pair_with_holes() -> None:
     a = parse_svg(doc('<path fill-rule="evenodd" d="M0 0H100V100H0Z M20 20H40V40H20Z"/>'))
     b = parse_svg(doc('<path fill-rule="evenodd" d="M60 60H80V80H60Z M0 0H100V100H0Z"/>'))  # hole first
-    kinds = [c["kind"] for c in morph(a, b).report()["shapes"][0]["contours"]]
+    kinds = [c.kind for c in morph(a, b).report().shapes[0].contours]
     assert kinds == ["matched", "matched"]
     mid = coverage(morph(a, b).at(0.5), 100)
     assert not mid[50, 50] and mid[5, 5]  # the hole moved half way, the outline stayed
@@ -101,7 +101,7 @@ def test_unequal_contour_counts(counts: tuple[int, int]) -> None:
     a = parse_svg(doc(one if counts[0] == 1 else three))
     b = parse_svg(doc(three if counts[1] == 3 else one))
     m = morph(a, b)
-    kinds = sorted(c["kind"] for c in m.report()["shapes"][0]["contours"])
+    kinds = sorted(c.kind for c in m.report().shapes[0].contours)
     assert kinds == (["grows", "grows", "matched"] if counts == (1, 3) else ["matched", "shrinks", "shrinks"])
     for t in (0.25, 0.5, 0.75):
         assert coverage(m.at(t)).sum() > 0.3 * min(coverage(a).sum(), coverage(b).sum())
@@ -112,8 +112,8 @@ def test_shape_counts_and_fading() -> None:
     a = parse_svg(doc('<rect x="10" y="10" width="30" height="30" fill="red"/>'))
     b = parse_svg(doc('<rect x="10" y="10" width="30" height="30" fill="red"/><circle cx="75" cy="75" r="15" fill="blue"/>'))
     m = morph(a, b)
-    rep = m.report()["shapes"]
-    assert [s["fade"] for s in rep] == [None, "in"]
+    rep = m.report().shapes
+    assert [s.fade for s in rep] == [None, "in"]
     ops = [s.paint.opacity for s in m.at(0.5).shapes]
     assert ops[0] == 1 and 0 < ops[1] < 1
 
@@ -306,7 +306,9 @@ def test_contour_pairing_override() -> None:
 
 def test_report_gives_the_correspondence_cost() -> None:
     heart, star = read_svg(SAMPLES / "heart.svg"), read_svg(SAMPLES / "star.svg")
-    costs = [c["cost"] for s in morph(heart, star).report()["shapes"] for c in s["contours"]]
-    assert costs and all(c > 0 for c in costs)
-    same = [c["cost"] for s in morph(heart, heart).report()["shapes"] for c in s["contours"]]
-    assert same == [0.0] * len(same)  # compatible already: nothing to pay
+    rep = morph(heart, star).report()
+    costs = [c.work for s in rep.shapes for c in s.contours]
+    assert costs and all(c > 0 for c in costs) and rep.shapes[0].contours[0].method == "work"
+    same = morph(heart, heart).report()
+    assert [c.work for s in same.shapes for c in s.contours] == [0.0]  # compatible already: nothing to pay
+    assert same.shapes[0].contours[0].method == "as drawn"

@@ -154,7 +154,11 @@ def test_point_pins_hold_for_the_contours_they_lie_on() -> None:
 
 def test_pins_are_checked() -> None:
     heart, star = _read("heart"), _read("star")
-    with pytest.raises(ValueError, match="pairs of points"):
-        vecblend.morph(heart, star, pins=[(0, 0)])
+    with pytest.raises(vecblend.CorrespondenceError, match="pin 0 'a' must be a point"):
+        vecblend.morph(heart, star, pins=[((0, 0, 0), (1, 1))])
+    with pytest.raises(vecblend.CorrespondenceError, match="needs the 'contour'"):
+        vecblend.morph(heart, star, pins=[{"a": 3, "b": 4}])
+    with pytest.raises(vecblend.CorrespondenceError, match=r"pin 0 \(\(500, 500\) -> \(120, 18\)\) lies on no matched contour"):
+        vecblend.morph(heart, star, pins=[{"a": [500, 500], "b": [120, 18]}])
     with pytest.raises(TypeError):
         vecblend.morph(heart, star, _pins=[])

@@ -88,9 +88,10 @@ def parse_size(text: str | None) -> tuple[int | None, int | None] | None:
 
 
 def morph_of_files(a_path, b_path, method: str = "work", path: str = "linear", ease: str | None = None,
-                   paint_ease: str | None = None, features=None, warp_ease: str | None = None):
+                   paint_ease: str | None = None, features=None, warp_ease: str | None = None, pins=None):
     """The morph of two SVG files, with the CLI's timing options (``paint_ease="template"``:
-    the course notes' template); a feature file's errors name it."""
+    the course notes' template); a feature file's or pins file's errors name it. ``pins``:
+    a pins file (:func:`vecblend.morph.pins.read_pins`) or pins as ``morph`` takes them."""
     from .interpolate.schedule import TEMPLATE, Schedule
     from .morph.sample import morph
 
@@ -101,15 +102,24 @@ def morph_of_files(a_path, b_path, method: str = "work", path: str = "linear", e
     kw = {}
     if features is not None:
         kw["features"] = features
+    pins_file = None
+    if isinstance(pins, (str, os.PathLike)):
+        from .morph.pins import read_pins
+
+        pins_file, pins = os.fspath(pins), read_pins(pins)
     a, b = read_svg(a_path), read_svg(b_path)
-    from .errors import WarpError
+    from .errors import CorrespondenceError, WarpError
 
     try:
-        return morph(a, b, method=method, path=path, schedule=schedule, **kw)  # type: ignore[arg-type]
+        return morph(a, b, method=method, path=path, schedule=schedule, pins=pins, **kw)  # type: ignore[arg-type]
     except WarpError as e:
         if features is None:
             raise
         raise e.with_source(os.fspath(features)) from None
+    except CorrespondenceError as e:
+        if pins_file is None:
+            raise
+        raise e.with_source(pins_file) from None
 
 
 PICTURE_FORMATS = (".svg", ".png", ".pdf")
@@ -135,10 +145,14 @@ def write_picture(d: Drawing, out, *, size=None, background: str | None = None) 
 
 
 def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", ease=None, paint_ease=None, **kw) -> None:
-    """Write the in-between at t as SVG (or PNG, by the output's extension)."""
+    """Write the in-between at t as SVG (or PNG, by the output's extension). ``pins`` and
+    ``report`` as for :func:`morph_files`."""
     from .svg.write import to_svg
 
-    m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, kw.get("features"), kw.get("warp_ease"))
+    m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, kw.get("features"), kw.get("warp_ease"),
+                       kw.get("pins"))
+    if kw.get("report") is not None:
+        kw["report"](m.report())
     d = m.at(t)
     if os.fspath(out).lower().endswith(".png"):
         write_picture(d, out, size=kw.get("size"), background=kw.get("background"))
@@ -148,17 +162,21 @@ def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", e
 
 def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None, paint_ease=None, frames=30,
                 size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
-                progress=False, features=None, warp_ease=None, threads=None) -> str:
+                progress=False, features=None, warp_ease=None, threads=None, pins=None, report=None) -> str:
     """Morph two SVG files and write the animation; returns the kind of output written.
-    ``threads``: how many threads compress frames (default: one a core). (On a Dask
-    cluster: :func:`vecblend.batch.frames.morph_files_on`.)"""
+    ``threads``: how many threads compress frames (default: one a core). ``pins``: see
+    :func:`morph_of_files`; ``report``: called with the morph's
+    :class:`~vecblend.morph.report.MorphReport` once it is planned. (On a Dask cluster:
+    :func:`vecblend.batch.frames.morph_files_on`.)"""
     from .progress import Progress
     from .render.animation import output_kind, write_animation
 
     output_kind(os.fspath(out))  # refuse an unknown extension before any work
     with Progress(1, progress) as bar:  # one bar: planning, then each frame, then the end
         bar.stage("planning")
-        m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
+        m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, features, warp_ease, pins)
+        if report is not None:
+            report(m.report())
         bar.advance()
         return write_animation(m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop, pingpong=pingpong,
                                background=background, frame_format=frame_format, progress=bar, threads=threads)

@@ -59,6 +59,10 @@ def _parser() -> argparse.ArgumentParser:
         q.add_argument("--features", metavar="F.json",
                        help="corresponding points and lines on A and B (see README): warp then blend")
         q.add_argument("--warp-ease", metavar="EASING", help="timing of the features (default: as --ease)")
+        q.add_argument("--pins", metavar="P.json",
+                       help="places of A that go to places of B (see README: getting the correspondence you want)")
+        q.add_argument("--report", nargs="?", const="text", choices=["text", "json"],
+                       help="print what was paired with what (a table; 'json' for tools) on stdout")
 
     f = sub.add_parser(
         "frame",
@@ -168,7 +172,8 @@ def _run(args: argparse.Namespace) -> int | None:
     elif args.command == "frame":
         api.frame_file(args.a, args.b, args.t, args.output, method=args.method, path=args.path, ease=args.ease,
                        paint_ease=args.paint_ease, size=api.parse_size(args.size), background=args.background,
-                       features=args.features, warp_ease=args.warp_ease)
+                       features=args.features, warp_ease=args.warp_ease, pins=args.pins,
+                       report=_reporter(args.report))
     elif args.command == "warp":
         api.warp_file(args.input, args.output, features=args.features, taper=args.taper, twist=args.twist,
                       bend=args.bend, lattice=args.lattice, tolerance=args.tolerance,
@@ -187,7 +192,7 @@ def _run(args: argparse.Namespace) -> int | None:
         common = dict(method=args.method, path=args.path, ease=args.ease, paint_ease=args.paint_ease, frames=args.frames,
                       size=api.parse_size(args.size), fps=args.fps, loop=args.loop, pingpong=args.pingpong,
                       background=args.background, progress=sys.stderr.isatty(), features=args.features,
-                      warp_ease=args.warp_ease)
+                      warp_ease=args.warp_ease, pins=args.pins, report=_reporter(args.report))
         if args.scheduler is not None or args.workers is not None:
             from .batch.frames import morph_files_on
 
@@ -196,6 +201,23 @@ def _run(args: argparse.Namespace) -> int | None:
             kind = api.morph_files(args.a, args.b, args.output, frame_format=args.format, **common)
         print(f"wrote {args.output} ({kind})", file=sys.stderr)
     return 0
+
+
+def _reporter(fmt: str | None) -> Callable[[object], None] | None:
+    """Print a morph's report on stdout, as a table or as JSON."""
+    if fmt is None:
+        return None
+
+    def show(report: object) -> None:
+        if fmt == "json":
+            import json
+
+            print(json.dumps(report.to_dict(), indent=1))  # type: ignore[attr-defined]
+        else:
+            print(report)
+        sys.stdout.flush()
+
+    return show
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -69,7 +69,7 @@ def morph_files_on(a_path: str, b_path: str, out: str, *, scheduler: str | None 
                    paint_ease: str | None = None, features: str | None = None, warp_ease: str | None = None,
                    frames: int = 30, size: tuple[int | None, int | None] | None = None, fps: float = 30.0,
                    loop: bool = True, pingpong: bool = False, background: str | None = None,
-                   progress: bool = False) -> str:
+                   progress: bool = False, pins: Any = None, report: Any = None) -> str:
     """:func:`vecblend.api.morph_files` with the frames made on a Dask cluster: the one at
     ``scheduler``, or a local one of ``workers`` processes. GIF, APNG or WebP."""
     from ..api import morph_of_files
@@ -80,7 +80,9 @@ def morph_files_on(a_path: str, b_path: str, out: str, *, scheduler: str | None 
         raise ValueError(f"frames are made on a cluster for GIF, APNG and WebP output, not {kind}")
     with Progress(1, progress) as bar:
         bar.stage("planning")
-        m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, features, warp_ease)
+        m = morph_of_files(a_path, b_path, method, path, ease, paint_ease, features, warp_ease, pins)
+        if report is not None:
+            report(m.report())
         bar.advance()
         with connect(scheduler, workers) as client:
             return write_animation_on(client, m, os.fspath(out), frames=frames, size=size, fps=fps, loop=loop,

@@ -20,7 +20,7 @@ __all__ = ["Job", "JobError", "read_jobs", "OPTIONS"]
 #: the options of ``vecblend morph`` a job may set, with the type each takes
 OPTIONS: dict[str, type | tuple[type, ...]] = {
     "frames": int, "size": (int, str), "fps": (int, float), "method": str, "path": str, "ease": str,
-    "paint_ease": str, "warp_ease": str, "features": str, "loop": bool, "pingpong": bool, "background": str,
+    "paint_ease": str, "warp_ease": str, "features": str, "pins": str, "loop": bool, "pingpong": bool, "background": str,
     "format": str,
 }
 
@@ -75,7 +75,7 @@ def _job(n: int, text: str, base: str) -> Job | JobError:
             return JobError(n, f"unknown option {key!r} (options: {', '.join(sorted(OPTIONS))})", text)
         if not isinstance(value, kind) or (isinstance(value, bool) and kind is not bool):
             return JobError(n, f"option {key!r} has the wrong type ({type(value).__name__})", text)
-        options[name] = os.path.join(base, str(value)) if name == "features" else value
+        options[name] = os.path.join(base, str(value)) if name in ("features", "pins") else value
     return Job(n, os.path.join(base, obj["a"]), os.path.join(base, obj["b"]), out, options, text)
 
 

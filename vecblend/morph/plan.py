@@ -46,6 +46,7 @@ from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.bezier import straightened
 from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area, winding_numbers
 from ..model import Affine, Contour, Drawing, Paint, Shape, apply_affine
+from .pins import Pin, as_pins
 
 __all__ = [
     "ContourKind",
@@ -99,7 +100,7 @@ class ContourPlan:
     from it) so that it cannot drift across its moving siblings (unmatched holes, and any
     unmatched contour under evenodd). ``pins``: the point pins that fixed its
     correspondence, ``(k, 2, 2)``. ``start``, ``stop``: its segments in the plan's stacked
-    arrays.
+    arrays. ``role``: ``"outer"``, ``"hole"`` or ``"open"`` (as its side's fill makes it).
     """
 
     kind: ContourKind
@@ -112,6 +113,7 @@ class ContourPlan:
     recipe_b: Recipe
     start: int
     stop: int
+    role: str = "outer"
 
     @property
     def segments(self) -> int:
@@ -124,7 +126,9 @@ class ShapePlan:
     partner and fades ``"in"`` or ``"out"``), both sides' paint (group opacity folded in)
     and stroke space, and its contours (``start``, ``stop``: their indices in the plan).
     ``alignment``: the map carrying A's shape onto B's that its contours were paired and
-    matched under (:mod:`vecblend.correspondence.align`)."""
+    matched under (:mod:`vecblend.correspondence.align`). ``mirror``: the axis
+    (``"vertical"``, ``"horizontal"``) both shapes are mirror-symmetric about, when their
+    correspondence was made symmetric (:mod:`vecblend.correspondence.symmetry`)."""
 
     a: int | None
     b: int | None
@@ -138,6 +142,7 @@ class ShapePlan:
     start: int
     stop: int
     alignment: Alignment = NO_ALIGNMENT
+    mirror: str | None = None
 
 
 def _frozen(x: NDArray[Any]) -> NDArray[Any]:
@@ -319,22 +324,6 @@ def _ordered(pairs: list[tuple[int | None, int | None]]) -> list[tuple[int | Non
     return out
 
 
-def _pins_array(pins: object) -> Pins:
-    """The caller's point pins as a ``(k, 2, 2)`` array, checked."""
-    if pins is None:
-        return np.zeros((0, 2, 2))
-    try:
-        arr = np.array(pins, dtype=np.float64)
-    except (TypeError, ValueError):
-        arr = np.zeros(0)
-    if arr.size == 0 and len(pins) == 0:  # type: ignore[arg-type]
-        return np.zeros((0, 2, 2))
-    if arr.ndim != 3 or arr.shape[1:] != (2, 2) or not np.isfinite(arr).all():
-        raise ValueError("morph pins are pairs of points ((xa, ya), (xb, yb)) in the drawings' coordinates, "
-                         f"got {pins!r}; vertex-index pins belong to vecblend.correspond")
-    return arr
-
-
 def plan_morph(
     a: Drawing,
     b: Drawing,
@@ -361,7 +350,8 @@ def plan_morph(
 
     choice("alignment", alignment, ALIGNMENTS)
     choice("symmetry", symmetry, ALIGNMENTS)
-    pin_pts = _pins_array(pins)
+    pin_list = as_pins(pins)
+    used: set[int] = set()
     notes: list[str] = []
     if any(s.groups for s in a.shapes) or any(s.groups for s in b.shapes):
         notes.append("group opacity folded into each shape's opacity; clip groups dropped")
@@ -387,14 +377,17 @@ def plan_morph(
     shapes = []
     for i, j in _ordered(pairs):
         if i is not None and j is not None:
-            shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_pts, carried,
+            shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_list, used, carried,
                                       overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j],
                                       alignment == "auto" and align is None, symmetry == "auto"))
         elif i is not None:
-            shapes.append(_lone_shape(a, i, True))
+            shapes.append(_lone_shape(a, i, True, infos_a[i].roles))
         else:
             assert j is not None
-            shapes.append(_lone_shape(b, j, False))
+            shapes.append(_lone_shape(b, j, False, infos_b[j].roles))
+    for pin in pin_list:
+        if pin.required and pin.index not in used:
+            raise CorrespondenceError(f"{pin.describe()} lies on no matched contour of A")
     return _assemble(shapes, method, notes)
 
 
@@ -429,35 +422,70 @@ def _shape_pairs(a: Drawing, b: Drawing, infos_a: list[ShapeInfo], infos_b: list
     return out
 
 
-def _near(points: NDArray[np.float64], c: Contour, radius: float) -> NDArray[np.bool_]:
-    nodes = flatten(c)
-    d = np.hypot(*(points[:, None, :] - nodes[None]).transpose(2, 0, 1)).min(axis=1)
-    return d <= radius
-
-
 def _pinned_correspondence(ca: Contour, cb: Contour, method: Literal["work", "merge"], kw: dict[str, Any],
-                           pins: Pins) -> tuple[Correspondence, Pins]:
-    """The correspondence of two contours with the pins that lie on both (within 3% of
-    each one's diagonal); if those cannot all be kept (they cross), without them. Also
-    the pins kept."""
+                           pins: Pins, required: bool) -> tuple[Correspondence, Pins]:
+    """The correspondence of two contours through the pins (``(k, 2, 2)`` points, A's then
+    B's, chosen for this pair); pins that cannot all be kept (they cross) are an error when
+    ``required`` (the caller's), else dropped (feature points). Also the pins kept."""
     from ..correspondence.core import correspond
 
-    corr = None
-    chosen = np.zeros((0, 2, 2))
     if len(pins):
-        ba, bb = np.array(ca.bounds()), np.array(cb.bounds())
-        ra = 0.03 * float(np.hypot(*(ba[2:] - ba[:2]))) or 1.0
-        rb = 0.03 * float(np.hypot(*(bb[2:] - bb[:2]))) or 1.0
-        keep = _near(pins[:, 0], ca, ra) & _near(pins[:, 1], cb, rb)
-        if keep.any():
-            chosen = pins[keep]
-            try:
-                corr = correspond(ca, cb, method=method, pins=[(tuple(p[0]), tuple(p[1])) for p in chosen], **kw)
-            except CorrespondenceError:
-                corr, chosen = None, np.zeros((0, 2, 2))
-    if corr is None:
-        corr = correspond(ca, cb, method=method, **kw)
-    return corr, chosen
+        try:
+            corr = correspond(ca, cb, method=method, pins=[(tuple(p[0]), tuple(p[1])) for p in pins], **kw)
+            return corr, pins
+        except CorrespondenceError:
+            if required:
+                raise
+    return correspond(ca, cb, method=method, **kw), _NO_PINS
+
+
+def _contour_pins(pins: list[Pin], i: int, sa: Shape, flat_seen: list[NDArray[np.float64]],
+                  used: set[int]) -> dict[int, list[tuple[Pin, NDArray[np.float64]]]]:
+    """The pins of shape ``i`` of A, by the contour of A each applies to (see
+    :mod:`vecblend.morph.pins`), each with its A point (node indices resolved)."""
+    out: dict[int, list[tuple[Pin, NDArray[np.float64]]]] = {}
+    for pin in pins:
+        if pin.shape is not None and pin.shape != i:
+            continue
+        if pin.contour is not None:
+            if pin.shape is None and i != 0:
+                continue  # a contour named without its shape: shape 0
+            if pin.contour >= len(sa.contours):
+                raise CorrespondenceError(f"{pin.describe()}: shape {i} of A has {len(sa.contours)} contours")
+            p = pin.contour
+        else:
+            pt = np.array(pin.a, dtype=np.float64)
+            best = None
+            for k, f in enumerate(flat_seen):
+                lo, hi = f.min(axis=0), f.max(axis=0)
+                reach = 0.03 * float(np.hypot(*(hi - lo))) or 1.0
+                d = float(np.hypot(*(f - pt).T).min())
+                if d <= reach and (best is None or d < best[0]):
+                    best = (d, k)
+            if best is None:
+                continue
+            p = best[1]
+        if isinstance(pin.a, int):
+            nodes = sa.contours[p].segments[:, 0]
+            if pin.a >= len(nodes):
+                raise CorrespondenceError(f"{pin.describe()}: contour {p} of shape {i} of A has {len(nodes)} nodes")
+            a_pt = nodes[pin.a].copy()
+        else:
+            a_pt = np.array(pin.a, dtype=np.float64)
+        out.setdefault(p, []).append((pin, a_pt))
+        used.add(pin.index)
+    return out
+
+
+def _b_point(pin: Pin, cb: Contour, q: int, j: int) -> NDArray[np.float64]:
+    """A pin's B point on contour ``q`` of shape ``j`` of B (a node index resolved)."""
+    if isinstance(pin.b, int):
+        nodes = cb.segments[:, 0]
+        if pin.b >= len(nodes):
+            raise CorrespondenceError(f"{pin.describe()}: contour {q} of shape {j} of B, its partner, has "
+                                      f"{len(nodes)} nodes")
+        return nodes[pin.b].copy()
+    return np.array(pin.b, dtype=np.float64)
 
 
 def _symmetry(flat_a: list[NDArray[np.float64]], flat_b: list[NDArray[np.float64]], closed_a: list[bool],
@@ -528,7 +556,8 @@ _NO_PINS.flags.writeable = False
 
 
 def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo, method: Literal["work", "merge"],
-                params: dict[str, Any], pins: Pins, carried: Any, override: list[tuple[int, int]] | None,
+                params: dict[str, Any], pins: list[Pin], used: set[int], carried: Any,
+                override: list[tuple[int, int]] | None,
                 seen: Shape, flat_a: list[NDArray[np.float64]],
                 flat_b: list[NDArray[np.float64]], auto_align: bool,
                 keep_symmetry: bool) -> tuple[dict[str, Any], list[_Planned]]:
@@ -555,9 +584,11 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
 
         seen = Shape(tuple(carried(c) for c in sa.contours), sa.paint, sa.transform, sa.groups, sa.id)
         ia = replace(shape_info(b, seen, [apply_affine(m, f) for f in flat_a]), roles=ia.roles)
-        if len(pins):
-            pins = pins.copy()
-            pins[:, 0] = apply_affine(m, pins[:, 0])
+    # the pins, by the contour of A they hold (found where A's contours are drawn, or, with
+    # features, where the features carry them: the feature pins are in those coordinates)
+    featured = carried(sa.contours[0]) is not sa.contours[0] and not al.aligned
+    by_contour = _contour_pins(pins, i, seen if featured else sa,
+                               flatten_all(list(seen.contours)) if featured else flat_a, used)
     sym = None
     if keep_symmetry and override is None and not al.aligned and carried(sa.contours[0]) is sa.contours[0]:
         sym = _symmetry(flat_a, flat_b, [c.closed for c in sa.contours], [c.closed for c in sb.contours],
@@ -585,7 +616,13 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 kw.setdefault("allow_reverse", True)
             if al.aligned:
                 kw["overlaid"] = True
-            matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, pins)
+            mine = by_contour.get(p, [])
+            pts = np.zeros((len(mine), 2, 2))
+            for k, (pin, a_pt) in enumerate(mine):
+                pts[k, 0] = apply_affine(al.matrix, a_pt) if al.aligned else a_pt
+                pts[k, 1] = _b_point(pin, sb.contours[q], q, j)
+            matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, pts,
+                                                     any(pin.required for pin, _ in mine))
     mirrored = _mirrored_pieces(matched, ca, cb, sym) if sym is not None else {}
 
     def build(mirrored: dict[tuple[int, int], tuple[list[Piece], list[Piece]]]) -> list[_Planned]:
@@ -616,7 +653,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 xa, xb = cut(ca[p], pa), cut(cb[q].reversed() if rev else cb[q], pb)
                 ra, rb = FromContour(p, flip_a, tuple(pa)), FromContour(q, flip_b != rev, tuple(pb))
             out.append((xa.segments, xb.segments, dict(kind="matched", closed=xa.closed, pair=(p, q), cost=cost,
-                                                       early=False, pins=used, recipe_a=ra, recipe_b=rb)))
+                                                       early=False, pins=used, recipe_a=ra, recipe_b=rb,
+                                                       role=ia.roles[p])))
         return out
 
     # where leftover contours may grow from or shrink to: inside the other side's outlines
@@ -645,7 +683,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             cen = centroid(flatten(c))
             target = place(apply_affine(fwd, cen), outlines_b, inside) if fwd is not None else cen
             planned.append((c.segments, _point_contour(c, target), dict(
-                kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0,
+                kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0, role=ia.roles[p],
                 early=_leaves_early(ia.roles[p], sa.paint.fill_rule), pins=_NO_PINS,
                 recipe_a=FromContour(p, rev_a[p], None), recipe_b=AtPoint(_point(target)))))
         for q, c in enumerate(cb):
@@ -654,7 +692,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             cen = centroid(flatten(c))
             source = place(apply_affine(back, cen), outlines_a, inside) if back is not None else cen
             planned.append((_point_contour(c, source), c.segments, dict(
-                kind="grows", closed=c.closed, pair=(None, q), cost=0.0,
+                kind="grows", closed=c.closed, pair=(None, q), cost=0.0, role=ib.roles[q],
                 early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
                 recipe_a=AtPoint(_point(source)), recipe_b=FromContour(q, rev_b[q], None))))
         return planned
@@ -678,6 +716,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         plain = with_leftovers(build({}))
         if tangles(planned) > tangles(plain):
             planned, matched_planned = plain, plain[:len(matched_planned)]
+            sym = None
     moved = [x for x in planned[len(matched_planned):]]
     if moved:
         # a leftover moved inside its partner's outline may cross what it did not cross
@@ -687,7 +726,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 len(matched_planned):])) and tangles(planned) > tangles(free):
             planned = free
     shape = dict(a=i, b=j, paint_a=flat_opacity(a, sa), paint_b=flat_opacity(b, sb), transform_a=sa.transform,
-                 transform_b=sb.transform, fade=None, id=sa.id or sb.id, alignment=al)
+                 transform_b=sb.transform, fade=None, id=sa.id or sb.id, alignment=al,
+                 mirror=sym[0].axis if sym is not None and mirrored else None)
     return shape, planned
 
 
@@ -771,7 +811,7 @@ def _distinct(ring: NDArray[np.float64], eps: float) -> NDArray[np.float64]:
     return ring[keep] if keep.any() else ring[:1]
 
 
-def _lone_shape(d: Drawing, k: int, in_a: bool) -> tuple[dict[str, Any], list[_Planned]]:
+def _lone_shape(d: Drawing, k: int, in_a: bool, roles: list[str]) -> tuple[dict[str, Any], list[_Planned]]:
     """A shape without a partner: it shrinks to its contours' centroids and fades out (in
     A), or grows from them and fades in (in B)."""
     s = d.shapes[k]
@@ -783,6 +823,7 @@ def _lone_shape(d: Drawing, k: int, in_a: bool) -> tuple[dict[str, Any], list[_P
         point: Recipe = AtPoint(_point(cen))
         planned.append((c.segments if in_a else pt, pt if in_a else c.segments, dict(
             kind="shrinks" if in_a else "grows", closed=c.closed, pair=(k2, None) if in_a else (None, k2), cost=0.0,
+            role=roles[k2],
             early=False, pins=_NO_PINS, recipe_a=own if in_a else point, recipe_b=point if in_a else own)))
     p = flat_opacity(d, s)
     shape = dict(a=k if in_a else None, b=None if in_a else k, paint_a=p, paint_b=p, transform_a=s.transform,

@@ -15,7 +15,7 @@ views into the frame's one array (no copies); ``Morph.sample(t)`` returns that r
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Callable, Iterator, Literal, Mapping, Sequence
 
 import numpy as np
@@ -26,6 +26,8 @@ from ..interpolate.paths import PATHS, intrinsic
 from ..interpolate.schedule import Schedule
 from ..model import Affine, Color, Contour, Drawing, Paint, Shape
 from ..options import choice
+from .pins import Pin, as_pins
+from .report import MorphReport, report_of
 from .plan import MorphPlan, plan_morph
 
 __all__ = ["Frame", "Morph", "morph", "PATH_MODELS"]
@@ -345,17 +347,10 @@ class Morph:
         """``n`` drawings at evenly spaced t from 0 to 1 inclusive."""
         return list(self.iter_frames(n))
 
-    def report(self) -> dict[str, Any]:
-        """What was paired with what, at what cost, and what grew or vanished."""
-        shapes = []
-        for s in self.plan.shapes:
-            shapes.append({
-                "a": s.a,
-                "b": s.b,
-                "fade": s.fade,
-                "contours": [{"kind": c.kind, "segments": c.segments, "cost": c.cost} for c in s.contours],
-            })
-        return {"path": self.path, "shapes": shapes, "notes": list(self.plan.notes)}
+    def report(self) -> MorphReport:
+        """What was paired with what, how, at what cost, and what grew or vanished where
+        (:class:`~vecblend.morph.report.MorphReport`; ``str()`` of it is a table)."""
+        return report_of(self.plan, self.path)
 
 
 def morph(
@@ -367,7 +362,7 @@ def morph(
     schedule: Schedule | None = None,
     pairing: Sequence[tuple[int | None, int | None]] | None = None,
     contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
-    pins: Sequence[tuple[tuple[float, float], tuple[float, float]]] | None = None,
+    pins: Any = None,
     features: Any = None,
     alignment: Literal["auto", "none"] = "auto",
     symmetry: Literal["auto", "none"] = "auto",
@@ -385,10 +380,13 @@ def morph(
     contour_pairing : for a pair of shapes ``(i, j)``, its contour pairs ``[(p, q), ...]``
         in place of the automatic ones (roles may then mix: an outline may become a hole);
         a contour not named, or named with ``None``, shrinks or grows.
-    pins : point pins ``((xa, ya), (xb, yb))`` in A's and B's drawing coordinates: the
-        place of A nearest the first point goes to the place of B nearest the second. A
-        pin holds for the matched contours it lies on (within 3% of their diagonals); pins
-        a contour pair cannot keep together (they cross) are dropped for that pair.
+    pins : places of A that go to places of B (:mod:`vecblend.morph.pins`, the same format
+        as ``--pins P.json``): ``{"a": [x, y], "b": [x, y]}`` in A's and B's drawing
+        coordinates, or node indices of the path as drawn, optionally with ``"shape"`` and
+        ``"contour"`` (A's); pairs ``((xa, ya), (xb, yb))`` work too. Each pin holds for one
+        contour: the one named, or the one of A its point lies on (within 3% of that
+        contour's diagonal), and that contour's partner in B. A pin that lies on no matched
+        contour, or pins that cross (not in the same order along both contours), are an error.
     features : corresponding points and line segments on A and B
         (:class:`vecblend.warp.Features`, or the path of a feature file): a feature-driven
         morph. At time t both drawings are warped to the features interpolated to t (A
@@ -424,19 +422,26 @@ def morph(
     if "pins" in params or "_pins" in params:
         raise TypeError("pins are morph's own argument")
     align = None
-    pin_list: Any = pins
+    pin_list = as_pins(pins)
     if features is not None:
         from ..warp.features import Features, read_features
 
         if not isinstance(features, Features):
             features = read_features(features)
         align = features.warp(0, 1.0)  # A's features onto B's: pairing and matching see A aligned
-        fp = features.pin_points().copy()
-        user = np.array(pins, dtype=np.float64).reshape(-1, 2, 2) if pins is not None and len(pins) else None
-        if user is not None:
-            fp = np.concatenate([fp.reshape(-1, 2, 2), user])
-        fp[:, 0] = align(fp[:, 0])
-        pin_list = fp
+        fp = features.pin_points().reshape(-1, 2, 2)
+        carried_a = align(fp[:, 0]) if len(fp) else fp[:, 0]
+        # the feature points pin the contours they lie on (they need not lie on any)
+        feature_pins = [Pin((float(x[0]), float(x[1])), (float(y[0]), float(y[1])), required=False)
+                        for x, y in zip(carried_a, fp[:, 1])]
+        # the caller's point pins seen where the features carry A, like everything else
+        moved = []
+        for pin in pin_list:
+            if not isinstance(pin.a, int):
+                q = align(np.array([pin.a], dtype=np.float64))[0]
+                pin = replace(pin, a=(float(q[0]), float(q[1])))
+            moved.append(pin)
+        pin_list = feature_pins + moved
     plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
                       align=align, alignment=alignment, symmetry=symmetry, **params)
     return Morph(a, b, plan, path, schedule, features)
