@@ -86,3 +86,32 @@ def test_report_on_the_command_line(tmp_path, capsys) -> None:
     assert data["shapes"][0]["mirror"] == "vertical" and data["shapes"][0]["contours"][0]["kind"] == "matched"
     assert main(["frame", str(SAMPLES / "heart.svg"), str(SAMPLES / "star.svg"), "-o", str(out), "--report"]) == 0
     assert capsys.readouterr().out == (GOLDEN / "heart-star-report.txt").read_text()
+
+
+def test_a_gradient_turning_a_quarter_turns_instead_of_collapsing() -> None:
+    def doc(x2: str, y2: str) -> str:
+        return ('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><defs>'
+                f'<linearGradient id="g" x2="{x2}" y2="{y2}"><stop offset="0" stop-color="red"/>'
+                '<stop offset="1" stop-color="blue"/></linearGradient></defs>'
+                '<rect width="100" height="100" fill="url(#g)"/></svg>')
+
+    m = vecblend.morph(vecblend.parse_svg(doc("1", "0")), vecblend.parse_svg(doc("0", "1")))
+    g = m.at(0.5).shapes[0].paint.fill
+    length = float(np.hypot(g.x2 - g.x1, g.y2 - g.y1))
+    assert abs(length - 1.0) < 1e-9  # lerped ends would give 0.707, the colour half flat
+    assert abs(np.degrees(np.arctan2(g.y2 - g.y1, g.x2 - g.x1)) - 45) < 1e-9
+
+
+def test_caps_and_joins_switch_half_way_in_the_animated_svg() -> None:
+    a = vecblend.parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><path d="M10 10H90" '
+                           'stroke="red" stroke-width="8" stroke-linecap="round" fill="none"/></svg>')
+    b = vecblend.parse_svg('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><path d="M10 50H90" '
+                           'stroke="red" stroke-width="8" stroke-linecap="square" stroke-linejoin="bevel" '
+                           'fill="none"/></svg>')
+    m = vecblend.morph(a, b)
+    assert m.at(0.25).shapes[0].paint.stroke_linecap == "round"
+    assert m.at(0.75).shapes[0].paint.stroke_linecap == "square"
+    from vecblend.render.animation import animated_svg
+
+    text = animated_svg(m, frames=5)
+    assert 'attributeName="stroke-linecap"' in text and 'attributeName="stroke-linejoin"' in text

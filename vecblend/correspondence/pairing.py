@@ -144,19 +144,17 @@ def contour_costs(ia: ShapeInfo, ib: ShapeInfo) -> NDArray[np.float64]:
 def pair_contours(ia: ShapeInfo, ib: ShapeInfo) -> list[tuple[int, int]]:
     """Pairs of contour indices within two paired shapes; roles never mix."""
     cost = contour_costs(ia, ib)
-    # one outline each: always pair them, however far apart
-    outers_a = [i for i, r in enumerate(ia.roles) if r == "outer"]
-    outers_b = [j for j, r in enumerate(ib.roles) if r == "outer"]
+    # one outline each (or one open path each): always pair them, however far apart
     pairs = assign(cost, config.PAIR_UNMATCHED)
-    if not any(ia.roles[i] == "outer" for i, _ in pairs) and outers_a and outers_b:
-        i = max(outers_a, key=lambda k: ia.areas[k])
-        j = max(outers_b, key=lambda k: ib.areas[k])
-        pairs = [(i, j)] + [(p, q) for p, q in assign(np.delete(np.delete(cost, i, 0), j, 1), config.PAIR_UNMATCHED)]
-        # indices of the reduced problem back to the full one
-        fixed = [(i, j)]
-        for p, q in pairs[1:]:
-            fixed.append((p + (p >= i), q + (q >= j)))
-        pairs = fixed
+    for role in ("outer", "open"):
+        of_a = [i for i, r in enumerate(ia.roles) if r == role]
+        of_b = [j for j, r in enumerate(ib.roles) if r == role]
+        if any(ia.roles[i] == role for i, _ in pairs) or not of_a or not of_b:
+            continue
+        i = max(of_a, key=lambda k: ia.areas[k])
+        j = max(of_b, key=lambda k: ib.areas[k])
+        rest = [(p, q) for p, q in pairs if p != i and q != j]
+        pairs = [(i, j)] + rest
     return pairs
 
 

@@ -11,6 +11,8 @@ properties (joins, caps, fill rule) switch at t = 0.5.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..color import color_to_oklab, oklab_to_color, oklab_to_srgb, srgb_to_oklab
@@ -95,10 +97,30 @@ def _blend_source(a, b, t: float):
     tr = tuple(_lerp(u, v, t) for u, v in zip(a.transform, b.transform))
     spread = a.spread if t < 0.5 else b.spread
     if isinstance(a, LinearGradient):
-        return LinearGradient(_lerp(a.x1, b.x1, t), _lerp(a.y1, b.y1, t), _lerp(a.x2, b.x2, t), _lerp(a.y2, b.y2, t),
-                              stops, a.units, tr, spread)  # type: ignore[arg-type]
+        x1, y1, x2, y2 = _blend_vector((a.x1, a.y1, a.x2, a.y2), (b.x1, b.y1, b.x2, b.y2), t)
+        return LinearGradient(x1, y1, x2, y2, stops, a.units, tr, spread)  # type: ignore[arg-type]
     return RadialGradient(_lerp(a.cx, b.cx, t), _lerp(a.cy, b.cy, t), _lerp(a.r, b.r, t), _lerp(a.fx, b.fx, t),
                           _lerp(a.fy, b.fy, t), stops, _lerp(a.fr, b.fr, t), a.units, tr, spread)  # type: ignore[arg-type]
+
+
+def _blend_vector(a: tuple[float, float, float, float], b: tuple[float, float, float, float],
+                  t: float) -> tuple[float, float, float, float]:
+    """A linear gradient's vector (x1, y1, x2, y2) at t, by its centre, angle and length —
+    as the feature lines move — so that a horizontal gradient turning vertical turns (its
+    ends lerped would meet half way, and the gradient would collapse to a flat colour)."""
+    ca = ((a[0] + a[2]) / 2, (a[1] + a[3]) / 2)
+    cb = ((b[0] + b[2]) / 2, (b[1] + b[3]) / 2)
+    la, lb = math.hypot(a[2] - a[0], a[3] - a[1]), math.hypot(b[2] - b[0], b[3] - b[1])
+    if la == 0 or lb == 0:  # no direction to turn: the ends lerped
+        return (_lerp(a[0], b[0], t), _lerp(a[1], b[1], t), _lerp(a[2], b[2], t), _lerp(a[3], b[3], t))
+    ta, tb = math.atan2(a[3] - a[1], a[2] - a[0]), math.atan2(b[3] - b[1], b[2] - b[0])
+    turn = (tb - ta + math.pi) % (2 * math.pi) - math.pi  # the shorter way round
+    if abs(turn) < 1e-12:  # not turning: the ends lerped are exact (and free of rounding)
+        return (_lerp(a[0], b[0], t), _lerp(a[1], b[1], t), _lerp(a[2], b[2], t), _lerp(a[3], b[3], t))
+    ang, ln = ta + t * turn, _lerp(la, lb, t)
+    cx, cy = _lerp(ca[0], cb[0], t), _lerp(ca[1], cb[1], t)
+    dx, dy = 0.5 * ln * math.cos(ang), 0.5 * ln * math.sin(ang)
+    return (cx - dx, cy - dy, cx + dx, cy + dy)
 
 
 def _with_stops(g, stops):

@@ -368,6 +368,10 @@ def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = Tru
         animate("stroke-width", [fmt(round(p.stroke_width, 4)) for p in paints])
         animate("opacity", [fmt(round(p.opacity, 4)) for p in paints])
         animate("fill-rule", [p.fill_rule for p in paints], discrete=True)
+        # caps, joins and miter limits as the frames have them (switching half way)
+        animate("stroke-linecap", [p.stroke_linecap for p in paints], discrete=True)
+        animate("stroke-linejoin", [p.stroke_linejoin for p in paints], discrete=True)
+        animate("stroke-miterlimit", [fmt(round(p.stroke_miterlimit, 4)) for p in paints])
         p0 = paints[0]
         f0 = starts.get("fill") or _colour(p0.fill) or defs.ref(p0.fill)
         s0 = starts.get("stroke") or _colour(p0.stroke) or defs.ref(p0.stroke)
@@ -377,6 +381,7 @@ def animated_svg(morph, *, frames: int = 30, fps: float = 30.0, loop: bool = Tru
             f'd="{ds[0]}" fill="{f0}" fill-opacity="{fmt(round(fo0, 4))}" stroke="{s0}"'
             f' stroke-opacity="{fmt(round(so0, 4))}" stroke-width="{fmt(round(p0.stroke_width, 4))}"'
             f' stroke-linejoin="{p0.stroke_linejoin}" stroke-linecap="{p0.stroke_linecap}"'
+            f' stroke-miterlimit="{fmt(round(p0.stroke_miterlimit, 4))}"'
             f' opacity="{fmt(round(p0.opacity, 4))}" fill-rule="{p0.fill_rule}"'
         )
         body.append(f"<path {attrs}>{''.join(anims)}</path>")
