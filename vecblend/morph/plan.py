@@ -271,9 +271,11 @@ def _union_box(a: Drawing, b: Drawing) -> tuple[float, float, float, float]:
     return (min(x[0] for x in boxes), min(x[1] for x in boxes), max(x[2] for x in boxes), max(x[3] for x in boxes))
 
 
-def _inside(p: NDArray[np.float64], polys: list[NDArray[np.float64]]) -> NDArray[np.float64]:
+def _inside(p: NDArray[np.float64], polys: list[NDArray[np.float64]], fallback: bool = True,
+            axis: Mirror | None = None) -> NDArray[np.float64]:
     """``p`` if it lies inside one of the outlines ``polys``; else the point inside them
-    nearest it, found on a grid over their box. A contour that grows from, or shrinks to, a
+    nearest it, found on a grid over their box (of two equally near, their middle if it is
+    inside; else, unless ``fallback``, ``p`` itself). A contour that grows from, or shrinks to, a
     point does so inside its partner shape's outline, never off the canvas: the affine fit
     that carries it may be made from one small matched pair, and extrapolate far. (Inside
     the outline, not the fill: a hole may well vanish into another hole.)"""
@@ -289,12 +291,26 @@ def _inside(p: NDArray[np.float64], polys: list[NDArray[np.float64]]) -> NDArray
     allp = np.vstack(closed)
     lo, hi = allp.min(axis=0), allp.max(axis=0)
     n = config.LEFTOVER_GRID
+    if axis is not None:  # a point on a mirror axis stays on it, if the axis crosses the outlines
+        k = 0 if axis.axis == "vertical" else 1
+        line = np.tile(p, (4 * n, 1))
+        line[:, 1 - k] = np.linspace(lo[1 - k], hi[1 - k], 4 * n + 2)[1:-1]
+        line = line[filled(line)]
+        if len(line):
+            return line[int(np.argmin(np.abs(line[:, 1 - k] - p[1 - k])))]
     gx, gy = np.meshgrid(np.linspace(lo[0], hi[0], n + 2)[1:-1], np.linspace(lo[1], hi[1], n + 2)[1:-1])
     grid = np.column_stack([gx.ravel(), gy.ravel()])
     grid = grid[filled(grid)]
     if not len(grid):
         return centroid(max(closed, key=lambda q: abs(signed_area(q))))
-    return grid[int(np.argmin(np.hypot(*(grid - p).T)))]
+    d = np.hypot(*(grid - p).T)
+    near = grid[d <= d.min() * (1 + 1e-9) + 1e-12 * float(np.hypot(*(hi - lo)))]
+    if len(near) == 1:
+        return near[0]
+    # ties: a point on a mirror axis has two nearest, one each side; their middle if it is
+    # inside, else none of them (``fallback``: picking one side would break the symmetry)
+    mid = near.mean(axis=0)
+    return mid if filled(mid[None])[0] else (near[0] if fallback else p)
 
 
 def _straight(c: Contour) -> Contour:
@@ -664,11 +680,16 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     # and never outside both drawings' boxes together
     box = _union_box(a, b)
 
-    def place(p: NDArray[np.float64], outlines: list[NDArray[np.float64]], inside: bool) -> NDArray[np.float64]:
+    def place(p: NDArray[np.float64], outlines: list[NDArray[np.float64]], inside: bool,
+              axis: Mirror | None = None) -> NDArray[np.float64]:
         out_of_box = not (box[0] <= p[0] <= box[2] and box[1] <= p[1] <= box[3])
-        return _inside(p, outlines) if inside or out_of_box else p
+        return _inside(p, outlines, fallback=out_of_box, axis=axis) if inside or out_of_box else p
 
-    def with_leftovers(planned: list[_Planned], inside: bool = True) -> list[_Planned]:
+    def with_leftovers(planned: list[_Planned], inside: bool = True,
+                       mirror: tuple[Mirror, Mirror, list[int], list[int]] | None = None) -> list[_Planned]:
+        """``planned`` (the matched contours) with the leftover ones; with ``mirror``, a
+        leftover on the axis stays on it and mirror-image leftovers go to mirror-image
+        points."""
         planned = list(planned)
         fwd = back = None
         done_a = {p for p, _ in cpairs}
@@ -677,20 +698,40 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             src = np.vstack([x[0][:, 0] for x in planned])
             dst = np.vstack([x[1][:, 0] for x in planned])
             fwd, back = fit_affine(src, dst), fit_affine(dst, src)
+
+        def point(fit: Affine | None, c: Contour, k: int, outlines: list[NDArray[np.float64]], done: dict[int, Any],
+                  side: int) -> NDArray[np.float64]:
+            cen = centroid(flatten(c))
+            if fit is None:
+                return cen
+            if mirror is None:
+                return place(apply_affine(fit, cen), outlines, inside)
+            m_other, perm = (mirror[1], mirror[2]) if side == 0 else (mirror[0], mirror[3])
+            if perm[k] in done:  # the mirror image of its partner's point
+                return apply_affine(m_other.matrix, done[perm[k]])
+            target = apply_affine(fit, cen)
+            if perm[k] == k:  # on the axis: on the other side's axis too
+                target = np.array(target, dtype=np.float64)
+                target[0 if m_other.axis == "vertical" else 1] = m_other.at
+                return place(target, outlines, inside, m_other)
+            return place(target, outlines, inside)
+
+        shrunk: dict[int, Any] = {}
         for p, c in enumerate(ca):
             if p in done_a:
                 continue
-            cen = centroid(flatten(c))
-            target = place(apply_affine(fwd, cen), outlines_b, inside) if fwd is not None else cen
+            target = point(fwd, c, p, outlines_b, shrunk, 0)
+            shrunk[p] = target
             planned.append((c.segments, _point_contour(c, target), dict(
                 kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0, role=ia.roles[p],
                 early=_leaves_early(ia.roles[p], sa.paint.fill_rule), pins=_NO_PINS,
                 recipe_a=FromContour(p, rev_a[p], None), recipe_b=AtPoint(_point(target)))))
+        grown: dict[int, Any] = {}
         for q, c in enumerate(cb):
             if q in done_b:
                 continue
-            cen = centroid(flatten(c))
-            source = place(apply_affine(back, cen), outlines_a, inside) if back is not None else cen
+            source = point(back, c, q, outlines_a, grown, 1)
+            grown[q] = source
             planned.append((_point_contour(c, source), c.segments, dict(
                 kind="grows", closed=c.closed, pair=(None, q), cost=0.0, role=ib.roles[q],
                 early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
@@ -708,7 +749,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         return _tangles(planned, rule, knotted)
 
     matched_planned = build(mirrored)
-    planned = with_leftovers(matched_planned)
+    planned = with_leftovers(matched_planned, mirror=sym if mirrored else None)
     if mirrored:
         # averaging two good correspondences can make a worse one (a fold, or a contour
         # crossing its sibling, where the two disagree most): the symmetric contours are
@@ -721,7 +762,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     if moved:
         # a leftover moved inside its partner's outline may cross what it did not cross
         # before: moved only where that knots no more often (or it would leave the canvas)
-        free = with_leftovers(matched_planned, inside=False)
+        free = with_leftovers(matched_planned, inside=False, mirror=sym if mirrored else None)
         if any(not np.array_equal(x[0], y[0]) or not np.array_equal(x[1], y[1]) for x, y in zip(moved, free[
                 len(matched_planned):])) and tangles(planned) > tangles(free):
             planned = free

@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Getting the correspondence you want, as frame sheets: for each pair, the morph matched
+where the drawings are drawn and by the search alone (top row: ``alignment="none",
+symmetry="none"``), then as vecblend does it by default (bottom row: aligned first,
+symmetry kept).
+
+usage: python svg_samples/correspondence_sheet.py [-o correspondence-sheet.png] [--frames 6] [--size 120]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+PAIRS = [("heart.svg", "star.svg", "linear"), ("ring.svg", "square-in-square.svg", "linear"),
+         ("bar_a.svg", "bar_b.svg", "intrinsic")]
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("-o", "--output", default=str(HERE / "correspondence-sheet.png"))
+    p.add_argument("--frames", type=int, default=6)
+    p.add_argument("--size", type=int, default=120)
+    args = p.parse_args(argv)
+
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    import vecblend
+    from vecblend.io import atomic_write
+
+    n, s = args.frames, args.size
+    sheet = np.full((2 * len(PAIRS) * s, n * s, 4), 255, dtype=np.uint8)
+    for r, (fa, fb, path) in enumerate(PAIRS):
+        a, b = vecblend.read_svg(HERE / fa), vecblend.read_svg(HERE / fb)
+        for k, m in enumerate((vecblend.morph(a, b, path=path, alignment="none", symmetry="none"),
+                               vecblend.morph(a, b, path=path))):
+            row = 2 * r + k
+            for c, d in enumerate(m.frames(n)):
+                sheet[row * s:(row + 1) * s, c * s:(c + 1) * s] = vecblend.render_array(d, s, s, background="white")
+    buf = io.BytesIO()
+    Image.fromarray(sheet).save(buf, format="PNG")
+    atomic_write(args.output, buf.getvalue())
+    print(f"wrote {args.output}: {len(PAIRS)} pairs, before (upper row) and after (lower row), {n} frames")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
