@@ -759,7 +759,10 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             planned, matched_planned = plain, plain[:len(matched_planned)]
             sym = None
     moved = [x for x in planned[len(matched_planned):]]
-    if moved:
+    # a contour shrinking to (or growing from) a point is a scaled copy of itself at every
+    # t: it crosses nothing new unless windings differ (holes) or the rule is evenodd
+    one_winding = sa.paint.fill_rule == sb.paint.fill_rule == "nonzero" and "hole" not in ia.roles + ib.roles
+    if moved and not one_winding:
         # a leftover moved inside its partner's outline may cross what it did not cross
         # before: moved only where that knots no more often (or it would leave the canvas)
         free = with_leftovers(matched_planned, inside=False, mirror=sym if mirrored else None)
