@@ -13,9 +13,11 @@ blend needs, computed once, so that sampling a frame is arithmetic on arrays.
    contours they lie on.
 3. Unmatched contours grow from or shrink to a point: the point where the shape's matched
    contours carry the contour's centroid (the least-squares affine map between the
-   matched outlines), so a vanishing hole stays inside its moving outline; a contour with
-   no matched sibling uses its own centroid. Unmatched shapes shrink to their centroid
-   and fade out (or grow and fade in).
+   matched outlines), so a vanishing hole stays inside its moving outline — moved inside
+   the partner shape's outline when it falls outside (never outside both drawings'
+   boxes), and kept on the mirror axis of symmetric shapes; a contour with no matched
+   sibling uses its own centroid. Unmatched shapes shrink to their centroid and fade out
+   (or grow and fade in).
 
 Compatible masters (same contours, segment counts, directions and start points: font
 masters) keep their points as drawn, with no correspondence at all.
@@ -35,13 +37,13 @@ from typing import Any, Literal, Mapping, Sequence, Union
 import numpy as np
 from numpy.typing import NDArray
 
+from .. import config
 from ..correspondence.align import ALIGNMENTS, NO_ALIGNMENT, Alignment, estimate_alignment
 from ..correspondence.compatible import Piece, compatible_pieces, cut, matched_locations, pieces_from_locations
 from ..correspondence.pairing import (ShapeInfo, contour_costs, pair_contours, pair_shapes, points_correspond,
                                       shape_info)
 from ..correspondence.result import Correspondence
 from ..correspondence.symmetry import Mirror, mirror_of, mirror_partners, symmetric_locations, symmetric_pairs
-from .. import config
 from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.bezier import straightened
 from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area, winding_numbers
