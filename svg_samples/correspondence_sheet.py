@@ -14,7 +14,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 PAIRS = [("heart.svg", "star.svg", "linear"), ("ring.svg", "square-in-square.svg", "linear"),
-         ("bar_a.svg", "bar_b.svg", "intrinsic")]
+         ("bar_a.svg", "bar_b.svg", "linear")]
 
 
 def main(argv=None) -> int:

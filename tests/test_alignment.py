@@ -51,12 +51,21 @@ def test_an_affine_copy_blends_as_the_map_halfway() -> None:
     off = c - lin @ c + [7, -4]
     m = (lin[0, 0], lin[1, 0], lin[0, 1], lin[1, 1], off[0], off[1])
     b = _moved(a, m, 1)
-    mo = morph(a, b)
+    mo = morph(a, b, alignment="match")  # aligned to match, blended as drawn
     assert mo.plan.shapes[0].alignment.aligned
     half = tuple((np.array(m) + np.array([1, 0, 0, 1, 0, 0])) / 2)
     ideal = apply_affine(half, _points(a))
     err = _hausdorff(_points(mo.at(0.5)), ideal) / _diag(ideal)
     assert err < 0.01
+    # by default the turn is blended as a turn: the polar half way, R(th/2) (I + S) / 2
+    u, sv, vt = np.linalg.svd(lin)
+    stretch = vt.T @ np.diag(sv) @ vt
+    c2, s2 = np.cos(th / 2), np.sin(th / 2)
+    turned = np.array([[c2, -s2], [s2, c2]]) @ (np.eye(2) + stretch) / 2
+    got = _points(morph(a, b).at(0.5), 96)
+    want = _points(a, 96) @ turned.T
+    centred = lambda p: p - (p.min(axis=0) + p.max(axis=0)) / 2  # noqa: E731
+    assert _hausdorff(centred(got), centred(want)) / _diag(want) < 0.01
     # the same drawings matched where they are drawn are further off
     plain = morph(a, b, alignment="none")
     assert not plain.plan.shapes[0].alignment.aligned

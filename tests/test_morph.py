@@ -161,10 +161,13 @@ def test_rotated_square_keeps_its_size_under_intrinsic() -> None:
     rot = parse_svg(doc('<path d="M30 30H70V70H30Z" transform="rotate(45 50 50)"/>'))
     area = lambda d: coverage(d, 200).sum()  # noqa: E731
     a0 = area(sq)
-    lin = morph(sq, rot, path="linear").at(0.5)
-    intr = morph(sq, rot, path="intrinsic").at(0.5)
+    lin = morph(sq, rot, path="linear", alignment="match").at(0.5)
+    intr = morph(sq, rot, path="intrinsic", alignment="match").at(0.5)
     assert area(intr) == pytest.approx(a0, rel=0.02)
     assert area(lin) < 0.95 * a0  # straight lines cut the corners
+    # by default the turn found by the alignment is blended as a turn, whatever the path
+    turned = morph(sq, rot, path="linear").at(0.5)
+    assert area(turned) == pytest.approx(a0, rel=0.02)
 
 
 def test_schedules() -> None:

@@ -77,6 +77,9 @@ ALIGN_RESIDUAL = 0.015
 #: Largest |log| ratio of the two shapes' first affine moment invariants for an alignment
 #: to be looked for (an affine image has the same invariant; flattening moves it ~1e-3).
 ALIGN_INVARIANT = 0.1
+#: An aligned shape whose alignment turns by at least this many degrees is blended as a
+#: turn (``alignment="auto"``): matched in A's frame, moved by the interpolated pose.
+ALIGN_TURN_DEGREES = 1.0
 #: Largest turn (degrees) an alignment may have.
 ALIGN_MAX_TURN = 95.0
 #: Largest distance, over the shape's diagonal, between a shape and its mirror image for it

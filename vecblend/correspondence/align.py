@@ -40,7 +40,7 @@ from ..model import Affine
 
 __all__ = ["Alignment", "ALIGNMENTS", "estimate_alignment", "pose_cost", "polar", "NO_ALIGNMENT"]
 
-ALIGNMENTS = ("auto", "none")
+ALIGNMENTS = ("auto", "match", "none")
 AlignKind = Literal["affine", "none"]
 
 

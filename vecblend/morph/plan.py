@@ -351,7 +351,7 @@ def plan_morph(
     contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
     pins: object = None,
     align: Any = None,
-    alignment: Literal["auto", "none"] = "auto",
+    alignment: Literal["auto", "match", "none"] = "auto",
     symmetry: Literal["auto", "none"] = "auto",
     **params: Any,
 ) -> MorphPlan:
@@ -359,15 +359,15 @@ def plan_morph(
 
     ``align``: a warp carrying A onto B (a feature morph's full warp): pairing and matching
     see A so carried, and ``pins`` are then in B's coordinates on both sides. Otherwise,
-    with ``alignment="auto"``, each shape pair's contours are paired and matched with A's
-    shape carried onto B's by the affine map that fits them, when one does
+    with ``alignment="auto"`` or ``"match"``, each shape pair's contours are paired and
+    matched with A's shape carried onto B's by the affine map that fits them, when one does
     (:func:`vecblend.correspondence.align.estimate_alignment`); ``"none"`` matches them
     where they are drawn. ``symmetry="auto"`` keeps shapes that are both mirror-symmetric
     about the same axis so in every frame (:mod:`vecblend.correspondence.symmetry`)."""
     from ..options import choice
 
     choice("alignment", alignment, ALIGNMENTS)
-    choice("symmetry", symmetry, ALIGNMENTS)
+    choice("symmetry", symmetry, ("auto", "none"))
     pin_list = as_pins(pins)
     used: set[int] = set()
     notes: list[str] = []
@@ -397,7 +397,7 @@ def plan_morph(
         if i is not None and j is not None:
             shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_list, used, carried,
                                       overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j],
-                                      alignment == "auto" and align is None, symmetry == "auto"))
+                                      alignment != "none" and align is None, symmetry == "auto"))
         elif i is not None:
             shapes.append(_lone_shape(a, i, True, infos_a[i].roles))
         else:

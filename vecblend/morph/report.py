@@ -40,7 +40,8 @@ class ContourReport:
 @dataclass(frozen=True)
 class ShapeReport:
     """One shape pair (``a`` or ``b`` None: it fades ``fade``), with its shapes' ids, the
-    alignment its contours were matched under and the mirror kept."""
+    alignment its contours were matched under, whether the frames blend it as a turn
+    (``turns``), and the mirror kept."""
 
     a: int | None
     b: int | None
@@ -49,6 +50,7 @@ class ShapeReport:
     alignment: Alignment
     mirror: str | None
     contours: tuple[ContourReport, ...]
+    turns: bool = False
 
 
 @dataclass(frozen=True)
@@ -73,7 +75,7 @@ class MorphReport:
             "method": self.method, "path": self.path, "notes": list(self.notes),
             "shapes": [{
                 "a": s.a, "b": s.b, "id": s.id, "fade": s.fade, "alignment": alignment(s.alignment),
-                "mirror": s.mirror,
+                "mirror": s.mirror, "turns": s.turns,
                 "contours": [{
                     "kind": c.kind, "a": c.a, "b": c.b, "role": c.role, "method": c.method,
                     "segments": c.segments, "work": c.work, "pins": c.pins,
@@ -95,7 +97,8 @@ class MorphReport:
             al = s.alignment
             if al.aligned:
                 extra.append(f"aligned: turn {np.degrees(al.angle):.1f} deg, stretch {al.stretch[0]:.3g} x "
-                             f"{al.stretch[1]:.3g} (fit {100 * al.residual:.2f}% of the diagonal)")
+                             f"{al.stretch[1]:.3g} (fit {100 * al.residual:.2f}% of the diagonal)"
+                             + (", blended as a turn" if s.turns else ""))
             if s.mirror:
                 extra.append(f"kept symmetric ({s.mirror} axis)")
             lines.append(head + (": " + "; ".join(extra) if extra else ""))
@@ -113,10 +116,11 @@ class MorphReport:
         return "\n".join(lines)
 
 
-def report_of(plan: MorphPlan, path: str) -> MorphReport:
-    """The report of a planned morph sampled with vertex paths ``path``."""
+def report_of(plan: MorphPlan, path: str, turning: frozenset[int] = frozenset()) -> MorphReport:
+    """The report of a planned morph sampled with vertex paths ``path``; ``turning``: the
+    shapes (indices in the plan) whose aligned pose the frames blend as a turn."""
     shapes = []
-    for s in plan.shapes:
+    for k, s in enumerate(plan.shapes):
         cs = []
         for c in s.contours:
             point = None
@@ -128,5 +132,5 @@ def report_of(plan: MorphPlan, path: str) -> MorphReport:
             method = "point" if point is not None else ("as drawn" if drawn else plan.method)
             cs.append(ContourReport(c.kind, c.pair[0], c.pair[1], c.role, method, c.segments,
                                     float(c.cost) / config.WORK_PERIMETER, len(c.pins), point, c.early))
-        shapes.append(ShapeReport(s.a, s.b, s.id, s.fade, s.alignment, s.mirror, tuple(cs)))
+        shapes.append(ShapeReport(s.a, s.b, s.id, s.fade, s.alignment, s.mirror, tuple(cs), k in turning))
     return MorphReport(plan.method, path, tuple(shapes), plan.notes)

@@ -21,6 +21,7 @@ from typing import Any, Callable, Iterator, Literal, Mapping, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from .. import config
 from ..interpolate.paint import blend_paint, fade
 from ..interpolate.paths import PATHS, intrinsic
 from ..interpolate.schedule import Schedule
@@ -156,7 +157,7 @@ class Morph:
     feature-driven morph (or ``None``)."""
 
     def __init__(self, a: Drawing, b: Drawing, plan: MorphPlan, path: str = "linear",
-                 schedule: Schedule | None = None, features: Any = None):
+                 schedule: Schedule | None = None, features: Any = None, turn: bool = True):
         choice("vertex path", path, PATHS)
         self.a = a
         self.b = b
@@ -189,9 +190,43 @@ class Morph:
         self._may_collapse = [c for c in range(n) if point[c] or point[n + c]]
         self._always_moving = [True] * n
         spans = [range(self._rows[c][0], self._rows[c][1]) for c in self._may_collapse]
+        self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
+        self._turning_shapes = frozenset(k for k, s in enumerate(plan.shapes) if turn and s.alignment.aligned
+                                         and abs(s.alignment.angle) >= np.radians(config.ALIGN_TURN_DEGREES))
         self._collapse_rows = (np.array([r for sp in spans for r in sp], dtype=np.intp),
                                np.array([sp.start for sp in spans for _ in sp], dtype=np.intp),
                                np.cumsum([0] + [len(sp) for sp in spans[:-1]]).astype(np.intp))
+
+    @staticmethod
+    def _turning(plan: MorphPlan) -> tuple[list[tuple[int, int, NDArray[np.float64], float, NDArray[np.float64],
+                                                       NDArray[np.float64]]], NDArray[np.float64]]:
+        """The shapes whose alignment turns (by a degree or more), each as its rows, A's
+        centre, the turn, the stretch and where the centre goes; and B's segments with those
+        rows taken back into A's frame. A frame blends such a shape there and then moves it
+        by the alignment's pose at t (its turn and stretch interpolated: the polar
+        decomposition), so a turned shape turns instead of passing through a squashed one."""
+        from ..correspondence.align import polar
+
+        turns = []
+        sb = plan.segments_b
+        off = plan.contour_offsets
+        for s in plan.shapes:
+            al = s.alignment
+            if not al.aligned or abs(al.angle) < np.radians(config.ALIGN_TURN_DEGREES):
+                continue
+            r0, r1 = int(off[s.start]), int(off[s.stop])
+            a_, b_, c_, d_, e_, f_ = al.matrix
+            m = np.array([[a_, c_], [b_, d_]])
+            shift = np.array([e_, f_])
+            if sb is plan.segments_b:
+                sb = sb.copy()
+            sb[r0:r1] = (sb[r0:r1] - shift) @ np.linalg.inv(m).T
+            centre = plan.segments_a[r0:r1, 0].mean(axis=0)
+            theta, stretch = polar(m)
+            turns.append((r0, r1, centre, theta, stretch, m @ centre + shift))
+        if sb is not plan.segments_b:
+            sb.flags.writeable = False
+        return turns, sb
 
     @property
     def notes(self) -> list[str]:
@@ -234,7 +269,7 @@ class Morph:
         plan = self.plan
         ts = self.schedule.shape_t(t)
         tp = self.schedule.paint_t(t)
-        sa, sb = plan.segments_a, plan.segments_b
+        sa, sb = plan.segments_a, self._segments_b
         warps = self.warps_at(t) if 0.0 < t < 1.0 else None
         if warps is not None:  # warp then blend: both sides carried to the features at t
             sa, sb = self._warped(sa, warps[0]), self._warped(sb, warps[1])
@@ -242,6 +277,10 @@ class Morph:
         out = np.empty_like(sa)
         for name, group in self._groups.items():
             PATH_MODELS[name](plan, sa, sb, group, tc, out)
+        for r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
+            c, s_ = np.cos(ts * theta), np.sin(ts * theta)
+            pose = np.array([[c, -s_], [s_, c]]) @ ((1.0 - ts) * np.eye(2) + ts * stretch)
+            out[r0:r1] = (out[r0:r1] - centre) @ pose.T + centre + ts * (goes - centre)
         if not np.isfinite(out).all():
             raise ValueError(f"the morph's frame at t={t} holds NaN or infinite coordinates")
         out.flags.writeable = False
@@ -350,7 +389,7 @@ class Morph:
     def report(self) -> MorphReport:
         """What was paired with what, how, at what cost, and what grew or vanished where
         (:class:`~vecblend.morph.report.MorphReport`; ``str()`` of it is a table)."""
-        return report_of(self.plan, self.path)
+        return report_of(self.plan, self.path, self._turning_shapes)
 
 
 def morph(
@@ -364,7 +403,7 @@ def morph(
     contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
     pins: Any = None,
     features: Any = None,
-    alignment: Literal["auto", "none"] = "auto",
+    alignment: Literal["auto", "match", "none"] = "auto",
     symmetry: Literal["auto", "none"] = "auto",
     **params: Any,
 ) -> Morph:
@@ -396,8 +435,11 @@ def morph(
         (turned up to 95°, stretched, sheared, shifted), that map is found first and the
         contours are paired and matched with A carried onto B, so that each point goes
         where it belongs rather than to whatever lies nearest on the canvas (the map is in
-        the report, :attr:`ShapePlan.alignment`); drawings that differ are matched where
-        they are drawn. ``"none"``: always where they are drawn.
+        the report, :attr:`ShapePlan.alignment`), and a shape so aligned that turns (by a
+        degree or more) is blended as a turn: matched in A's frame, moved by the map's turn
+        and stretch interpolated (its polar decomposition). Drawings that differ are matched
+        where they are drawn. ``"match"``: aligned for matching only, blended as drawn.
+        ``"none"``: always where they are drawn.
     symmetry : ``"auto"``: when both shapes of a pair are mirror-symmetric about the same
         axis (the vertical or horizontal line through each one's box), their contours pair
         mirror image with mirror image and their correspondence is made symmetric, so every
@@ -444,4 +486,4 @@ def morph(
         pin_list = feature_pins + moved
     plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
                       align=align, alignment=alignment, symmetry=symmetry, **params)
-    return Morph(a, b, plan, path, schedule, features)
+    return Morph(a, b, plan, path, schedule, features, turn=alignment == "auto")
