@@ -20,13 +20,13 @@ are accepted too.
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass
 from typing import Any, Union
 
 from .. import config
 from ..errors import CorrespondenceError
+from ..io import read_json
 
 __all__ = ["Pin", "as_pins", "read_pins"]
 
@@ -124,16 +124,7 @@ def as_pins(pins: object) -> list[Pin]:
 def read_pins(path: str | os.PathLike[str]) -> list[Pin]:
     """Pins from a JSON file (the module docstring's format)."""
     src = os.fspath(path)
-    try:
-        size = os.path.getsize(src)
-        if size > config.MAX_JSON_BYTES:
-            raise CorrespondenceError(f"the pins file is larger than {config.MAX_JSON_BYTES} bytes", src)
-        with open(src, encoding="utf-8") as f:
-            data = json.load(f)
-    except OSError as e:
-        raise CorrespondenceError(f"cannot read the pins file: {e.strerror or e}", src) from None
-    except (ValueError, UnicodeDecodeError) as e:
-        raise CorrespondenceError(f"the pins file is not JSON: {e}", src) from None
+    data = read_json(src, config.MAX_JSON_BYTES, CorrespondenceError, "a pins file")
     try:
         return as_pins(data)
     except CorrespondenceError as e:
