@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
-from ..geometry.polygon import area_moments
+from ..geometry.polygon import area_moments, even_points
 from ..model import Affine
 
 __all__ = ["Alignment", "ALIGNMENTS", "estimate_alignment", "pose_cost", "polar", "NO_ALIGNMENT"]
@@ -83,29 +83,6 @@ def pose_cost(m: NDArray[np.float64]) -> float:
     theta, s = polar(m)
     ev = np.linalg.eigvalsh(s)
     return float(2.0 * abs(np.log(ev[1] / ev[0])) + abs(theta))
-
-
-def _even_points(polys: Sequence[NDArray[np.float64]], closed: Sequence[bool], n: int) -> NDArray[np.float64]:
-    """About ``n`` points spaced evenly along all the polygons together."""
-    pieces = []
-    lengths = []
-    for p, c in zip(polys, closed):
-        q = np.vstack([p, p[:1]]) if c else p
-        seg = np.hypot(*np.diff(q, axis=0).T)
-        pieces.append((q, np.concatenate([[0.0], np.cumsum(seg)])))
-        lengths.append(float(seg.sum()))
-    total = sum(lengths)
-    if total <= 0:
-        return np.vstack(polys)
-    out = []
-    for (q, cum), ln in zip(pieces, lengths):
-        k = max(2, int(round(n * ln / total)))
-        if ln <= 0:
-            out.append(q[:1])
-            continue
-        s = np.linspace(0.0, ln, k, endpoint=False)
-        out.append(np.column_stack([np.interp(s, cum, q[:, 0]), np.interp(s, cum, q[:, 1])]))
-    return np.vstack(out)
 
 
 def _sqrtm(s: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -169,8 +146,8 @@ def estimate_alignment(polys_a: Sequence[NDArray[np.float64]], polys_b: Sequence
         ia, ib = np.linalg.det(sa) / area_a**2, np.linalg.det(sb) / area_b**2
         if ia <= 0 or ib <= 0 or abs(np.log(ia / ib)) > config.ALIGN_INVARIANT:
             return NO_ALIGNMENT
-    da = _even_points(polys_a, closed_a, 4 * config.ALIGN_POINTS)
-    db = _even_points(polys_b, closed_b, 4 * config.ALIGN_POINTS)
+    da = even_points(polys_a, closed_a, count=4 * config.ALIGN_POINTS)
+    db = even_points(polys_b, closed_b, count=4 * config.ALIGN_POINTS)
     pa, pb = da[::4], db[::4]
     diag = float(np.hypot(*np.ptp(pb, axis=0)))
     if diag <= 0 or float(np.hypot(*np.ptp(pa, axis=0))) <= 0:

@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
-from ..geometry.polygon import area_moments
+from ..geometry.polygon import area_moments, even_points, nearest_on_edges
 from ..model import Affine, Contour, apply_affine
 from .pairing import BIG, assign
 
@@ -67,14 +67,7 @@ def _hausdorff(p: NDArray[np.float64], q: NDArray[np.float64]) -> float:
 
 
 def _dense(polys: Sequence[NDArray[np.float64]], step: float) -> NDArray[np.float64]:
-    out = []
-    for p in polys:
-        q = np.vstack([p, p[:1]])
-        seg = np.hypot(*np.diff(q, axis=0).T)
-        cum = np.concatenate([[0.0], np.cumsum(seg)])
-        s = np.arange(0.0, cum[-1], step) if cum[-1] > 0 else np.zeros(1)
-        out.append(np.column_stack([np.interp(s, cum, q[:, 0]), np.interp(s, cum, q[:, 1])]))
-    return np.vstack(out)
+    return even_points(polys, [True] * len(polys), step=step)
 
 
 def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str, signs: Sequence[float] | None = None) -> Mirror | None:
@@ -204,15 +197,8 @@ class ArcTable:
 
     def locate(self, pts: NDArray[np.float64]) -> NDArray[np.float64]:
         """The positions of the places nearest ``pts``."""
-        p0 = self.points
-        p1 = np.roll(p0, -1, axis=0)
-        d = p1 - p0
-        dd = np.maximum((d * d).sum(axis=1), 1e-300)
-        f = np.clip(((pts[:, None] - p0[None]) * d[None]).sum(axis=2) / dd[None], 0.0, 1.0)
-        dist = ((pts[:, None] - p0[None] - f[..., None] * d[None]) ** 2).sum(axis=2)
-        k = np.argmin(dist, axis=1)
-        fk = f[np.arange(len(pts)), k]
-        return self.u[k] + fk * (self.u[k + 1] - self.u[k])
+        k, f = nearest_on_edges(pts, self.points, np.roll(self.points, -1, axis=0))
+        return self.u[k] + f * (self.u[k + 1] - self.u[k])
 
 
 def _offset(tx: ArcTable, ty: ArcTable, m: Mirror) -> float | None:

@@ -13,6 +13,7 @@ from numpy.typing import NDArray
 
 from .. import config
 from ..model import Contour
+from .polygon import nearest_on_edges
 
 __all__ = ["evaluate", "split", "subcurve", "subcurves", "flatness", "subdivisions", "Samples", "sample_contour", "arc_lengths"]
 
@@ -189,13 +190,8 @@ def with_places(c: Contour, s: Samples, points: NDArray[np.float64]) -> Samples:
         return s
     nxt = np.arange(1, n + 1) % n if s.closed else np.minimum(np.arange(1, n + 1), n - 1)
     p0, p1 = s.points, s.points[nxt]
-    d = p1 - p0
-    dd = np.maximum((d * d).sum(axis=1), 1e-300)
-    # every point against every edge: (k, n)
-    f = np.clip(((pts[:, None, :] - p0[None]) * d[None]).sum(axis=2) / dd[None], 0.0, 1.0)
-    foot = p0[None] + f[..., None] * d[None]
-    k = np.argmin(((pts[:, None, :] - foot) ** 2).sum(axis=2), axis=1)
-    f = f[np.arange(len(pts)), k]
+    k, f = nearest_on_edges(pts, p0, p1)
+    dd = ((p1 - p0) ** 2).sum(axis=1)
     seg0, t0 = s.segment[k], s.t[k]
     seg1, t1 = s.segment[nxt[k]], s.t[nxt[k]]
     t1 = np.where((seg1 != seg0) | (t1 < t0), 1.0, t1)  # the next sample starts the next segment

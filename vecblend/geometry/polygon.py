@@ -12,7 +12,8 @@ from numpy.typing import NDArray
 from ..model import Contour
 
 __all__ = ["flatten", "flatten_all", "signed_area", "centroid", "winding_number", "winding_numbers", "contour_roles",
-           "fit_affine", "area_moments"]
+           "fit_affine", "area_moments",
+           "nearest_on_edges", "even_points"]
 
 
 def flatten(c: Contour, per_segment: int = 8) -> NDArray[np.float64]:
@@ -168,3 +169,46 @@ def area_moments(polys: Sequence[NDArray[np.float64]], signs: Sequence[float]) -
     syy = ((y * y + y * yn + yn * yn) * w).sum() / 12
     sxy = ((x * yn + 2 * x * y + 2 * xn * yn + xn * y) * w).sum() / 24
     return area, c, np.array([[sxx, sxy], [sxy, syy]]) / area - np.outer(c, c)
+
+
+def nearest_on_edges(points: NDArray[np.float64], p0: NDArray[np.float64],
+                     p1: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+    """For each of ``points`` (k, 2), the edge ``p0[e] -> p1[e]`` whose nearest point is
+    nearest it, and how far along that edge (0 to 1) that point lies: every point against
+    every edge at once."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    d = p1 - p0
+    dd = np.maximum((d * d).sum(axis=1), 1e-300)
+    f = np.clip(((pts[:, None, :] - p0[None]) * d[None]).sum(axis=2) / dd[None], 0.0, 1.0)
+    k = np.argmin(((pts[:, None, :] - p0[None] - f[..., None] * d[None]) ** 2).sum(axis=2), axis=1)
+    return k, f[np.arange(len(pts)), k]
+
+
+def even_points(polys: Sequence[NDArray[np.float64]], closed: Sequence[bool], *, count: int | None = None,
+                step: float | None = None) -> NDArray[np.float64]:
+    """Points spaced evenly along the polygons (by arc length, each from its first vertex):
+    ``step`` apart on each, or about ``count`` in all, shared by length (at least two a
+    polygon). A polygon of no length gives its first vertex."""
+    if (count is None) == (step is None):
+        raise ValueError("give count or step")
+    walks = []
+    for p, c in zip(polys, closed):
+        q = np.vstack([p, p[:1]]) if c else p
+        seg = np.hypot(*np.diff(q, axis=0).T)
+        walks.append((q, np.concatenate([[0.0], np.cumsum(seg)]), float(seg.sum())))
+    total = sum(ln for _, _, ln in walks)
+    if count is not None and total <= 0:
+        return np.vstack(polys)
+    out = []
+    for q, cum, ln in walks:
+        if count is None:
+            ln = float(cum[-1])  # stepping runs to the end of the walk itself
+        if ln <= 0:
+            out.append(q[:1])
+            continue
+        if count is not None:
+            at = np.linspace(0.0, ln, max(2, int(round(count * ln / total))), endpoint=False)
+        else:
+            at = np.arange(0.0, ln, step)
+        out.append(np.column_stack([np.interp(at, cum, q[:, 0]), np.interp(at, cum, q[:, 1])]))
+    return np.vstack(out)
