@@ -191,17 +191,15 @@ class Morph:
         self._always_moving = [True] * n
         spans = [range(self._rows[c][0], self._rows[c][1]) for c in self._may_collapse]
         self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
-        self._turning_shapes = frozenset(k for k, s in enumerate(plan.shapes) if turn and s.alignment.aligned
-                                         and abs(s.alignment.angle) >= np.radians(config.ALIGN_TURN_DEGREES))
         self._collapse_rows = (np.array([r for sp in spans for r in sp], dtype=np.intp),
                                np.array([sp.start for sp in spans for _ in sp], dtype=np.intp),
                                np.cumsum([0] + [len(sp) for sp in spans[:-1]]).astype(np.intp))
 
     @staticmethod
-    def _turning(plan: MorphPlan) -> tuple[list[tuple[int, int, NDArray[np.float64], float, NDArray[np.float64],
-                                                       NDArray[np.float64]]], NDArray[np.float64]]:
-        """The shapes whose alignment turns (by a degree or more), each as its rows, A's
-        centre, the turn, the stretch and where the centre goes; and B's segments with those
+    def _turning(plan: MorphPlan) -> tuple[list[tuple[int, int, int, NDArray[np.float64], float,
+                                                       NDArray[np.float64], NDArray[np.float64]]], NDArray[np.float64]]:
+        """The shapes whose alignment turns (by a degree or more), each as its index, its
+        rows, A's centre, the turn, the stretch and where the centre goes; and B's segments with those
         rows taken back into A's frame. A frame blends such a shape there and then moves it
         by the alignment's pose at t (its turn and stretch interpolated: the polar
         decomposition), so a turned shape turns instead of passing through a squashed one."""
@@ -210,7 +208,7 @@ class Morph:
         turns = []
         sb = plan.segments_b
         off = plan.contour_offsets
-        for s in plan.shapes:
+        for k, s in enumerate(plan.shapes):
             al = s.alignment
             if not al.aligned or abs(al.angle) < np.radians(config.ALIGN_TURN_DEGREES):
                 continue
@@ -223,7 +221,7 @@ class Morph:
             sb[r0:r1] = (sb[r0:r1] - shift) @ np.linalg.inv(m).T
             centre = plan.segments_a[r0:r1, 0].mean(axis=0)
             theta, stretch = polar(m)
-            turns.append((r0, r1, centre, theta, stretch, m @ centre + shift))
+            turns.append((k, r0, r1, centre, theta, stretch, m @ centre + shift))
         if sb is not plan.segments_b:
             sb.flags.writeable = False
         return turns, sb
@@ -277,7 +275,7 @@ class Morph:
         out = np.empty_like(sa)
         for name, group in self._groups.items():
             PATH_MODELS[name](plan, sa, sb, group, tc, out)
-        for r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
+        for _, r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
             c, s_ = np.cos(ts * theta), np.sin(ts * theta)
             pose = np.array([[c, -s_], [s_, c]]) @ ((1.0 - ts) * np.eye(2) + ts * stretch)
             out[r0:r1] = (out[r0:r1] - centre) @ pose.T + centre + ts * (goes - centre)
@@ -389,7 +387,7 @@ class Morph:
     def report(self) -> MorphReport:
         """What was paired with what, how, at what cost, and what grew or vanished where
         (:class:`~vecblend.morph.report.MorphReport`; ``str()`` of it is a table)."""
-        return report_of(self.plan, self.path, self._turning_shapes)
+        return report_of(self.plan, self.path, frozenset(k for k, *_ in self._turns))
 
 
 def morph(
