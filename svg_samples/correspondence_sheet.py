@@ -24,26 +24,15 @@ def main(argv=None) -> int:
     p.add_argument("--size", type=int, default=120)
     args = p.parse_args(argv)
 
-    import io
-
-    import numpy as np
-    from PIL import Image
-
     import vecblend
-    from vecblend.io import atomic_write
+    from faces_sheet import write_sheet  # beside this script
 
-    n, s = args.frames, args.size
-    sheet = np.full((2 * len(PAIRS) * s, n * s, 4), 255, dtype=np.uint8)
-    for r, (fa, fb, path) in enumerate(PAIRS):
+    n = args.frames
+    rows = []
+    for fa, fb, path in PAIRS:
         a, b = vecblend.read_svg(HERE / fa), vecblend.read_svg(HERE / fb)
-        for k, m in enumerate((vecblend.morph(a, b, path=path, alignment="none", symmetry="none"),
-                               vecblend.morph(a, b, path=path))):
-            row = 2 * r + k
-            for c, d in enumerate(m.frames(n)):
-                sheet[row * s:(row + 1) * s, c * s:(c + 1) * s] = vecblend.render_array(d, s, s, background="white")
-    buf = io.BytesIO()
-    Image.fromarray(sheet).save(buf, format="PNG")
-    atomic_write(args.output, buf.getvalue())
+        rows += [vecblend.morph(a, b, path=path, alignment="none", symmetry="none"), vecblend.morph(a, b, path=path)]
+    write_sheet(rows, args.output, n, args.size)
     print(f"wrote {args.output}: {len(PAIRS)} pairs, before (upper row) and after (lower row), {n} frames")
     return 0
 

@@ -13,12 +13,9 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 
 
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("-o", "--output", default=str(HERE / "faces-sheet.png"))
-    p.add_argument("--frames", type=int, default=6)
-    p.add_argument("--size", type=int, default=160)
-    args = p.parse_args(argv)
+def write_sheet(morphs, output, frames: int, size: int) -> None:
+    """A PNG sheet: one row per morph, ``frames`` frames from t = 0 to 1, ``size`` px each."""
+    import io
 
     import numpy as np
     from PIL import Image
@@ -26,18 +23,29 @@ def main(argv=None) -> int:
     import vecblend
     from vecblend.io import atomic_write
 
-    a, b = vecblend.read_svg(HERE / "face_a.svg"), vecblend.read_svg(HERE / "face_b.svg")
-    rows = [vecblend.morph(a, b), vecblend.morph(a, b, features=HERE / "faces.features.json")]
-    n, s = args.frames, args.size
-    sheet = np.full((2 * s, n * s, 4), 255, dtype=np.uint8)
-    for r, m in enumerate(rows):
+    n, s = frames, size
+    sheet = np.full((len(morphs) * s, n * s, 4), 255, dtype=np.uint8)
+    for r, m in enumerate(morphs):
         for k, d in enumerate(m.frames(n)):
             sheet[r * s:(r + 1) * s, k * s:(k + 1) * s] = vecblend.render_array(d, s, s, background="white")
-    import io
-
     buf = io.BytesIO()
     Image.fromarray(sheet).save(buf, format="PNG")
-    atomic_write(args.output, buf.getvalue())
+    atomic_write(output, buf.getvalue())
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("-o", "--output", default=str(HERE / "faces-sheet.png"))
+    p.add_argument("--frames", type=int, default=6)
+    p.add_argument("--size", type=int, default=160)
+    args = p.parse_args(argv)
+
+    import vecblend
+
+    a, b = vecblend.read_svg(HERE / "face_a.svg"), vecblend.read_svg(HERE / "face_b.svg")
+    rows = [vecblend.morph(a, b), vecblend.morph(a, b, features=HERE / "faces.features.json")]
+    n = args.frames
+    write_sheet(rows, args.output, n, args.size)
     print(f"wrote {args.output}: plain morph (top), feature-driven (bottom), {n} frames")
     return 0
 
