@@ -29,7 +29,7 @@ stretches), and how well it fits.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, Sequence
+from typing import Any, Literal, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -130,16 +130,17 @@ def _icp(m: NDArray[np.float64], pa: NDArray[np.float64], pb: NDArray[np.float64
 
 def estimate_alignment(polys_a: Sequence[NDArray[np.float64]], polys_b: Sequence[NDArray[np.float64]],
                        signs_a: Sequence[float], signs_b: Sequence[float], closed_a: Sequence[bool],
-                       closed_b: Sequence[bool]) -> Alignment:
+                       closed_b: Sequence[bool], moments: tuple[Any, Any] | None = None) -> Alignment:
     """The affine map carrying shape A onto shape B, or :data:`NO_ALIGNMENT` when none fits
     (see the module docstring). ``polys_*``: the shapes' contours flattened; ``signs_*``:
-    +1 for an outline, -1 for a hole; ``closed_*``: whether each is closed."""
+    +1 for an outline, -1 for a hole; ``closed_*``: whether each is closed; ``moments``:
+    both shapes' :func:`~vecblend.geometry.polygon.area_moments` with those signs, when the
+    caller has them already."""
     if not polys_a or not polys_b:
         return NO_ALIGNMENT
     from scipy.spatial import cKDTree
 
-    area_a, ca, sa = area_moments(polys_a, signs_a)
-    area_b, cb, sb = area_moments(polys_b, signs_b)
+    (area_a, ca, sa), (area_b, cb, sb) = moments or (area_moments(polys_a, signs_a), area_moments(polys_b, signs_b))
     if area_a > 0 and area_b > 0:
         # the first affine moment invariant, det Σ / area² (Flusser & Suk), is the same for
         # A and any affine image of it: a cheap "no" for most pairs of different drawings

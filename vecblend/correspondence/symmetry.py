@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
-from ..geometry.polygon import area_moments, even_points, nearest_on_edges
+from ..geometry.polygon import even_points, nearest_on_edges
 from ..model import Affine, Contour, apply_affine
 from .pairing import BIG, assign
 
@@ -70,10 +70,11 @@ def _dense(polys: Sequence[NDArray[np.float64]], step: float) -> NDArray[np.floa
     return even_points(polys, [True] * len(polys), step=step)
 
 
-def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str, signs: Sequence[float] | None = None) -> Mirror | None:
+def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str,
+              moments: tuple[float, NDArray[np.float64], NDArray[np.float64]] | None = None) -> Mirror | None:
     """The reflection about the ``axis`` line through the centre of the polygons' box that
-    maps them onto themselves (within tolerance), or None. ``signs``: +1 for an outline,
-    -1 for a hole (for the cheap test first: a mirror-symmetric region has its centroid on
+    maps them onto themselves (within tolerance), or None. ``moments``: the region's
+    :func:`~vecblend.geometry.polygon.area_moments` (for the cheap test first: a mirror-symmetric region has its centroid on
     the axis and no covariance across it)."""
     if not polys:
         return None
@@ -85,8 +86,8 @@ def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str, signs: Sequence[f
     k = 0 if axis == "vertical" else 1
     m = Mirror(axis, float((lo[k] + hi[k]) / 2))
     tol = config.SYMMETRY_TOLERANCE * diag
-    if signs is not None:
-        area, c, cov = area_moments(polys, signs)
+    if moments is not None:
+        area, c, cov = moments
         if area > 0 and (abs(c[k] - m.at) > 2 * tol or abs(cov[0, 1]) > 0.02 * np.sqrt(cov[0, 0] * cov[1, 1])):
             return None  # most drawings are not symmetric, and are told so here
     mirrored = apply_affine(m.matrix, allp[:: max(1, len(allp) // 64)])

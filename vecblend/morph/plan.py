@@ -46,7 +46,7 @@ from ..correspondence.result import Correspondence
 from ..correspondence.symmetry import Mirror, mirror_of, mirror_partners, symmetric_locations, symmetric_pairs
 from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.bezier import straightened
-from ..geometry.polygon import centroid, fit_affine, flatten, flatten_all, signed_area, winding_numbers
+from ..geometry.polygon import area_moments, centroid, fit_affine, flatten, flatten_all, signed_area, winding_numbers
 from ..model import Affine, Contour, Drawing, Paint, Shape, apply_affine
 from .pins import Pin, as_pins
 
@@ -507,15 +507,14 @@ def _b_point(pin: Pin, cb: Contour, q: int, j: int) -> NDArray[np.float64]:
 
 
 def _symmetry(flat_a: list[NDArray[np.float64]], flat_b: list[NDArray[np.float64]], closed_a: list[bool],
-              closed_b: list[bool], signs_a: list[float],
-              signs_b: list[float]) -> tuple[Mirror, Mirror, list[int], list[int]] | None:
+              closed_b: list[bool], moments_a: Any, moments_b: Any) -> tuple[Mirror, Mirror, list[int], list[int]] | None:
     """The mirror both shapes share (the same axis through each one's box) and, per
     contour, the contour that is its mirror image; None when they share none."""
     if not (all(closed_a) and all(closed_b)) or not flat_a or not flat_b:
         return None
     for axis in ("vertical", "horizontal"):
-        ma = mirror_of(flat_a, axis, signs_a)
-        mb = mirror_of(flat_b, axis, signs_b) if ma is not None else None
+        ma = mirror_of(flat_a, axis, moments_a)
+        mb = mirror_of(flat_b, axis, moments_b) if ma is not None else None
         if ma is None or mb is None:
             continue
         perm_a, perm_b = mirror_partners(flat_a, ma), mirror_partners(flat_b, mb)
@@ -589,10 +588,13 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     ca, cb = [c for c, _ in oa], [c for c, _ in ob]
     rev_a, rev_b = [r for _, r in oa], [r for _, r in ob]
     al = NO_ALIGNMENT
+    signs_a = [-1.0 if r == "hole" else 1.0 for r in ia.roles]
+    signs_b = [-1.0 if r == "hole" else 1.0 for r in ib.roles]
+    # both shapes' area moments, for the alignment and the symmetry test alike
+    moments = (area_moments(flat_a, signs_a), area_moments(flat_b, signs_b)) if auto_align or keep_symmetry else None
     if auto_align:
-        al = estimate_alignment(flat_a, flat_b, [-1.0 if r == "hole" else 1.0 for r in ia.roles],
-                                [-1.0 if r == "hole" else 1.0 for r in ib.roles], [c.closed for c in sa.contours],
-                                [c.closed for c in sb.contours])
+        al = estimate_alignment(flat_a, flat_b, signs_a, signs_b, [c.closed for c in sa.contours],
+                                [c.closed for c in sb.contours], moments)
     if al.aligned:
         m = al.matrix
         feature_carried = carried
@@ -609,8 +611,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                                flatten_all(list(seen.contours)) if featured else flat_a, used)
     sym = None
     if keep_symmetry and override is None and not al.aligned and carried(sa.contours[0]) is sa.contours[0]:
-        sym = _symmetry(flat_a, flat_b, [c.closed for c in sa.contours], [c.closed for c in sb.contours],
-                        [-1.0 if r == "hole" else 1.0 for r in ia.roles], [-1.0 if r == "hole" else 1.0 for r in ib.roles])
+        assert moments is not None
+        sym = _symmetry(flat_a, flat_b, [c.closed for c in sa.contours], [c.closed for c in sb.contours], *moments)
     if sym is not None:
         # straight segments traced evenly (editors write lines with handles off the thirds,
         # and a blend pairs points by parameter: the uneven side would bend, the other not)
