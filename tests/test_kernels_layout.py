@@ -1,5 +1,7 @@
 """numba caches per source file: a kernel that calls a jitted function in another file can
-run a stale cached copy after that file changes. All jitted code lives in one file."""
+run a stale cached copy after that file changes. Jitted code lives in a few kernel files,
+each self-contained: one for the correspondence, one for the meshes (compiled on first
+use, so a morph that builds no mesh never waits for it)."""
 
 from __future__ import annotations
 
@@ -8,15 +10,31 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent.parent / "vecblend"
 KERNELS = PACKAGE / "correspondence" / "_kernels.py"
+MESH_KERNELS = PACKAGE / "mesh" / "_kernels.py"
 
 
-def test_all_jitted_code_is_in_one_file() -> None:
+def test_all_jitted_code_is_in_the_kernel_files() -> None:
     offenders = [
         str(p.relative_to(PACKAGE))
         for p in PACKAGE.rglob("*.py")
-        if p != KERNELS and re.search(r"@(numba\.)?(njit|jit|vectorize|guvectorize|cfunc)\b", p.read_text())
+        if p not in (KERNELS, MESH_KERNELS)
+        and re.search(r"@(numba\.)?(njit|jit|vectorize|guvectorize|cfunc)\b", p.read_text())
     ]
-    assert offenders == [], f"jitted functions outside {KERNELS.name}: {offenders}"
+    assert offenders == [], f"jitted functions outside the kernel files: {offenders}"
+
+
+def test_kernel_files_are_self_contained() -> None:
+    """A kernel file imports nothing of vecblend's (so no kernel calls another file's)."""
+    for p in (KERNELS, MESH_KERNELS):
+        assert not re.search(r"^\s*(from \.|from vecblend|import vecblend)", p.read_text(), flags=re.M), p
+
+
+def test_mesh_kernels_are_cached() -> None:
+    text = MESH_KERNELS.read_text()
+    decorated = re.findall(r"@numba\.njit\((.*?)\)\ndef (\w+)", text, flags=re.S)
+    assert decorated
+    for args, name in decorated:
+        assert "cache=True" in args, name
 
 
 # kernels Python calls only for rare inputs (zero-length edges): compiled on first use, so

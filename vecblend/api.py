@@ -87,7 +87,7 @@ def parse_size(text: str | None) -> tuple[int | None, int | None] | None:
     return (vals[0], vals[1] if len(vals) == 2 else None)
 
 
-def morph_of_files(a_path, b_path, method: str = "work", path: str = "linear", ease: str | None = None,
+def morph_of_files(a_path, b_path, method: str = "work", path: str = "auto", ease: str | None = None,
                    paint_ease: str | None = None, features=None, warp_ease: str | None = None, pins=None):
     """The morph of two SVG files, with the CLI's timing options (``paint_ease="template"``:
     the course notes' template); a feature file's or pins file's errors name it. ``pins``:
@@ -144,7 +144,7 @@ def write_picture(d: Drawing, out, *, size=None, background: str | None = None) 
         atomic_write(out, to_svg(d).encode())
 
 
-def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", ease=None, paint_ease=None, **kw) -> None:
+def frame_file(a_path, b_path, t: float, out, *, method="work", path="auto", ease=None, paint_ease=None, **kw) -> None:
     """Write the in-between at t as SVG (or PNG, by the output's extension). ``pins`` and
     ``report`` as for :func:`morph_files`."""
     from .svg.write import to_svg
@@ -160,7 +160,7 @@ def frame_file(a_path, b_path, t: float, out, *, method="work", path="linear", e
         atomic_write(out, to_svg(d).encode())
 
 
-def morph_files(a_path, b_path, out, *, method="work", path="linear", ease=None, paint_ease=None, frames=30,
+def morph_files(a_path, b_path, out, *, method="work", path="auto", ease=None, paint_ease=None, frames=30,
                 size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
                 progress=False, features=None, warp_ease=None, threads=None, pins=None, report=None) -> str:
     """Morph two SVG files and write the animation; returns the kind of output written.

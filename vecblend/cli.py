@@ -51,8 +51,10 @@ def _parser() -> argparse.ArgumentParser:
         q.add_argument("b", metavar="B.svg")
         q.add_argument("--method", choices=["work", "merge"], default="work",
                        help="correspondence: least work (Sederberg-Greenwood, default) or circle projection")
-        q.add_argument("--path", choices=["linear", "intrinsic"], default="linear",
-                       help="vertex paths: straight lines (default) or intrinsic (keeps edge lengths and angles)")
+        q.add_argument("--path", choices=["auto", "linear", "intrinsic", "rigid", "embedded"], default="auto",
+                       help="vertex paths: auto (default: per shape the cheapest that does not knot), linear "
+                            "(straight lines), intrinsic (keeps edge lengths and angles), rigid (as rigid as "
+                            "possible), embedded (guaranteed never to knot)")
         q.add_argument("--ease", metavar="EASING", help="shape timing: linear, ease-in-out, cubic-bezier(x1,y1,x2,y2), steps(n), ...")
         q.add_argument("--paint-ease", metavar="EASING",
                        help="paint timing (default: as --ease); 'template' keeps colour still at both ends")

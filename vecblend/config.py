@@ -116,3 +116,11 @@ FIELD_P = 0.5
 WARP_TOLERANCE = 5e-4
 #: Most times one segment is halved while refining a warp (2**depth pieces at most).
 WARP_MAX_DEPTH = 12
+
+# --- vertex paths on meshes (vecblend.morph.meshpaths) ---
+#: flatness of the polygons a mesh is built on, a fraction of the shape's diagonal
+MESH_TOLERANCE = 0.002
+#: most flattened vertices per shape (the tolerance is coarsened past it)
+MESH_MAX_VERTICES = 3000
+#: times (evenly inside (0, 1)) at which ``auto`` checks the rigid path's frames
+RIGID_CHECKS = 15

@@ -65,7 +65,7 @@ def _put(writer: Any, frames: list[Any], bar: Progress) -> None:
 
 
 def morph_files_on(a_path: str, b_path: str, out: str, *, scheduler: str | None = None, workers: int | None = None,
-                   method: str = "work", path: str = "linear", ease: str | None = None,
+                   method: str = "work", path: str = "auto", ease: str | None = None,
                    paint_ease: str | None = None, features: str | None = None, warp_ease: str | None = None,
                    frames: int = 30, size: tuple[int | None, int | None] | None = None, fps: float = 30.0,
                    loop: bool = True, pingpong: bool = False, background: str | None = None,

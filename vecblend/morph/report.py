@@ -5,7 +5,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -41,7 +41,8 @@ class ContourReport:
 class ShapeReport:
     """One shape pair (``a`` or ``b`` None: it fades ``fade``), with its shapes' ids, the
     alignment its contours were matched under, whether the frames blend it as a turn
-    (``turns``), and the mirror kept."""
+    (``turns``), the mirror kept, and the vertex path it got (``path``) and why
+    (``path_reason``)."""
 
     a: int | None
     b: int | None
@@ -51,6 +52,8 @@ class ShapeReport:
     mirror: str | None
     contours: tuple[ContourReport, ...]
     turns: bool = False
+    path: str | None = None
+    path_reason: str | None = None
 
 
 @dataclass(frozen=True)
@@ -75,7 +78,7 @@ class MorphReport:
             "method": self.method, "path": self.path, "notes": list(self.notes),
             "shapes": [{
                 "a": s.a, "b": s.b, "id": s.id, "fade": s.fade, "alignment": alignment(s.alignment),
-                "mirror": s.mirror, "turns": s.turns,
+                "mirror": s.mirror, "turns": s.turns, "path": s.path, "path_reason": s.path_reason,
                 "contours": [{
                     "kind": c.kind, "a": c.a, "b": c.b, "role": c.role, "method": c.method,
                     "segments": c.segments, "work": c.work, "pins": c.pins,
@@ -101,6 +104,8 @@ class MorphReport:
                              + (", blended as a turn" if s.turns else ""))
             if s.mirror:
                 extra.append(f"kept symmetric ({s.mirror} axis)")
+            if s.path and (s.path != self.path or s.path_reason != "asked for"):
+                extra.append(f"{s.path} path ({s.path_reason})")
             lines.append(head + (": " + "; ".join(extra) if extra else ""))
             lines.append(f"  {'contour':<10} {'kind':<8} {'role':<6} {'method':<9} {'segments':>8} {'work':>7} {'pins':>5}"
                          "  grows from / shrinks to")
@@ -116,9 +121,12 @@ class MorphReport:
         return "\n".join(lines)
 
 
-def report_of(plan: MorphPlan, path: str, turning: frozenset[int] = frozenset()) -> MorphReport:
+def report_of(plan: MorphPlan, path: str, turning: frozenset[int] = frozenset(),
+              paths: Sequence[Any] = ()) -> MorphReport:
     """The report of a planned morph sampled with vertex paths ``path``; ``turning``: the
-    shapes (indices in the plan) whose aligned pose the frames blend as a turn."""
+    shapes (indices in the plan) whose aligned pose the frames blend as a turn; ``paths``:
+    per shape the path it got and why (records with ``path`` and ``reason``)."""
+    chosen = {p.shape: p for p in paths}
     shapes = []
     for k, s in enumerate(plan.shapes):
         cs = []
@@ -132,5 +140,7 @@ def report_of(plan: MorphPlan, path: str, turning: frozenset[int] = frozenset())
             method = "point" if point is not None else ("as drawn" if drawn else plan.method)
             cs.append(ContourReport(c.kind, c.pair[0], c.pair[1], c.role, method, c.segments,
                                     float(c.cost) / config.WORK_PERIMETER, len(c.pins), point, c.early))
-        shapes.append(ShapeReport(s.a, s.b, s.id, s.fade, s.alignment, s.mirror, tuple(cs), k in turning))
+        got = chosen.get(k)
+        shapes.append(ShapeReport(s.a, s.b, s.id, s.fade, s.alignment, s.mirror, tuple(cs), k in turning,
+                                  got.path if got else None, got.reason if got else None))
     return MorphReport(plan.method, path, tuple(shapes), plan.notes)

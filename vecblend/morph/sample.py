@@ -5,8 +5,11 @@ paint (OKLab colours, opacities, widths, dashes, gradients) on its paint timing,
 shape's stroke space linearly. All compatible contours are sampled at once: a linear frame
 is one fused lerp of the plan's two stacked arrays (contours that vanish by half time, or
 appear from it, only change the per-contour progress); other vertex-path models fill their
-group of contours (:data:`PATH_MODELS`: intrinsic now, per contour). With features the
-frame is warp-then-blend: both sides are first carried to the features at t.
+group of contours (:data:`PATH_MODELS`: intrinsic, per contour); the paths on meshes
+(``rigid``, ``embedded``, and ``auto``, the default, which picks per shape:
+:mod:`vecblend.morph.meshpaths`) add each meshed shape's correction to its straight-line
+blend. With features the frame is warp-then-blend: both sides are first carried to the
+features at t.
 
 ``Morph.at(t)`` returns a :class:`~vecblend.model.Drawing` whose contours are read-only
 views into the frame's one array (no copies); ``Morph.sample(t)`` returns that raw
@@ -27,11 +30,15 @@ from ..interpolate.paths import PATHS, intrinsic
 from ..interpolate.schedule import Schedule
 from ..model import Affine, Color, Contour, Drawing, Paint, Shape
 from ..options import choice
+from .meshpaths import MESH_PATHS, MeshPath, ShapePath, choose_paths
 from .pins import Pin, as_pins
 from .report import MorphReport, report_of
 from .plan import MorphPlan, plan_morph
 
-__all__ = ["Frame", "Morph", "morph", "PATH_MODELS"]
+__all__ = ["Frame", "Morph", "morph", "PATH_MODELS", "ALL_PATHS"]
+
+#: every vertex-path model by name: the per-contour ones and those on meshes
+ALL_PATHS = PATHS + MESH_PATHS
 
 
 @dataclass(frozen=True, eq=False)
@@ -154,11 +161,12 @@ class Morph:
 
     ``plan`` is the :class:`~vecblend.morph.plan.MorphPlan` it samples; ``path`` the
     vertex-path model, ``schedule`` the timing, ``features`` the features of a
-    feature-driven morph (or ``None``)."""
+    feature-driven morph (or ``None``). ``paths``: per shape the path it got and why
+    (:class:`~vecblend.morph.meshpaths.ShapePath`)."""
 
-    def __init__(self, a: Drawing, b: Drawing, plan: MorphPlan, path: str = "linear",
+    def __init__(self, a: Drawing, b: Drawing, plan: MorphPlan, path: str = "auto",
                  schedule: Schedule | None = None, features: Any = None, turn: bool = True):
-        choice("vertex path", path, PATHS)
+        choice("vertex path", path, ALL_PATHS)
         self.a = a
         self.b = b
         self.plan = plan
@@ -177,10 +185,29 @@ class Morph:
         self._still = [s.transform_a == s.transform_b for s in shapes]
         contours = plan.contours
         shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool)
-        self._shrink_early = plan.early & shrinks
-        self._grow_early = plan.early & ~shrinks  # an early contour that does not shrink grows
-        self._groups = {path: np.arange(len(contours), dtype=np.int64)}
         off = plan.contour_offsets
+        self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
+        self._meshes: list[MeshPath] = []
+        self.paths: tuple[ShapePath, ...]
+        if path in MESH_PATHS:
+            if features is not None:  # the sides change with t: no mesh of the ends holds
+                self.paths = tuple(ShapePath(k, "linear", "a feature-driven morph has no mesh")
+                                   for k in range(len(shapes)))
+            else:
+                chosen, self._meshes = choose_paths(plan, plan.segments_a, self._segments_b, path)
+                self.paths = tuple(chosen)
+            meshed = np.zeros(len(contours), dtype=bool)
+            for mp in self._meshes:  # a meshed shape moves as one: no early contours
+                meshed[shapes[mp.shape].start:shapes[mp.shape].stop] = True
+            shrinks &= ~meshed
+            early = plan.early & ~meshed
+            self._groups = {"linear": np.arange(len(contours), dtype=np.int64)}
+        else:
+            self.paths = tuple(ShapePath(k, path, "asked for") for k in range(len(shapes)))
+            early = plan.early
+            self._groups = {path: np.arange(len(contours), dtype=np.int64)}
+        self._shrink_early = early & shrinks
+        self._grow_early = early & ~shrinks  # an early contour that does not shrink grows
         self._starts = off[:-1]
         self._rows = [(int(off[c]), int(off[c + 1]), bool(plan.closed[c])) for c in range(len(contours))]
         self._shape_rows = [[(c, *self._rows[c]) for c in range(s.start, s.stop)] for s in shapes]
@@ -190,7 +217,6 @@ class Morph:
         self._may_collapse = [c for c in range(n) if point[c] or point[n + c]]
         self._always_moving = [True] * n
         spans = [range(self._rows[c][0], self._rows[c][1]) for c in self._may_collapse]
-        self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
         self._collapse_rows = (np.array([r for sp in spans for r in sp], dtype=np.intp),
                                np.array([sp.start for sp in spans for _ in sp], dtype=np.intp),
                                np.cumsum([0] + [len(sp) for sp in spans[:-1]]).astype(np.intp))
@@ -275,6 +301,10 @@ class Morph:
         out = np.empty_like(sa)
         for name, group in self._groups.items():
             PATH_MODELS[name](plan, sa, sb, group, tc, out)
+        if 0.0 < ts < 1.0:
+            for mp in self._meshes:  # the meshed shapes: their corrections on top
+                rows, corr = mp.correction(ts)
+                out[rows] += corr
         for _, r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
             c, s_ = np.cos(ts * theta), np.sin(ts * theta)
             pose = np.array([[c, -s_], [s_, c]]) @ ((1.0 - ts) * np.eye(2) + ts * stretch)
@@ -387,7 +417,7 @@ class Morph:
     def report(self) -> MorphReport:
         """What was paired with what, how, at what cost, and what grew or vanished where
         (:class:`~vecblend.morph.report.MorphReport`; ``str()`` of it is a table)."""
-        return report_of(self.plan, self.path, frozenset(k for k, *_ in self._turns))
+        return report_of(self.plan, self.path, frozenset(k for k, *_ in self._turns), self.paths)
 
 
 def morph(
@@ -395,7 +425,7 @@ def morph(
     b: Drawing,
     *,
     method: Literal["work", "merge"] = "work",
-    path: Literal["linear", "intrinsic"] = "linear",
+    path: Literal["auto", "linear", "intrinsic", "rigid", "embedded"] = "auto",
     schedule: Schedule | None = None,
     pairing: Sequence[tuple[int | None, int | None]] | None = None,
     contour_pairing: Mapping[tuple[int, int], Sequence[tuple[int | None, int | None]]] | None = None,
@@ -410,7 +440,15 @@ def morph(
     Parameters
     ----------
     method : correspondence method, ``"work"`` or ``"merge"``.
-    path : vertex paths, ``"linear"`` or ``"intrinsic"``.
+    path : vertex paths. ``"auto"`` (default): per shape the cheapest that does not knot —
+        straight lines when they are proved knot-free, else rigid when its frames check
+        clean, else embedded (``Morph.paths`` and the report say which and why).
+        ``"linear"``: every control point on a straight line. ``"intrinsic"``: edge lengths
+        and angles interpolated (Sederberg et al. 1993). ``"rigid"``: as rigid as possible
+        on a compatible mesh of the shape and its surroundings (Alexa et al. 2000).
+        ``"embedded"``: guaranteed — no contour of a shape crosses itself or another
+        contour of its shape at any t (Floater & Gotsman 1999; :mod:`vecblend.mesh`).
+        Shapes a mesh cannot take (strokes; ends that knot already) blend in straight lines.
     schedule : :class:`~vecblend.interpolate.schedule.Schedule` (shape and paint easing).
     pairing : explicit shape pairs ``(i, j)``; ``(i, None)`` makes shape i of A vanish and
         ``(None, j)`` makes shape j of B appear. Shapes not named are paired automatically.
@@ -456,7 +494,7 @@ def morph(
     from ..correspondence.core import METHODS
 
     choice("method", method, METHODS)
-    choice("vertex path", path, PATHS)
+    choice("vertex path", path, ALL_PATHS)
     if not isinstance(a, Drawing) or not isinstance(b, Drawing):
         raise TypeError("morph takes two Drawings (see vecblend.read_svg)")
     if "pins" in params or "_pins" in params:

@@ -1,0 +1,64 @@
+"""Orientation tests that do not lie: a float filter with an exact fallback.
+
+``orient(a, b, c)`` is the sign of the doubled signed area of triangle abc (+1: c lies
+to the left of the line a→b, counterclockwise in x-right/y-up axes; 0: collinear). Most
+answers are decided in floating point: the computed determinant is compared with a bound
+on its rounding error (Shewchuk's "orient2d" filter, ε = 3.33e-16 · the permanent). The few
+within that bound are recomputed exactly in rational arithmetic (every float is a
+rational), so the sign is always the true sign for the coordinates given.
+
+>>> import numpy as np
+>>> a, b = np.array([[0.0, 0.0]]), np.array([[1.0, 0.0]])
+>>> int(orient(a, b, np.array([[0.5, 1e-300]]))[0]), int(orient(a, b, np.array([[0.5, 0.0]]))[0])
+(1, 0)
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["orient", "segments_cross", "point_on_segment"]
+
+# Shewchuk's ccwerrboundA: (3 + 16ε)ε with ε = 2^-53
+_BOUND = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53
+
+
+def orient(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64]) -> NDArray[np.int8]:
+    """Signs of orient2d for rows of ``(n, 2)`` arrays (broadcasting), exactly."""
+    a, b, c = np.broadcast_arrays(np.asarray(a, np.float64), np.asarray(b, np.float64), np.asarray(c, np.float64))
+    l = (a[..., 0] - c[..., 0]) * (b[..., 1] - c[..., 1])
+    r = (a[..., 1] - c[..., 1]) * (b[..., 0] - c[..., 0])
+    det = l - r
+    bound = _BOUND * (np.abs(l) + np.abs(r))
+    sign = np.sign(det).astype(np.int8)
+    unsure = np.abs(det) <= bound
+    if unsure.any():
+        for idx in zip(*np.nonzero(unsure)):
+            ax, ay = Fraction(float(a[idx][0])), Fraction(float(a[idx][1]))
+            bx, by = Fraction(float(b[idx][0])), Fraction(float(b[idx][1]))
+            cx, cy = Fraction(float(c[idx][0])), Fraction(float(c[idx][1]))
+            d = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
+            sign[idx] = (d > 0) - (d < 0)
+    return sign
+
+
+def segments_cross(p: NDArray[np.float64], q: NDArray[np.float64], r: NDArray[np.float64],
+                   s: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Whether segments pq and rs meet at a point inside both (a proper crossing), exactly;
+    broadcasting over rows. Touching at an end or lying collinear is not a crossing here
+    (:func:`point_on_segment` tells those)."""
+    o1, o2 = orient(p, q, r), orient(p, q, s)
+    o3, o4 = orient(r, s, p), orient(r, s, q)
+    return (o1 * o2 < 0) & (o3 * o4 < 0)
+
+
+def point_on_segment(x: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Whether point ``x`` lies on the closed segment pq (exactly; broadcasting)."""
+    x, p, q = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(p, np.float64), np.asarray(q, np.float64))
+    on_line = orient(p, q, x) == 0
+    lo, hi = np.minimum(p, q), np.maximum(p, q)
+    inside = np.all((x >= lo) & (x <= hi), axis=-1)
+    return on_line & inside

@@ -1,0 +1,393 @@
+"""Compatible triangulations of a shape's two endpoint geometries, out to a convex frame.
+
+Input: the shape's contours flattened to polygons with the same vertices on both sides
+(:mod:`.flatten`). Output: a :class:`CompatibleMesh` — one list of triangles over one list
+of vertices, each vertex with a position on side A and on side B, every triangle
+counterclockwise on both sides, covering a box around both endpoints (the *frame*, the
+same four corners on both sides) and holding every contour edge as a mesh edge.
+
+How (Aronov, Seidel & Souvaine 1993, extended to holes with cuts as in Babikov, Souvaine &
+Wenger 1997):
+
+1. Both sides must be embeddings of the same plane graph: every contour simple, no two
+   touching, each contour turning the same way on both sides and nested in the same
+   contour on both sides. Otherwise no intersection-free morph keeps the contours as they
+   are, and :class:`MeshError` says which condition fails.
+2. The frame and the contours cut the plane into faces: inside each contour (less the
+   contours directly inside it) and between the frame and the outermost contours. A face
+   with holes is made one polygon by *bridges*: for each hole a straight cut from one of
+   its vertices to a vertex already on the face's boundary, chosen so that it crosses
+   nothing on either side. The face's boundary walk (the cut traversed both ways) is then
+   a weakly simple polygon, the same vertex sequence on both sides.
+3. Each side's walk is triangulated (ear clipping). Where one side's triangulation is
+   valid on the other side too, it serves both; otherwise the two differ. Both are drawn in one convex polygon (the walk's vertices on a circle, at
+   slightly irregular angles so that no three chords meet), where their diagonals are
+   chords; the chords' crossings become Steiner vertices and the overlay's faces, convex,
+   are split into triangles. Each overlay face lies in one triangle of either side's
+   triangulation, and the map from the circle to that side is affine on each triangle, so
+   the overlay maps to a valid triangulation of that side: a Steiner vertex on a chord of
+   side A sits at the same fraction along the matching diagonal of A, and likewise on B.
+4. Every triangle is checked counterclockwise on both sides with exact predicates.
+
+Contours that grow or shrink are a point on one side; there they are replaced by a small
+copy of their other side (same turning, a fifth of the clearance around the point), so
+both endpoints stay valid embeddings.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from numpy.typing import NDArray
+
+from ..geometry.predicates import orient, point_on_segment, segments_cross
+
+__all__ = ["CompatibleMesh", "MeshError", "compatible_mesh", "FRAME_MARGIN"]
+
+#: the frame's margin around both endpoints, a fraction of their joint box's larger side
+FRAME_MARGIN = 0.2
+#: bridge candidates tried per hole (nearest first) before giving up
+BRIDGE_CANDIDATES = 2048
+
+
+class MeshError(Exception):
+    """No compatible mesh for these contours; the message says why (a contour that crosses
+    itself, contours nested differently on the two sides, ...)."""
+
+
+@dataclass(frozen=True, eq=False)
+class CompatibleMesh:
+    """Triangles valid on both sides. ``a``, ``b``: ``(V, 2)`` vertex positions;
+    ``triangles``: ``(T, 3)`` vertex indices, counterclockwise on both sides. The first
+    ``contour_vertices`` vertices are the flattened contours' (in their order), the next
+    four the frame's corners (``frame``), the rest Steiner vertices. ``inside``: per
+    triangle whether it lies inside some contour (not between the frame and the shape).
+    ``offsets``: contour ``c`` is vertices ``offsets[c]:offsets[c + 1]``, in its order."""
+
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    triangles: NDArray[np.int64]
+    contour_vertices: int
+    frame: NDArray[np.int64]
+    inside: NDArray[np.bool_]
+    offsets: NDArray[np.int64]
+
+    def constrained(self) -> set[tuple[int, int]]:
+        """The edges no flip may remove: the contours' and the frame's, as sorted pairs."""
+        out = set()
+        rings = [list(range(int(self.offsets[c]), int(self.offsets[c + 1]))) for c in range(len(self.offsets) - 1)]
+        for r in rings + [self.frame.tolist()]:
+            for i in range(len(r)):
+                u, v = r[i], r[(i + 1) % len(r)]
+                out.add((min(u, v), max(u, v)))
+        return out
+
+    @property
+    def interior(self) -> NDArray[np.int64]:
+        """Every vertex that is not a frame corner."""
+        keep = np.ones(len(self.a), dtype=bool)
+        keep[self.frame] = False
+        return np.nonzero(keep)[0]
+
+
+def signed_area(ring: NDArray[np.float64]) -> float:
+    x, y = ring[:, 0], ring[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+
+
+def _even_odd(points: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Even-odd inside test of ``points`` (n, 2) against the edges ``p→q`` (m, 2)."""
+    px, py = points[:, None, 0], points[:, None, 1]
+    y0, y1 = p[None, :, 1], q[None, :, 1]
+    straddle = (y0 > py) != (y1 > py)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xs = p[None, :, 0] + (py - y0) * (q[None, :, 0] - p[None, :, 0]) / (y1 - y0)
+    return (np.count_nonzero(straddle & (xs > px), axis=1) % 2) == 1
+
+
+def _tiny_copy(shape_of: NDArray[np.float64], at: NDArray[np.float64], others: list[NDArray[np.float64]]) -> NDArray[np.float64]:
+    """``shape_of`` shrunk to a fifth of the clearance around point ``at`` and put there."""
+    clear = np.inf
+    for r in others:
+        if len(r) == 0:
+            continue
+        p, q = r, np.roll(r, -1, axis=0)
+        d = q - p
+        ll = np.einsum("ij,ij->i", d, d)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = np.clip(np.where(ll > 0, np.einsum("ij,ij->i", at - p, d) / ll, 0.0), 0.0, 1.0)
+        near = p + s[:, None] * d
+        clear = min(clear, float(np.hypot(*(near - at).T).min()))
+    c = shape_of.mean(axis=0)
+    radius = float(np.hypot(*(shape_of - c).T).max())
+    if not np.isfinite(clear):
+        clear = 1.0
+    if radius <= 0 or clear <= 0:
+        raise MeshError("a contour that grows or shrinks sits on another contour")
+    return at + (shape_of - c) * (0.2 * clear / radius)
+
+
+def _point(ring: NDArray[np.float64]) -> bool:
+    """Whether all of a ring's vertices coincide (within rounding of its coordinates)."""
+    return bool(np.ptp(ring, axis=0).max() <= 1e-12 * max(float(np.abs(ring).max()), 1.0))
+
+
+def _check_side(rings: list[NDArray[np.float64]], side: str) -> None:
+    geoms = [shapely.LinearRing(r) for r in rings]
+    for k, g in enumerate(geoms):
+        if not g.is_simple:
+            raise MeshError(f"contour {k} crosses or touches itself on side {side}")
+    tree = shapely.STRtree(geoms)
+    pairs = tree.query(geoms, predicate="intersects")
+    for i, j in pairs.T:
+        if i < j:
+            raise MeshError(f"contours {i} and {j} meet on side {side}")
+
+
+def _parents(rings: list[NDArray[np.float64]]) -> list[int]:
+    """Per contour the innermost contour around it (-1: none)."""
+    n = len(rings)
+    areas = [abs(signed_area(r)) for r in rings]
+    out = []
+    for i in range(n):
+        best, best_area = -1, np.inf
+        for j in range(n):
+            if j == i or areas[j] <= areas[i]:
+                continue
+            r = rings[j]
+            if _even_odd(rings[i][:1], r, np.roll(r, -1, axis=0))[0] and areas[j] < best_area:
+                best, best_area = j, areas[j]
+        out.append(best)
+    return out
+
+
+def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.int64],
+            sides: tuple[NDArray[np.float64], NDArray[np.float64]], face_edges: NDArray[np.int64]) -> tuple[int, int]:
+    """A cut from a vertex of ``hole`` to a vertex of ``walk`` crossing nothing on either side."""
+    h = np.array([v for v in hole if v not in used], dtype=np.int64)
+    o = np.array(sorted({v for v in walk if v not in used}), dtype=np.int64)
+    if not len(h) or not len(o):
+        raise MeshError("no vertex left to cut a hole free")
+    cost = np.zeros((len(h), len(o)))
+    for pos in sides:
+        d = pos[h][:, None, :] - pos[o][None, :, :]
+        cost += np.hypot(d[..., 0], d[..., 1])
+    order = np.argsort(cost, axis=None, kind="stable")[:BRIDGE_CANDIDATES]
+    hi, oi = np.unravel_index(order, cost.shape)
+    ch, co = h[hi], o[oi]
+    verts = np.unique(edges)
+    batch = 64
+    for k0 in range(0, len(ch), batch):
+        bh, bo = ch[k0:k0 + batch], co[k0:k0 + batch]
+        ok = np.ones(len(bh), dtype=bool)
+        for pos in sides:
+            p, q = pos[bh], pos[bo]
+            ep, eq = pos[edges[:, 0]], pos[edges[:, 1]]
+            ok &= ~np.any(segments_cross(p[:, None], q[:, None], ep[None], eq[None]), axis=1)
+            if not ok.any():
+                break
+            other = (verts[None, :] != bh[:, None]) & (verts[None, :] != bo[:, None])
+            on = point_on_segment(pos[verts][None], p[:, None], q[:, None]) & other
+            ok &= ~np.any(on, axis=1)
+            mid = 0.5 * (p + q)
+            ok &= _even_odd(mid, pos[face_edges[:, 0]], pos[face_edges[:, 1]])
+            if not ok.any():
+                break
+        if ok.any():
+            k = int(np.argmax(ok))
+            return int(bh[k]), int(bo[k])
+    raise MeshError("no straight cut frees a hole on both sides")
+
+
+def _walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]]) -> list[int]:
+    """The face's boundary as one weakly simple polygon: ``outer`` with each hole spliced in
+    along a bridge (the hole's vertices in its own order, starting and ending at the cut)."""
+    walk = list(outer)
+    used: set[int] = set()
+    rings = [outer] + holes
+    face_edges = np.array([(r[i], r[(i + 1) % len(r)]) for r in rings for i in range(len(r))], dtype=np.int64)
+    edges = face_edges
+    # the holes nearest the boundary first: each later one may be cut to an earlier one
+    remaining = list(holes)
+    while remaining:
+        hole = remaining.pop(0)
+        h, o = _bridge(hole, walk, used, edges, sides, face_edges)
+        used.update((h, o))
+        k = hole.index(h)
+        loop = hole[k:] + hole[:k] + [h]
+        at = walk.index(o)
+        walk = walk[:at + 1] + loop + walk[at:]
+        edges = np.vstack([edges, [[h, o]]])
+    return walk
+
+
+def _triangulate(poly: NDArray[np.float64]) -> NDArray[np.int64]:
+    from ._kernels import ear_clip
+
+    out = np.empty((max(len(poly) - 2, 1), 3), dtype=np.int64)
+    n = ear_clip(np.ascontiguousarray(poly[:, 0]), np.ascontiguousarray(poly[:, 1]), out)
+    if n != len(poly) - 2:
+        raise MeshError("a face's boundary is not a simple polygon (ear clipping stalled)")
+    return out
+
+
+def _valid(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> bool:
+    return bool(np.all(orient(poly[tris[:, 0]], poly[tris[:, 1]], poly[tris[:, 2]]) > 0))
+
+
+def _chords(tris: NDArray[np.int64], n: int) -> set[tuple[int, int]]:
+    out = set()
+    for t in tris.tolist():
+        for i, j in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
+            i, j = min(i, j), max(i, j)
+            if j - i != 1 and not (i == 0 and j == n - 1):
+                out.add((i, j))
+    return out
+
+
+def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple[
+        NDArray[np.int64], NDArray[np.int64], NDArray[np.float64], NDArray[np.int64], NDArray[np.float64]]:
+    """Overlay two triangulations of one n-gon (vertex indices in boundary order) drawn in a
+    convex polygon. Returns the overlay's triangles (indices below ``n`` are the polygon's
+    vertices, ``n + k`` the k-th crossing) and per crossing the chord of each side it lies
+    on with its fraction along it: ``(triangles, chords_a, s, chords_b, u)``, chords as
+    ``(k, 2)`` vertex pairs."""
+    rng = np.random.default_rng(n)
+    phi = 2 * np.pi * (np.arange(n) + 0.5 + rng.uniform(-0.25, 0.25, n)) / n
+    dom = np.column_stack([np.cos(phi), np.sin(phi)])
+    ca, cb = _chords(tri_a, n), _chords(tri_b, n)
+    shared = ca & cb
+    a_only = np.array(sorted(ca - shared), dtype=np.int64).reshape(-1, 2)
+    b_only = np.array(sorted(cb - shared), dtype=np.int64).reshape(-1, 2)
+    i, j = a_only[:, None, 0], a_only[:, None, 1]
+    k, l = b_only[None, :, 0], b_only[None, :, 1]
+    cross = ((i < k) & (k < j) & (j < l)) | ((k < i) & (i < l) & (l < j))
+    xa, xb = np.nonzero(cross)
+    p, q = dom[a_only[xa, 0]], dom[a_only[xa, 1]]
+    r, w = dom[b_only[xb, 0]], dom[b_only[xb, 1]]
+    d1, d2, d0 = q - p, w - r, r - p
+    den = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
+    s = (d0[:, 0] * d2[:, 1] - d0[:, 1] * d2[:, 0]) / den
+    u = (d0[:, 0] * d1[:, 1] - d0[:, 1] * d1[:, 0]) / den
+    pts = np.vstack([dom, p + s[:, None] * d1])
+    # the overlay's edges: the polygon's sides, the shared chords, each chord cut at its crossings
+    edges = [(v, (v + 1) % n) for v in range(n)] + [tuple(c) for c in shared]
+    for chords, which, frac in ((a_only, xa, s), (b_only, xb, u)):
+        order = np.lexsort((frac, which))
+        which_sorted = which[order]
+        starts = np.searchsorted(which_sorted, np.arange(len(chords)))
+        stops = np.searchsorted(which_sorted, np.arange(len(chords)), side="right")
+        for c in range(len(chords)):
+            seq = [int(chords[c, 0])] + [n + int(x) for x in order[starts[c]:stops[c]]] + [int(chords[c, 1])]
+            edges.extend(zip(seq[:-1], seq[1:]))
+    e = np.array(edges, dtype=np.int64)
+    src = np.concatenate([e[:, 0], e[:, 1]])
+    dst = np.concatenate([e[:, 1], e[:, 0]])
+    ang = np.arctan2(pts[dst, 1] - pts[src, 1], pts[dst, 0] - pts[src, 0])
+    order = np.lexsort((ang, src))
+    src, dst = src[order], dst[order]
+    m = len(src)
+    first = np.searchsorted(src, np.arange(len(pts)))
+    last = np.searchsorted(src, np.arange(len(pts)), side="right")
+    key = {(int(x), int(y)): h for h, (x, y) in enumerate(zip(src.tolist(), dst.tolist()))}
+    twin = np.array([key[(y, x)] for x, y in zip(src.tolist(), dst.tolist())], dtype=np.int64)
+    # next half-edge of (u→v): out of v, just before (v→u) in v's counterclockwise order
+    tv = twin
+    prev_pos = np.where(tv > first[dst], tv - 1, last[dst] - 1)
+    nxt = prev_pos
+    seen = np.zeros(m, dtype=bool)
+    tris: list[tuple[int, int, int]] = []
+    for h0 in range(m):
+        if seen[h0]:
+            continue
+        face = []
+        h = h0
+        while not seen[h]:
+            seen[h] = True
+            face.append(int(src[h]))
+            h = int(nxt[h])
+        fp = pts[face]
+        area = 0.5 * float(np.dot(fp[:, 0], np.roll(fp[:, 1], -1)) - np.dot(fp[:, 1], np.roll(fp[:, 0], -1)))
+        if area > 0:
+            tris.extend((face[0], face[t], face[t + 1]) for t in range(1, len(face) - 1))
+    return (np.array(tris, dtype=np.int64).reshape(-1, 3), a_only[xa], s, b_only[xb], u)
+
+
+def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]],
+                    margin: float = FRAME_MARGIN) -> CompatibleMesh:
+    """A :class:`CompatibleMesh` for closed polygons ``rings_a[i]`` ↔ ``rings_b[i]`` (the
+    same vertex count each). Raises :class:`MeshError` when there is none."""
+    if len(rings_a) != len(rings_b) or not rings_a:
+        raise MeshError("the two sides need the same contours, at least one")
+    ra, rb = [np.asarray(r, np.float64) for r in rings_a], [np.asarray(r, np.float64) for r in rings_b]
+    for k, (x, y) in enumerate(zip(ra, rb)):
+        if x.shape != y.shape or len(x) < 3:
+            raise MeshError(f"contour {k} has no polygon on both sides")
+    # contours that are a point on one side: a small copy of the other side there
+    for side, other in ((ra, rb), (rb, ra)):
+        for k in range(len(side)):
+            if _point(side[k]):
+                if _point(other[k]):
+                    raise MeshError(f"contour {k} is a point on both sides")
+                side[k] = _tiny_copy(other[k], side[k][0], [r for i, r in enumerate(side) if i != k])
+    _check_side(ra, "A")
+    _check_side(rb, "B")
+    turn_a = [signed_area(r) for r in ra]
+    turn_b = [signed_area(r) for r in rb]
+    for k, (x, y) in enumerate(zip(turn_a, turn_b)):
+        if x == 0 or y == 0 or (x > 0) != (y > 0):
+            raise MeshError(f"contour {k} turns the other way on side B")
+    parents = _parents(ra)
+    if parents != _parents(rb):
+        raise MeshError("the contours nest differently on the two sides")
+    offsets = np.cumsum([0] + [len(r) for r in ra])
+    nv = int(offsets[-1])
+    pa = np.vstack(ra)
+    pb = np.vstack(rb)
+    lo = np.minimum(pa.min(axis=0), pb.min(axis=0))
+    hi = np.maximum(pa.max(axis=0), pb.max(axis=0))
+    pad = margin * float(max(hi - lo)) + 1e-9 * float(max(np.abs(hi).max(), np.abs(lo).max(), 1.0))
+    lo, hi = lo - pad, hi + pad
+    corners = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+    pa = np.vstack([pa, corners])
+    pb = np.vstack([pb, corners])
+    frame = np.arange(nv, nv + 4)
+
+    def ids(k: int, positive: bool) -> list[int]:
+        v = list(range(int(offsets[k]), int(offsets[k + 1])))
+        return v if (turn_a[k] > 0) == positive else v[::-1]
+
+    faces = [(list(frame), [ids(k, False) for k, p in enumerate(parents) if p == -1])]
+    faces += [(ids(c, True), [ids(k, False) for k, p in enumerate(parents) if p == c]) for c in range(len(ra))]
+    all_a, all_b, all_t, all_in = [pa], [pb], [], []
+    count = len(pa)
+    for f, (outer, holes) in enumerate(faces):
+        walk = _walk(outer, holes, (pa, pb))
+        w = np.array(walk, dtype=np.int64)
+        ta, tb = _triangulate(pa[w]), _triangulate(pb[w])
+        if _valid(pb[w], ta):  # one side's triangulation fits the other: no overlay needed
+            tb = ta
+        elif _valid(pa[w], tb):
+            ta = tb
+        tri, chords_a, s, chords_b, u = overlay(len(w), ta, tb)
+        sa_ = pa[w[chords_a[:, 0]]] + s[:, None] * (pa[w[chords_a[:, 1]]] - pa[w[chords_a[:, 0]]])
+        sb_ = pb[w[chords_b[:, 0]]] + u[:, None] * (pb[w[chords_b[:, 1]]] - pb[w[chords_b[:, 0]]])
+        glob = np.concatenate([w, count + np.arange(len(s))])
+        all_a.append(sa_)
+        all_b.append(sb_)
+        all_t.append(glob[tri])
+        all_in.append(np.full(len(tri), f > 0))
+        count += len(s)
+    a, b = np.vstack(all_a), np.vstack(all_b)
+    tris = np.vstack(all_t)
+    for pos, side in ((a, "A"), (b, "B")):
+        o = orient(pos[tris[:, 0]], pos[tris[:, 1]], pos[tris[:, 2]])
+        if np.any(o <= 0):
+            raise MeshError(f"{int(np.count_nonzero(o <= 0))} triangles fold over on side {side} (rounding)")
+        area = 0.5 * np.abs(np.cross(pos[tris[:, 1]] - pos[tris[:, 0]], pos[tris[:, 2]] - pos[tris[:, 0]])).sum()
+        box = float(np.prod(hi - lo))
+        if abs(area - box) > 1e-6 * box:
+            raise MeshError(f"the triangles do not tile the frame on side {side}")
+    return CompatibleMesh(a, b, tris, nv, frame, np.concatenate(all_in), offsets.astype(np.int64))

@@ -1,0 +1,147 @@
+"""Guaranteed vertex paths: convex-combination embeddings of a compatible mesh
+(Floater & Gotsman 1999, "How to morph tilings injectively"; Surazhsky & Gotsman 2001).
+
+Every vertex but the frame's four corners is written as a convex combination of its
+neighbours, at each end with mean-value weights (Floater 2003: positive for every vertex
+of a valid triangulation). At time t the weights are ``(1 - t)·λ_A + t·λ_B`` — still
+positive and summing to one — and the vertices solve the sparse linear system "each vertex
+is that combination of its neighbours", the corners fixed. By Tutte's theorem as extended
+by Floater, the solution of such a system over a triangulation with a strictly convex
+boundary is a valid triangulation: no triangle folds over at any t. The contours are mesh
+edges, so no contour crosses itself or another contour of its shape, at any t.
+
+Interpolated weights alone blend mushily (concave parts fill in, motion bunches at the
+ends). So the weights at t are taken from the as-rigid-as-possible frame at t
+(:class:`~vecblend.mesh.rigid.Rigid`) for every vertex whose star is valid there (all its
+triangles counterclockwise, so its mean-value weights are positive), and interpolated for
+the others: any positive weights keep the guarantee, and where the rigid frame is valid the
+embedding reproduces it exactly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from numpy.typing import NDArray
+
+from .compatible import CompatibleMesh
+from .rigid import Rigid
+
+__all__ = ["Embedding", "mean_value_weights"]
+
+
+def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
+        NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
+    """Mean-value weights ``w_ij = (tan(α/2) + tan(β/2)) / |x_j - x_i|`` over the directed
+    edges of a triangulation (α, β the angles at i of the two triangles beside edge ij), as
+    ``(i, j, w)`` with one entry per triangle corner and neighbour (sum duplicates)."""
+    rows, cols, vals = [], [], []
+    for k in range(3):
+        i, j, l = tris[:, k], tris[:, (k + 1) % 3], tris[:, (k + 2) % 3]
+        u, v = pos[j] - pos[i], pos[l] - pos[i]
+        lu, lv = np.hypot(u[:, 0], u[:, 1]), np.hypot(v[:, 0], v[:, 1])
+        cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+        dot = (u * v).sum(axis=1)
+        half = np.tan(0.5 * np.arctan2(cross, dot))  # the signed angle at i: positive when valid
+        rows += [i, i]
+        cols += [j, l]
+        vals += [half / lu, half / lv]
+    return np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
+
+
+class Embedding:
+    """Vertex positions of a :class:`CompatibleMesh` at any t, valid at every t."""
+
+    def __init__(self, mesh: CompatibleMesh, rigid: Rigid | None = None):
+        self.mesh = mesh
+        self.rigid = rigid if rigid is not None else Rigid(mesh)
+        nv = len(mesh.a)
+        fixed = np.zeros(nv, dtype=bool)
+        fixed[mesh.frame] = True
+        self._fixed = fixed
+        self._free = np.nonzero(~fixed)[0]
+        index = np.full(nv, -1, dtype=np.int64)
+        index[self._free] = np.arange(len(self._free))
+        self._index = index
+        i, j, _ = mean_value_weights(mesh.a, mesh.triangles)
+        keep = ~fixed[i]
+        self._i, self._j = i[keep], j[keep]
+        self._lam_a = self._normalised(mesh.a)
+        self._lam_b = self._normalised(mesh.b)
+        tris = mesh.triangles
+        self._corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
+        # the vertices between the shape and the frame (on no triangle inside a contour)
+        near = np.zeros(nv, dtype=bool)
+        near[tris[mesh.inside].ravel()] = True
+        self._outer = ~near & ~fixed
+
+    def _raw(self, pos: NDArray[np.float64]) -> NDArray[np.float64]:
+        i, j, w = mean_value_weights(pos, self.mesh.triangles)
+        return w[~self._fixed[i]]
+
+    def _normalised(self, pos: NDArray[np.float64]) -> NDArray[np.float64]:
+        w = self._raw(pos)
+        total = np.bincount(self._i, weights=w, minlength=len(self.mesh.a))
+        return w / total[self._i]
+
+    def weights(self, t: float, frame: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+        """Normalised weights per directed edge at t: from ``frame``'s mean-value weights
+        where every triangle around the vertex is counterclockwise in it, else interpolated."""
+        lam = (1.0 - t) * self._lam_a + t * self._lam_b
+        if frame is None:
+            return lam
+        tris = self.mesh.triangles
+        p0, p1, p2 = frame[tris[:, 0]], frame[tris[:, 1]], frame[tris[:, 2]]
+        area = (p1[:, 0] - p0[:, 0]) * (p2[:, 1] - p0[:, 1]) - (p1[:, 1] - p0[:, 1]) * (p2[:, 0] - p0[:, 0])
+        bad = np.zeros(len(frame), dtype=bool)
+        flat = np.tile(area <= 0, 3)
+        bad[self._corner_of[flat]] = True
+        w = self._raw(frame)
+        total = np.bincount(self._i, weights=w, minlength=len(frame))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rigid = w / total[self._i]
+        use = ~bad[self._i] & np.isfinite(rigid) & (rigid > 0)
+        # a vertex takes all its weights from one source
+        mixed = np.bincount(self._i, weights=(~use).astype(np.float64), minlength=len(frame)) > 0
+        use &= ~mixed[self._i]
+        return np.where(use, rigid, lam)
+
+    def at(self, t: float) -> NDArray[np.float64]:
+        """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1."""
+        if t <= 0.0:
+            return self.mesh.a.copy()
+        if t >= 1.0:
+            return self.mesh.b.copy()
+        lam = (1.0 - t) * self._lam_a + t * self._lam_b
+        ref = self.rigid.at(t)
+        ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
+        ref = self.solve(lam, ref, self._outer)  # the surroundings relaxed around the rigid shape
+        return self.solve(self.weights(t, ref))
+
+    def solve(self, lam: NDArray[np.float64], known: NDArray[np.float64] | None = None,
+              free: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
+        """The embedding for weights ``lam`` (per directed edge, as :meth:`weights`): every
+        vertex but the frame's corners solved for. With ``known`` (positions) and ``free``
+        (a mask), only the ``free`` vertices are solved for, the others kept at ``known``."""
+        if free is None:
+            free, known = ~self._fixed, self.mesh.a
+        assert known is not None
+        verts = np.nonzero(free)[0]
+        nf = len(verts)
+        index = np.full(len(free), -1, dtype=np.int64)
+        index[verts] = np.arange(nf)
+        rows = free[self._i]
+        i, j, w = self._i[rows], self._j[rows], lam[rows]
+        ri = index[i]
+        free_j = free[j]
+        m = sp.csc_matrix((np.concatenate([np.ones(nf), -w[free_j]]),
+                           (np.concatenate([np.arange(nf), ri[free_j]]),
+                            np.concatenate([np.arange(nf), index[j[free_j]]]))), shape=(nf, nf))
+        rhs = np.zeros((nf, 2))
+        fj = ~free_j
+        np.add.at(rhs, ri[fj], w[fj, None] * known[j[fj]])
+        out = known.copy()
+        if nf:
+            out[verts] = spla.splu(m).solve(rhs)
+        return out

@@ -1,0 +1,122 @@
+"""Compatible contours flattened with provenance: one polygon per contour and side, with
+the same vertex count on both sides, each vertex knowing its segment and parameter.
+
+A segment is sampled at ``u = i/m`` (``i = 0 … m-1``; its end is the next segment's start),
+``m`` the larger of the two sides' needs for the flatness tolerance (uniform subdivision
+of a cubic into m pieces strays at most ``0.75·d / m²`` from it, d the largest second
+difference of its control points). Lines get ``m = 1``.
+
+Compatible outlines hold segments collapsed to a point on one side (a node of A that B
+matched to a stretch of its outline); their samples coincide there. A polygon with
+repeated points has no triangulation, so a run of coincident vertices is spread across a
+small chamfer of the corner it sits in (:func:`chamfer`): the points move by at most
+``CHAMFER`` of the shape's diagonal, along the two edges that meet there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["Flattening", "flatten_pair", "chamfer", "bezier_points", "CHAMFER"]
+
+#: how far (a fraction of the shape's diagonal) coincident vertices are spread at most
+CHAMFER = 2e-4
+
+
+@dataclass(frozen=True, eq=False)
+class Flattening:
+    """Polygons of compatible contours. ``a``, ``b``: ``(n, 2)`` vertices of all contours,
+    stacked; contour ``c`` is rows ``offsets[c]:offsets[c + 1]`` (closed: the last vertex
+    joins the first). ``segment``: per vertex its segment row in the plan's arrays;
+    ``u``: its parameter on that segment; ``counts``: per segment row its sample count."""
+
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    offsets: NDArray[np.int64]
+    segment: NDArray[np.int64]
+    u: NDArray[np.float64]
+    counts: NDArray[np.int64]
+
+    def side(self, which: int) -> NDArray[np.float64]:
+        return self.b if which else self.a
+
+
+def bezier_points(seg: NDArray[np.float64], which: NDArray[np.int64], u: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Points of cubic segments ``seg[which]`` at parameters ``u`` (vectorised)."""
+    p = seg[which]
+    v = 1.0 - u
+    w = np.stack([v ** 3, 3 * v * v * u, 3 * v * u * u, u ** 3], axis=1)
+    return np.einsum("nk,nkd->nd", w, p)
+
+
+def _needs(seg: NDArray[np.float64], tol: float) -> NDArray[np.int64]:
+    d1 = seg[:, 0] - 2 * seg[:, 1] + seg[:, 2]
+    d2 = seg[:, 1] - 2 * seg[:, 2] + seg[:, 3]
+    d = np.maximum(np.hypot(d1[:, 0], d1[:, 1]), np.hypot(d2[:, 0], d2[:, 1]))
+    return np.maximum(1, np.ceil(np.sqrt(0.75 * d / tol))).astype(np.int64)
+
+
+def flatten_pair(sa: NDArray[np.float64], sb: NDArray[np.float64], offsets: NDArray[np.int64],
+                 tol: float, max_vertices: int) -> Flattening:
+    """Flatten compatible closed contours (segment rows ``offsets[c]:offsets[c+1]`` of the
+    ``(S, 4, 2)`` arrays ``sa``, ``sb``) within ``tol``; the tolerance is raised until the
+    polygons hold at most ``max_vertices`` vertices in all."""
+    rows = np.arange(offsets[0], offsets[-1])
+    need = np.maximum(_needs(sa[rows], tol), _needs(sb[rows], tol))
+    while need.sum() > max_vertices and need.max() > 1:
+        need = np.maximum(1, need // 2)
+    counts = need
+    seg = np.repeat(rows, counts)
+    start = np.repeat(np.cumsum(counts) - counts, counts)
+    u = (np.arange(len(seg)) - start) / np.repeat(counts, counts)
+    a = bezier_points(sa, seg, u)
+    b = bezier_points(sb, seg, u)
+    vert_off = np.concatenate([[0], np.cumsum([counts[(offsets[c] - offsets[0]):(offsets[c + 1] - offsets[0])].sum()
+                                                for c in range(len(offsets) - 1)])]).astype(np.int64)
+    return Flattening(a, b, vert_off, seg.astype(np.int64), u, counts.astype(np.int64))
+
+
+def chamfer(ring: NDArray[np.float64], size: float) -> NDArray[np.float64]:
+    """``ring`` (a closed polygon, ``(n, 2)``) with each run of coincident consecutive
+    vertices (closer than a millionth of ``size``: the same node computed from two
+    segments) spread evenly along a chamfer across its corner: from ``size`` along the edge
+    before the run to ``size`` along the edge after it (less where those edges are short).
+    A ring whose vertices all coincide is returned as it is."""
+    n = len(ring)
+    if n < 2:
+        return ring
+    nxt = np.roll(ring, -1, axis=0)
+    gap = np.hypot(*(nxt - ring).T)
+    same = gap <= 1e-6 * size  # vertex i coincides with vertex i + 1
+    if not same.any() or same.all():
+        return ring
+    out = ring.copy()
+    # runs: maximal cyclic stretches i, i+1, ... with same[i] true, plus their last vertex
+    start = int(np.nonzero(~same)[0][0]) + 1  # a vertex that does not repeat its predecessor… begins a scan
+    i = 0
+    order = (np.arange(n) + start) % n
+    while i < n:
+        k = order[i]
+        if not same[k]:
+            i += 1
+            continue
+        j = i
+        while j < n and same[order[j]]:
+            j += 1
+        run = order[i:j + 1] if j < n else order[i:j]  # the vertices that coincide
+        p = ring[run[0]]
+        before = ring[(run[0] - 1) % n]
+        after = ring[(run[-1] + 1) % n]
+        la, lb = float(np.hypot(*(before - p))), float(np.hypot(*(after - p)))
+        r = len(run)
+        if la > 0 and lb > 0:
+            s = min(size, 0.25 * la, 0.25 * lb)
+            pa = p + s * (before - p) / la
+            pb = p + s * (after - p) / lb
+            w = (np.arange(r) + 1.0) / (r + 1.0)
+            out[run] = pa + w[:, None] * (pb - pa)
+        i = j + 1
+    return out

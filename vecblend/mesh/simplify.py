@@ -1,0 +1,138 @@
+"""Smaller compatible meshes: Steiner vertices collapsed where both sides stay valid.
+
+The overlay of two triangulations (:mod:`.compatible`) holds a Steiner vertex per crossing
+of their diagonals: hundreds for a polygon of fifty vertices, most of them on slivers. A
+half-edge collapse moves a Steiner vertex onto one of its neighbours and drops the two
+triangles on that edge; it is kept only when every triangle it changes stays
+counterclockwise on both sides and the edge passes the link condition (the two vertices
+share exactly the two neighbours across the edge), so the result is again a valid
+compatible triangulation with every contour edge kept (contour edges have no Steiner end).
+Neighbours are tried nearest first (on both sides), and the vertices in rounds until no
+collapse is left. Then edges are flipped for shape on both sides (:func:`flip`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .compatible import CompatibleMesh
+
+__all__ = ["simplify", "flip"]
+
+
+def _ccw(pos: NDArray[np.float64], a: int, b: int, c: int, eps: float) -> bool:
+    pa, pb, pc = pos[a], pos[b], pos[c]
+    return (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]) > eps
+
+
+def simplify(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
+    """``mesh`` with Steiner vertices collapsed (see the module docstring); vertices renumbered
+    (the contour vertices and the frame keep their numbers)."""
+    tris = [list(t) for t in mesh.triangles.tolist()]
+    inside = mesh.inside.tolist()
+    alive = [True] * len(tris)
+    star: list[set[int]] = [set() for _ in range(len(mesh.a))]
+    for k, t in enumerate(tris):
+        for v in t:
+            star[v].add(k)
+    first_steiner = mesh.contour_vertices + len(mesh.frame)
+    a, b = mesh.a, mesh.b
+    scale = float(max(np.ptp(a, axis=0).max(), np.ptp(b, axis=0).max(), 1e-300))
+    eps = 1e-12 * scale * scale
+    gone = np.zeros(len(a), dtype=bool)
+    for _ in range(rounds):
+        changed = False
+        for v in range(first_steiner, len(a)):
+            if gone[v]:
+                continue
+            around = star[v]
+            nbrs = {w for k in around for w in tris[k] if w != v}
+            order = sorted(nbrs, key=lambda w: float(np.hypot(*(a[w] - a[v])) + np.hypot(*(b[w] - b[v]))))
+            for u in order:
+                on_edge = [k for k in around if u in tris[k]]
+                if len(on_edge) != 2:
+                    continue
+                opposite = {w for k in on_edge for w in tris[k] if w not in (u, v)}
+                nbrs_u = {w for k in star[u] for w in tris[k] if w != u}
+                if (nbrs & nbrs_u) != opposite:
+                    continue
+                ok = True
+                for k in around:
+                    if k in on_edge:
+                        continue
+                    t = [u if w == v else w for w in tris[k]]
+                    if not (_ccw(a, t[0], t[1], t[2], eps) and _ccw(b, t[0], t[1], t[2], eps)):
+                        ok = False
+                        break
+                if not ok:
+                    continue
+                for k in on_edge:
+                    alive[k] = False
+                    for w in tris[k]:
+                        star[w].discard(k)
+                for k in list(around):
+                    if alive[k]:
+                        tris[k] = [u if w == v else w for w in tris[k]]
+                        star[u].add(k)
+                star[v] = set()
+                gone[v] = True
+                changed = True
+                break
+        if not changed:
+            break
+    keep_t = [k for k in range(len(tris)) if alive[k]]
+    used = ~gone
+    renum = np.cumsum(used) - 1
+    t_out = renum[np.array([tris[k] for k in keep_t], dtype=np.int64)]
+    out = CompatibleMesh(a[used], b[used], t_out, mesh.contour_vertices, renum[mesh.frame],
+                         np.array([inside[k] for k in keep_t], dtype=bool), mesh.offsets)
+    return flip(out)
+
+
+def _quality(pos: NDArray[np.float64], t: list[int]) -> float:
+    p0, p1, p2 = pos[t[0]], pos[t[1]], pos[t[2]]
+    area = 0.5 * ((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]))
+    sq = float(((p1 - p0) ** 2).sum() + ((p2 - p1) ** 2).sum() + ((p0 - p2) ** 2).sum())
+    return 4.0 * np.sqrt(3.0) * area / max(sq, 1e-300)
+
+
+def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
+    """``mesh`` with edges flipped where the flip is valid on both sides and raises the worse
+    side's worse triangle quality (``4√3·area / Σ edge²``) of the pair: fewer slivers for
+    the rigid fit. Contour and frame edges stay."""
+    tris = [list(t) for t in mesh.triangles.tolist()]
+    a, b = mesh.a, mesh.b
+    fixed = mesh.constrained()
+    scale = float(max(np.ptp(a, axis=0).max(), np.ptp(b, axis=0).max(), 1e-300))
+    eps = 1e-12 * scale * scale
+    for _ in range(rounds):
+        edge: dict[tuple[int, int], list[int]] = {}
+        for k, t in enumerate(tris):
+            for i in range(3):
+                u, v = t[i], t[(i + 1) % 3]
+                edge.setdefault((min(u, v), max(u, v)), []).append(k)
+        changed = False
+        touched: set[int] = set()
+        for (u, v), ks in edge.items():
+            if len(ks) != 2 or (u, v) in fixed or ks[0] in touched or ks[1] in touched:
+                continue
+            t1, t2 = tris[ks[0]], tris[ks[1]]
+            p = next(w for w in t1 if w not in (u, v))
+            q = next(w for w in t2 if w not in (u, v))
+            # orient: t1 has u→v or v→u; the new pair is (p, q) with the old ends on either side
+            i = t1.index(p)
+            x, y = t1[(i + 1) % 3], t1[(i + 2) % 3]  # t1 = (p, x, y) counterclockwise
+            n1, n2 = [p, x, q], [p, q, y]
+            if not all(_ccw(s_, *n, eps) for s_ in (a, b) for n in (n1, n2)):
+                continue
+            old = min(_quality(s_, t) for s_ in (a, b) for t in (t1, t2))
+            new = min(_quality(s_, t) for s_ in (a, b) for t in (n1, n2))
+            if new > old * 1.05:
+                tris[ks[0]], tris[ks[1]] = n1, n2
+                touched.update(ks)
+                changed = True
+        if not changed:
+            break
+    return CompatibleMesh(a, b, np.array(tris, dtype=np.int64), mesh.contour_vertices, mesh.frame,
+                          mesh.inside, mesh.offsets)
