@@ -115,6 +115,7 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
     ``params`` go to :func:`vecblend.morph`."""
     from ..morph.sample import morph
 
+    params.setdefault("path", "linear")  # a variable font blends in straight lines
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
     return CompatibleGlyphs(a.replace(shapes=sa), b.replace(shapes=sb), _problems(a, b, m))
@@ -152,7 +153,7 @@ def compatible_masters(masters: Sequence[Drawing], **params: Any) -> list[Drawin
     done: dict[int, Drawing] = {i: masters[i] for i in classes[0]}
     for cl in classes[1:]:
         ref = done[classes[0][0]]
-        m = morph(ref, masters[cl[0]], **params)
+        m = morph(ref, masters[cl[0]], **{"path": "linear", **params})
         rebuilt = {i: d.replace(shapes=m.transfer(d, 0)) for i, d in done.items()}
         rebuilt.update({i: masters[i].replace(shapes=m.transfer(masters[i], 1)) for i in cl})
         done = rebuilt

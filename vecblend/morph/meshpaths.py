@@ -7,15 +7,18 @@ triangulated compatibly out to a frame (:mod:`vecblend.mesh.compatible`), and a 
 contour vertices come from the mesh at t (:mod:`vecblend.mesh.rigid`,
 :mod:`vecblend.mesh.embed`).
 
-The written curves keep their Béziers: a frame is the straight-line blend of the control
-points plus a *correction*, the mesh's displacement of the flattened vertices from their
-straight-line places, fitted per segment as a cubic (exact at the segment's ends, least
-squares at its inner samples; a line's correction is the straight blend of its ends'). At
-every flattened vertex the written curve passes through the mesh's position (exactly at
-nodes, within the fit at inner samples), so the guarantee of the embedding — no contour
-crosses itself or another, at any t — holds for the polygon triangulated, and the curves
-written stray from that polygon by no more than the flattening tolerance and the fit's
-residual (measured on a four times finer flattening in the tests).
+The written curves keep their Béziers. A meshed shape's segments are split at the
+flattening's vertices (the same curves, more nodes: :func:`~vecblend.morph.plan.subdivided`),
+so that every mesh vertex on a contour is a node. In a frame each piece is the straight
+blend of its two ends' pieces, moved so that its ends sit on the mesh's vertices at t: the
+similarity (turn and scale) taking its blended chord to the mesh's edge carries its
+handles. So the written curve passes through every vertex of the valid polygon, and
+between two of them it bulges from that polygon's edge by the same fraction of the edge
+as the blended piece bulges from its chord — a fraction the flattening keeps small (within
+``config.MESH_TOLERANCE`` of the shape's diagonal on either side). That is how the
+guarantee of the embedding — no contour crosses itself or another, at any t — carries to
+the curves: exactly for the polygon, and for the curves wherever no other edge comes
+closer to an edge than its bulge (the tests check frames on a finer flattening).
 
 ``auto``, per shape, cheapest first: the straight-line path when
 :func:`vecblend.knots.linear_contacts` proves it meets no knot; else the rigid path when
@@ -41,7 +44,7 @@ from ..mesh.rigid import Rigid
 from ..mesh.simplify import simplify
 from .plan import MorphPlan
 
-__all__ = ["ShapePath", "MeshPath", "choose_paths", "MESH_PATHS"]
+__all__ = ["ShapePath", "MeshPath", "Meshed", "choose_paths", "MESH_PATHS"]
 
 #: the path models that need a mesh
 MESH_PATHS = ("rigid", "embedded", "auto")
@@ -57,7 +60,9 @@ class ShapePath:
 
 
 class MeshPath:
-    """One shape's frames on a mesh: the correction to add to its straight-line blend."""
+    """One shape's frames on a mesh: the correction to add to its straight-line blend.
+    ``rows``: the shape's segment rows in the subdivided plan, one per flattened vertex
+    (the segment that starts there); ``flat``: its flattening; ``mover``: the mesh's path."""
 
     def __init__(self, shape: int, rows: tuple[int, int], flat: Flattening, mover: Rigid | Embedding):
         self.shape = shape
@@ -65,52 +70,49 @@ class MeshPath:
         self.flat = flat
         self.mover = mover
         nv = len(flat.a)
-        counts = flat.counts
-        seg_start = np.cumsum(counts) - counts  # first vertex of each segment row
-        contour_of_vertex = np.repeat(np.arange(len(flat.offsets) - 1), np.diff(flat.offsets))
+        if rows[1] - rows[0] != nv:
+            raise ValueError(f"{rows[1] - rows[0]} segment rows for {nv} flattened vertices")
         nxt = np.arange(nv) + 1
-        last = flat.offsets[1:] - 1
-        nxt[last] = flat.offsets[:-1]
-        del contour_of_vertex
-        self._groups = []
-        for m in np.unique(counts).tolist():
-            which = np.nonzero(counts == m)[0]
-            starts = seg_start[which]
-            idx = starts[:, None] + np.arange(m)[None, :]
-            end = nxt[starts + m - 1]
-            idx = np.hstack([idx, end[:, None]])
-            pinv = None
-            basis = None
-            if m >= 2:
-                u = np.arange(1, m) / m
-                v = 1 - u
-                basis = np.stack([v ** 3, 3 * v * v * u, 3 * v * u * u, u ** 3], axis=1)  # (m-1, 4)
-                pinv = np.linalg.pinv(basis[:, 1:3])  # (2, m-1)
-            self._groups.append((rows[0] + which, idx, basis, pinv))
+        nxt[flat.offsets[1:] - 1] = flat.offsets[:-1]
+        self._next = nxt
 
-    def correction(self, t: float) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
-        """Segment rows and their control-point corrections at t (``(k, 4, 2)``)."""
-        f = self.flat
-        pos = self.mover.at(t)[:len(f.a)]
-        d = pos - ((1.0 - t) * f.a + t * f.b)
-        rows, out = [], []
-        for seg_rows, idx, basis, pinv in self._groups:
-            dd = d[idx]  # (k, m + 1, 2)
-            c0, c3 = dd[:, 0], dd[:, -1]
-            if pinv is None:
-                c1, c2 = (2 * c0 + c3) / 3, (c0 + 2 * c3) / 3
-            else:
-                resid = dd[:, 1:-1] - basis[None, :, 0, None] * c0[:, None] - basis[None, :, 3, None] * c3[:, None]
-                inner = np.einsum("cm,kmd->kcd", pinv, resid)
-                c1, c2 = inner[:, 0], inner[:, 1]
-            rows.append(seg_rows)
-            out.append(np.stack([c0, c1, c2, c3], axis=1))
-        return np.concatenate(rows), np.concatenate(out)
+    def place(self, t: float, base: NDArray[np.float64]) -> None:
+        """Move the shape's rows at t, ``base`` (``(k, 4, 2)``, their straight-line blend),
+        onto the mesh: each piece's ends to the mesh's vertices, and the piece carried by
+        the similarity that takes its blended chord to the new one (a piece whose blended
+        chord is a point becomes a straight segment)."""
+        pos = self.mover.at(t)[:len(self.flat.a)]
+        p0, p3 = pos, pos[self._next]
+        b0 = base[:, 0].copy()
+        cb = base[:, 3] - b0
+        cn = p3 - p0
+        zb = cb[:, 0] + 1j * cb[:, 1]
+        zn = cn[:, 0] + 1j * cn[:, 1]
+        scale = float(np.abs(zn).max()) if len(zn) else 0.0
+        tiny = np.abs(zb) <= 1e-9 * max(scale, 1e-300)
+        z = np.where(tiny, 0.0, zn / np.where(tiny, 1.0, zb))
+        for h, straight in ((1, 1.0 / 3.0), (2, 2.0 / 3.0)):
+            rel = base[:, h] - b0
+            w = z * (rel[:, 0] + 1j * rel[:, 1])
+            moved = np.column_stack([w.real, w.imag])
+            base[:, h] = p0 + np.where(tiny[:, None], straight * cn, moved)
+        base[:, 0] = p0
+        base[:, 3] = p3
 
     def rings_at(self, t: float) -> list[NDArray[np.float64]]:
         pos = self.mover.at(t)
         off = self.flat.offsets
         return [pos[off[c]:off[c + 1]] for c in range(len(off) - 1)]
+
+
+@dataclass(frozen=True, eq=False)
+class Meshed:
+    """A shape that got a mesh: its flattening and the path on the mesh (before the plan
+    is subdivided at the flattening's vertices)."""
+
+    shape: int
+    flat: Flattening
+    mover: Rigid | Embedding
 
 
 def _rings(flat: Flattening, side: int) -> list[NDArray[np.float64]]:
@@ -120,12 +122,12 @@ def _rings(flat: Flattening, side: int) -> list[NDArray[np.float64]]:
 
 
 def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64],
-                 path: str) -> tuple[list[ShapePath], list[MeshPath]]:
+                 path: str) -> tuple[list[ShapePath], list[Meshed]]:
     """Per shape of ``plan`` (sides ``sa``, ``sb`` as the frames blend them) the path it gets
     under ``path`` (``"rigid"``, ``"embedded"`` or ``"auto"``) and, for those on a mesh,
-    their :class:`MeshPath`."""
+    their :class:`Meshed` record."""
     choices: list[ShapePath] = []
-    meshes: list[MeshPath] = []
+    meshes: list[Meshed] = []
     coff = plan.contour_offsets
     for k, s in enumerate(plan.shapes):
         cs = range(s.start, s.stop)
@@ -161,18 +163,19 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
             continue
         rigid = Rigid(mesh)
         if path in ("rigid", "auto"):
-            mp = MeshPath(k, (r0, r1), flat, rigid)
             if path == "rigid":
                 choices.append(ShapePath(k, "rigid", "asked for"))
-                meshes.append(mp)
+                meshes.append(Meshed(k, flat, rigid))
                 continue
             ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
-            if not any(ring_knots(mp.rings_at(float(t)), rule) for t in ts):
+            off = flat.offsets
+            if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
+                       for x in (rigid.at(float(t)) for t in ts)):
                 choices.append(ShapePath(k, "rigid", f"the straight path knots; rigid frames check clean at "
                                                      f"{config.RIGID_CHECKS} times"))
-                meshes.append(mp)
+                meshes.append(Meshed(k, flat, rigid))
                 continue
-        meshes.append(MeshPath(k, (r0, r1), flat, Embedding(mesh, rigid)))
+        meshes.append(Meshed(k, flat, Embedding(mesh, rigid)))
         choices.append(ShapePath(k, "embedded", "asked for" if path == "embedded" else
                                  "the straight and rigid paths knot; embedded never does"))
     return choices, meshes

@@ -223,6 +223,35 @@ def _assemble(shapes: list[tuple[dict[str, Any], list[tuple[NDArray[np.float64],
     )
 
 
+def subdivided(plan: MorphPlan, counts: NDArray[np.int64],
+               *others: NDArray[np.float64]) -> tuple[MorphPlan, list[NDArray[np.float64]]]:
+    """``plan`` with segment row ``r`` split into ``counts[r]`` pieces at ``u = i/counts[r]``
+    on both sides (and in each of ``others``, arrays laid out like the plan's), the records'
+    rows renumbered: the same curves, more nodes. Returns the new plan and the new
+    ``others``."""
+    from ..geometry.bezier import subcurves
+
+    counts = np.asarray(counts, dtype=np.int64)
+    rows = np.repeat(np.arange(len(counts)), counts)
+    first = np.cumsum(counts) - counts
+    i = np.arange(len(rows)) - first[rows]
+    t0 = i / counts[rows]
+    t1 = (i + 1) / counts[rows]
+    t1[i == counts[rows] - 1] = 1.0
+    new_row = np.concatenate([first, [len(rows)]])
+
+    def split(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        return _frozen(subcurves(x[rows], t0, t1))
+
+    shapes = []
+    for s in plan.shapes:
+        cs = tuple(replace(c, start=int(new_row[c.start]), stop=int(new_row[c.stop])) for c in s.contours)
+        shapes.append(replace(s, contours=cs))
+    out = replace(plan, shapes=tuple(shapes), segments_a=split(plan.segments_a), segments_b=split(plan.segments_b),
+                  contour_offsets=_frozen(new_row[plan.contour_offsets]))
+    return out, [split(x) for x in others]
+
+
 def flat_opacity(d: Drawing, s: Shape) -> Paint:
     """The shape's paint with its groups' opacity folded in."""
     op = 1.0

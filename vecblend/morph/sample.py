@@ -33,7 +33,7 @@ from ..options import choice
 from .meshpaths import MESH_PATHS, MeshPath, ShapePath, choose_paths
 from .pins import Pin, as_pins
 from .report import MorphReport, report_of
-from .plan import MorphPlan, plan_morph
+from .plan import MorphPlan, plan_morph, subdivided
 
 __all__ = ["Frame", "Morph", "morph", "PATH_MODELS", "ALL_PATHS"]
 
@@ -194,8 +194,22 @@ class Morph:
                 self.paths = tuple(ShapePath(k, "linear", "a feature-driven morph has no mesh")
                                    for k in range(len(shapes)))
             else:
-                chosen, self._meshes = choose_paths(plan, plan.segments_a, self._segments_b, path)
+                chosen, meshed_shapes = choose_paths(plan, plan.segments_a, self._segments_b, path)
                 self.paths = tuple(chosen)
+                if meshed_shapes:  # their segments split at the mesh's vertices
+                    counts = np.ones(len(plan.segments_a), dtype=np.int64)
+                    off = plan.contour_offsets
+                    for ms in meshed_shapes:
+                        s0 = int(off[shapes[ms.shape].start])
+                        counts[s0:s0 + len(ms.flat.counts)] = ms.flat.counts
+                    plan = self.plan = subdivided(plan, counts)[0]
+                    self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
+                    off = plan.contour_offsets
+                    shapes = plan.shapes
+                    contours = plan.contours
+                    for ms in meshed_shapes:
+                        s = shapes[ms.shape]
+                        self._meshes.append(MeshPath(ms.shape, (int(off[s.start]), int(off[s.stop])), ms.flat, ms.mover))
             meshed = np.zeros(len(contours), dtype=bool)
             for mp in self._meshes:  # a meshed shape moves as one: no early contours
                 meshed[shapes[mp.shape].start:shapes[mp.shape].stop] = True
@@ -302,9 +316,8 @@ class Morph:
         for name, group in self._groups.items():
             PATH_MODELS[name](plan, sa, sb, group, tc, out)
         if 0.0 < ts < 1.0:
-            for mp in self._meshes:  # the meshed shapes: their corrections on top
-                rows, corr = mp.correction(ts)
-                out[rows] += corr
+            for mp in self._meshes:  # the meshed shapes: moved onto their meshes
+                mp.place(ts, out[mp.rows[0]:mp.rows[1]])
         for _, r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
             c, s_ = np.cos(ts * theta), np.sin(ts * theta)
             pose = np.array([[c, -s_], [s_, c]]) @ ((1.0 - ts) * np.eye(2) + ts * stretch)
