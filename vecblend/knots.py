@@ -89,8 +89,10 @@ def ring_knots(rings: Sequence[NDArray[np.float64]], fill_rule: str = "nonzero")
 
 
 def _distinct(ring: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``ring`` without vertices that repeat the one before (cyclically)."""
-    keep = np.any(ring != np.roll(ring, 1, axis=0), axis=1)
+    """``ring`` without vertices that repeat the one before (cyclically), to rounding (a
+    node computed from two segments differs in its last bits)."""
+    step = np.hypot(*(ring - np.roll(ring, 1, axis=0)).T)
+    keep = step > 1e-12 * max(float(np.abs(ring).max()), 1e-300)
     return ring[keep] if keep.any() else ring[:1]
 
 

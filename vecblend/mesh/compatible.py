@@ -386,7 +386,8 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
         o = orient(pos[tris[:, 0]], pos[tris[:, 1]], pos[tris[:, 2]])
         if np.any(o <= 0):
             raise MeshError(f"{int(np.count_nonzero(o <= 0))} triangles fold over on side {side} (rounding)")
-        area = 0.5 * np.abs(np.cross(pos[tris[:, 1]] - pos[tris[:, 0]], pos[tris[:, 2]] - pos[tris[:, 0]])).sum()
+        u, v = pos[tris[:, 1]] - pos[tris[:, 0]], pos[tris[:, 2]] - pos[tris[:, 0]]
+        area = 0.5 * np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]).sum()
         box = float(np.prod(hi - lo))
         if abs(area - box) > 1e-6 * box:
             raise MeshError(f"the triangles do not tile the frame on side {side}")

@@ -146,7 +146,8 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         offsets = np.asarray(coff[s.start:s.stop + 1])
         flat = flatten_pair(sa, sb, offsets, config.MESH_TOLERANCE * diag, config.MESH_MAX_VERTICES)
         rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
-        ra, rb = _rings(flat, 0), _rings(flat, 1)
+        size = CHAMFER * diag  # coincident vertices (collapsed segments) spread apart, on both sides
+        ra, rb = [chamfer(r, size) for r in _rings(flat, 0)], [chamfer(r, size) for r in _rings(flat, 1)]
         if path == "auto":
             if ring_knots([r for r in ra if np.any(r != r[0])], rule) or \
                     ring_knots([r for r in rb if np.any(r != r[0])], rule):
@@ -155,9 +156,8 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
             if not linear_contacts(ra, rb, rule):
                 choices.append(ShapePath(k, "linear", "proved knot-free"))
                 continue
-        size = CHAMFER * diag
         try:
-            mesh = simplify(compatible_mesh([chamfer(r, size) for r in ra], [chamfer(r, size) for r in rb]))
+            mesh = simplify(compatible_mesh(ra, rb))
         except MeshError as e:
             choices.append(ShapePath(k, "linear", f"no mesh: {e}"))
             continue

@@ -1,0 +1,298 @@
+"""Meshes and the paths that never knot: exact predicates, compatible triangulations,
+the rigid and embedded paths, the knot detector and the continuous-time test, each
+against a slow, obviously correct oracle or an invariant."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import vecblend
+from vecblend.geometry.predicates import orient, segments_cross
+from vecblend.knots import knots, linear_contacts, ring_knots
+from vecblend.mesh import MeshError, compatible_mesh
+from vecblend.mesh.embed import Embedding
+from vecblend.mesh.rigid import Rigid
+from vecblend.mesh.simplify import simplify
+
+from .conftest import DATA, SAMPLES
+
+NS = 'xmlns="http://www.w3.org/2000/svg"'
+
+
+# ---------- oracles ----------
+
+def exact_orient(a, b, c) -> int:
+    ax, ay, bx, by, cx, cy = (Fraction(float(v)) for v in (*a, *b, *c))
+    d = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
+    return (d > 0) - (d < 0)
+
+
+def edges_of(rings):
+    out = []
+    for k, r in enumerate(rings):
+        for i in range(len(r)):
+            out.append((k, i, r[i], r[(i + 1) % len(r)]))
+    return out
+
+
+def crossings(rings) -> int:
+    """Every pair of edges (not neighbours on one ring) that meet, by exact predicates:
+    properly crossing, or one's end on the other. The slow, obviously correct count."""
+    es = edges_of(rings)
+    n = 0
+    for x in range(len(es)):
+        k1, i1, p, q = es[x]
+        for y in range(x + 1, len(es)):
+            k2, i2, r, s = es[y]
+            if k1 == k2 and (abs(i1 - i2) == 1 or abs(i1 - i2) == len(rings[k1]) - 1):
+                continue
+            o = [exact_orient(p, q, r), exact_orient(p, q, s), exact_orient(r, s, p), exact_orient(r, s, q)]
+            if o[0] * o[1] < 0 and o[2] * o[3] < 0:
+                n += 1
+            elif 0 in o:
+                def on(x_, a_, b_):
+                    return exact_orient(a_, b_, x_) == 0 and min(a_[0], b_[0]) <= x_[0] <= max(a_[0], b_[0]) \
+                        and min(a_[1], b_[1]) <= x_[1] <= max(a_[1], b_[1])
+                if on(r, p, q) or on(s, p, q) or on(p, r, s) or on(q, r, s):
+                    n += 1
+    return n
+
+
+def star(rng_or_radii, n: int | None = None, centre=(0.0, 0.0), turn=1.0) -> np.ndarray:
+    radii = np.asarray(rng_or_radii, dtype=np.float64)
+    n = len(radii)
+    ang = turn * 2 * np.pi * np.arange(n) / n
+    return np.column_stack([centre[0] + radii * np.cos(ang), centre[1] + radii * np.sin(ang)])
+
+
+radii = st.lists(st.floats(3.0, 10.0), min_size=5, max_size=60)
+
+
+# ---------- predicates ----------
+
+@given(st.lists(st.tuples(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3)), min_size=3, max_size=3),
+       st.floats(-1.0, 2.0))
+def test_orient_is_exact(pts, s) -> None:
+    a, b = np.array(pts[0]), np.array(pts[1])
+    c = a + s * (b - a)  # on the line, up to rounding: the hard cases
+    for q in (np.array(pts[2]), c):
+        assert int(orient(a[None], b[None], q[None])[0]) == exact_orient(a, b, q)
+
+
+def test_segments_cross_is_proper_crossing_only() -> None:
+    p, q = np.array([[0.0, 0.0]]), np.array([[2.0, 2.0]])
+    assert segments_cross(p, q, np.array([[0.0, 2.0]]), np.array([[2.0, 0.0]]))[0]
+    assert not segments_cross(p, q, np.array([[2.0, 2.0]]), np.array([[3.0, 0.0]]))[0]  # shares an end
+    assert not segments_cross(p, q, np.array([[1.0, 1.0]]), np.array([[3.0, 3.0]]))[0]  # collinear
+
+
+# ---------- knots ----------
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.floats(0, 10), st.floats(0, 10)), min_size=3, max_size=12))
+def test_ring_knots_agree_with_the_exact_count(pts) -> None:
+    ring = np.array(pts)
+    if np.any(np.all(ring == np.roll(ring, 1, axis=0), axis=1)):
+        return
+    assert bool(ring_knots([ring])) == (crossings([ring]) > 0)
+
+
+def test_knots_of_a_drawing_name_shape_contours_and_place() -> None:
+    d = vecblend.parse_svg(f'<svg {NS} width="20" height="20"><rect width="4" height="4"/>'
+                           '<path fill-rule="evenodd" d="M0 0H10V10H0Z M5 5H15V15H5Z"/>'
+                           '<path d="M0 0H10V10H0Z M5 5H15V15H5Z"/></svg>')
+    found = knots(d)
+    # evenodd: the two squares cross where it changes the fill; nonzero, same winding: they unite
+    assert {(k.shape, k.contours) for k in found} == {(1, (0, 1))}
+    assert {k.point for k in found} == {(10.0, 5.0), (5.0, 10.0)}
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.floats(0.0, 2.0), st.integers(0, 2**31))
+def test_linear_contacts_agree_with_dense_sampling(r, squash, seed) -> None:
+    """The continuous test against the slow oracle: frames at 2,000 times."""
+    rng = np.random.default_rng(seed)
+    a = star(r)
+    b = star(rng.uniform(1.0, 10.0, len(r))) * [1.0, squash + 0.1] + rng.uniform(-3, 3, 2)
+    if ring_knots([a]) or ring_knots([b]):
+        return
+    contacts = linear_contacts([a], [b])
+    sampled = [t for t in np.linspace(0, 1, 2002)[1:-1] if ring_knots([(1 - t) * a + t * b])]
+    if sampled:
+        assert contacts, "sampling found a knot the continuous test missed"
+    if contacts:
+        t = contacts[0][0]
+        assert 0 < t < 1
+
+
+def test_linear_contacts_find_a_vertex_passing_an_edge() -> None:
+    sq = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
+    through = sq.copy()
+    through[2] = [-5.0, -5.0]  # vertex 2 sweeps across vertex 0 at t = 2/3
+    assert not linear_contacts([sq], [sq * 2])
+    assert any(abs(t - 2 / 3) < 1e-9 for t, *_ in linear_contacts([sq], [through]))
+
+
+# ---------- compatible meshes ----------
+
+def check_mesh(mesh, rings_a, rings_b) -> None:
+    t = mesh.triangles
+    for pos in (mesh.a, mesh.b):
+        o = orient(pos[t[:, 0]], pos[t[:, 1]], pos[t[:, 2]])
+        assert np.all(o > 0), "a triangle is not counterclockwise"
+    edges = {tuple(sorted(e)) for tri in t.tolist() for e in ((tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0]))}
+    off = mesh.offsets
+    for c in range(len(off) - 1):
+        ids = list(range(off[c], off[c + 1]))
+        for i in range(len(ids)):
+            assert tuple(sorted((ids[i], ids[(i + 1) % len(ids)]))) in edges, "a contour edge is not a mesh edge"
+    np.testing.assert_array_equal(mesh.a[:mesh.contour_vertices], np.vstack(rings_a))
+    np.testing.assert_array_equal(mesh.b[:mesh.contour_vertices], np.vstack(rings_b))
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31), st.booleans())
+def test_compatible_meshes_are_valid_on_both_sides(r, seed, hole) -> None:
+    rng = np.random.default_rng(seed)
+    n = len(r)
+    a = star(r)
+    shear, shift = np.array([[1.0, 0.3], [0.0, 0.7]]), rng.uniform(-5, 5, 2)
+    b = star(rng.uniform(3.0, 10.0, n)) @ shear + shift
+    ra, rb = [a], [b]
+    if hole:  # a hole well inside both outlines (radii ≥ 3, squashed to ≥ 2), turning the other way
+        ra.append(star(np.full(7, 1.5))[::-1] + [0.3, 0.0])
+        rb.append(star(rng.uniform(0.8, 1.4, 7))[::-1] @ shear + shift)
+    if ring_knots(rb) or ring_knots(ra):
+        return
+    try:
+        mesh = compatible_mesh(ra, rb)
+    except MeshError as e:  # only for the reasons it names: here the nesting may differ
+        assert "nest" in str(e) or "cut" in str(e)
+        return
+    check_mesh(mesh, ra, rb)
+    small = simplify(mesh)
+    check_mesh(small, ra, rb)
+    assert len(small.a) <= len(mesh.a)
+
+
+def test_mesh_refuses_what_no_morph_can_keep() -> None:
+    sq = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
+    bow = np.array([[0.0, 0.0], [10.0, 10.0], [10.0, 0.0], [0.0, 10.0]])
+    with pytest.raises(MeshError, match="crosses or touches itself on side B"):
+        compatible_mesh([sq], [bow])
+    with pytest.raises(MeshError, match="turns the other way"):
+        compatible_mesh([sq], [sq[::-1].copy()])
+    inner = sq * 0.2 + 4
+    outside = sq * 0.2 + 20
+    with pytest.raises(MeshError, match="nest differently"):
+        compatible_mesh([sq, inner[::-1]], [sq, outside[::-1]])
+
+
+# ---------- the paths ----------
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31), st.booleans())
+def test_embedded_frames_never_knot(r, seed, hole) -> None:
+    """The guarantee, under exact predicates, at 50 times; the ends reproduce the inputs."""
+    rng = np.random.default_rng(seed)
+    a = star(r)
+    shift = rng.uniform(-8, 8, 2)
+    b = star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)] + shift
+    ra, rb = [a], [b]
+    if hole:  # inside both: radii ≥ 3, squashed by ≥ 0.3 about the star's centre
+        ra.append(star(np.full(6, 1.5))[::-1])
+        rb.append(star(np.full(6, 0.6))[::-1] + shift)
+    if any(ring_knots(x) for x in (ra, rb)) or crossings(rb) or crossings(ra):
+        return
+    try:
+        mesh = simplify(compatible_mesh(ra, rb))
+    except MeshError:
+        return
+    emb = Embedding(mesh)
+    off = mesh.offsets
+    np.testing.assert_array_equal(emb.at(0.0), mesh.a)
+    np.testing.assert_array_equal(emb.at(1.0), mesh.b)
+    for t in np.linspace(0, 1, 52)[1:-1]:
+        pos = emb.at(float(t))
+        tri = mesh.triangles
+        assert np.all(orient(pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]) > 0)
+        rings = [pos[off[c]:off[c + 1]] for c in range(len(off) - 1)]
+        assert crossings(rings) == 0, f"a knot at t={t}"
+
+
+def test_rigid_path_turns_a_turned_shape() -> None:
+    """A bar turned a quarter: the rigid frame halfway is the bar turned an eighth."""
+    bar = np.array([[-10.0, -2.0], [0.0, -2.0], [10.0, -2.0], [10.0, 2.0], [0.0, 2.0], [-10.0, 2.0]])
+    q = np.array([[0.0, -1.0], [1.0, 0.0]])
+    mesh = simplify(compatible_mesh([bar], [bar @ q.T]))
+    mid = Rigid(mesh).at(0.5)[:6]
+    c = np.sqrt(0.5)
+    want = bar @ np.array([[c, -c], [c, c]]).T
+    assert np.abs(mid - want).max() < 0.05 * 20  # within 5% of its length; the frame stands still
+    lengths = np.hypot(*(mid[2] - mid[0]))
+    assert abs(lengths - 20.0) < 1.0  # no squash: a linear blend passes through length 14
+
+
+def _pair(name_a: str, name_b: str):
+    return vecblend.read_svg(SAMPLES / name_a), vecblend.read_svg(SAMPLES / name_b)
+
+
+@pytest.mark.parametrize("path", ["rigid", "embedded", "auto"])
+def test_mesh_paths_keep_the_ends_and_write_curves(path) -> None:
+    a, b = _pair("heart.svg", "star.svg")
+    m = vecblend.morph(a, b, path=path)
+    assert m.at(0.0) is a and m.at(1.0) is b
+    frame = m.sample(1e-9).segments  # A, but for the chamfer of its collapsed segments
+    np.testing.assert_allclose(frame[:, 0], m.plan.segments_a[:, 0], atol=1e-3 * 200)
+    mid = m.at(0.5)
+    curved = np.abs(mid.shapes[0].contours[0].segments[:, 1:3].mean(axis=1)
+                    - mid.shapes[0].contours[0].segments[:, [0, 3]].mean(axis=1)).max()
+    assert curved > 1e-3  # Béziers, not a polyline
+    rep = m.report().to_dict()
+    assert rep["shapes"][0]["path"] in ("linear", "rigid", "embedded") and rep["shapes"][0]["path_reason"]
+
+
+def test_embedded_heart_to_star_is_knot_free_on_a_finer_flattening() -> None:
+    a, b = _pair("heart.svg", "star.svg")
+    m = vecblend.morph(a, b, path="embedded")
+    assert [p.path for p in m.paths] == ["embedded"]
+    for t in np.linspace(0, 1, 50):
+        assert knots(m.at(float(t)), per_segment=24) == [], t
+
+
+def test_auto_proves_easy_pairs_and_meshes_knotted_ones() -> None:
+    a, b = _pair("heart.svg", "star.svg")
+    assert [(p.path, p.reason) for p in vecblend.morph(a, b).paths] == [("linear", "proved knot-free")]
+    # two simple-icons (CC0) whose straight-line blend knots
+    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("autodesk.svg", "wattpad.svg"))
+    lin = vecblend.morph(a, b, path="linear")
+    assert any(knots(lin.at(float(t))) for t in np.linspace(0.05, 0.95, 19))
+    auto = vecblend.morph(a, b)
+    assert auto.paths[0].path in ("rigid", "embedded"), auto.paths
+    assert not any(knots(auto.at(float(t)), per_segment=24) for t in np.linspace(0.05, 0.95, 19))
+    assert f"{auto.paths[0].path} path" in str(auto.report())
+
+
+def test_embedded_is_translation_equivariant() -> None:
+    a, b = _pair("heart.svg", "star.svg")
+    shift = 'transform="translate(37 -11)"'
+    ta = vecblend.parse_svg((SAMPLES / "heart.svg").read_text().replace("<path", f"<path {shift}", 1))
+    tb = vecblend.parse_svg((SAMPLES / "star.svg").read_text().replace("<path", f"<path {shift}", 1))
+    m0 = vecblend.morph(a, b, path="embedded").sample(0.4).segments
+    m1 = vecblend.morph(ta, tb, path="embedded").sample(0.4).segments
+    np.testing.assert_allclose(m0 + [37.0, -11.0], m1, atol=1e-6 * 200)
+
+
+def test_cli_takes_every_path(tmp_path) -> None:
+    from vecblend.cli import main
+
+    for path in ("auto", "linear", "intrinsic", "rigid", "embedded"):
+        out = tmp_path / f"{path}.svg"
+        assert main(["frame", str(SAMPLES / "heart.svg"), str(SAMPLES / "star.svg"), "-o", str(out),
+                     "--path", path]) == 0
+        assert out.read_text().startswith("<svg")
