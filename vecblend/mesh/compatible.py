@@ -297,8 +297,9 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
     tv = twin
     prev_pos = np.where(tv > first[dst], tv - 1, last[dst] - 1)
     nxt = prev_pos
-    seen = np.zeros(m, dtype=bool)
+    seen = [False] * m
     tris: list[tuple[int, int, int]] = []
+    nxt_l, src_l, px, py = nxt.tolist(), src.tolist(), pts[:, 0].tolist(), pts[:, 1].tolist()
     for h0 in range(m):
         if seen[h0]:
             continue
@@ -306,10 +307,11 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
         h = h0
         while not seen[h]:
             seen[h] = True
-            face.append(int(src[h]))
-            h = int(nxt[h])
-        fp = pts[face]
-        area = 0.5 * float(np.dot(fp[:, 0], np.roll(fp[:, 1], -1)) - np.dot(fp[:, 1], np.roll(fp[:, 0], -1)))
+            face.append(src_l[h])
+            h = nxt_l[h]
+        area = 0.0
+        for i_, j_ in zip(face, face[1:] + face[:1]):
+            area += px[i_] * py[j_] - py[i_] * px[j_]
         if area > 0:
             tris.extend((face[0], face[t], face[t + 1]) for t in range(1, len(face) - 1))
     return (np.array(tris, dtype=np.int64).reshape(-1, 3), a_only[xa], s, b_only[xb], u)

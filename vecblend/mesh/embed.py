@@ -85,10 +85,17 @@ class Embedding:
         total = np.bincount(self._i, weights=w, minlength=len(self.mesh.a))
         return w / total[self._i]
 
+    def interpolated(self, t: float) -> NDArray[np.float64]:
+        """The ends' weights interpolated, ``(1 - t)·λ_A + t·λ_B``: positive, summing to one.
+        (Interpolated geometrically, ``λ_A^(1-t)·λ_B^t`` normalised, clusters of vertices
+        held by weak weights on one side move more evenly along t, but on icon pairs more
+        frames came out underweight and knotted where the curves bulge: measured, not kept.)"""
+        return (1.0 - t) * self._lam_a + t * self._lam_b
+
     def weights(self, t: float, frame: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
         """Normalised weights per directed edge at t: from ``frame``'s mean-value weights
         where every triangle around the vertex is counterclockwise in it, else interpolated."""
-        lam = (1.0 - t) * self._lam_a + t * self._lam_b
+        lam = self.interpolated(t)
         if frame is None:
             return lam
         tris = self.mesh.triangles
@@ -113,7 +120,7 @@ class Embedding:
             return self.mesh.a.copy()
         if t >= 1.0:
             return self.mesh.b.copy()
-        lam = (1.0 - t) * self._lam_a + t * self._lam_b
+        lam = self.interpolated(t)
         ref = self.rigid.at(t)
         ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
         ref = self.solve(lam, ref, self._outer)  # the surroundings relaxed around the rigid shape

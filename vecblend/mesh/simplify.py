@@ -8,20 +8,23 @@ counterclockwise on both sides and the edge passes the link condition (the two v
 share exactly the two neighbours across the edge), so the result is again a valid
 compatible triangulation with every contour edge kept (contour edges have no Steiner end).
 Neighbours are tried nearest first (on both sides), and the vertices in rounds until no
-collapse is left. Then edges are flipped for shape on both sides (:func:`flip`).
+collapse is left. Then edges are flipped for shape on both sides (:func:`flip`) and the
+Steiner vertices smoothed on each (:func:`smooth`).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .compatible import CompatibleMesh
 
-__all__ = ["simplify", "flip"]
+__all__ = ["simplify", "flip", "smooth"]
 
 
-def _ccw(pos: NDArray[np.float64], a: int, b: int, c: int, eps: float) -> bool:
+def _ccw(pos: list[list[float]], a: int, b: int, c: int, eps: float) -> bool:
     pa, pb, pc = pos[a], pos[b], pos[c]
     return (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]) > eps
 
@@ -38,6 +41,7 @@ def simplify(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
             star[v].add(k)
     first_steiner = mesh.contour_vertices + len(mesh.frame)
     a, b = mesh.a, mesh.b
+    la, lb = a.tolist(), b.tolist()  # plain floats: these loops touch single points
     scale = float(max(np.ptp(a, axis=0).max(), np.ptp(b, axis=0).max(), 1e-300))
     eps = 1e-12 * scale * scale
     gone = np.zeros(len(a), dtype=bool)
@@ -48,7 +52,9 @@ def simplify(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
                 continue
             around = star[v]
             nbrs = {w for k in around for w in tris[k] if w != v}
-            order = sorted(nbrs, key=lambda w: float(np.hypot(*(a[w] - a[v])) + np.hypot(*(b[w] - b[v]))))
+            av, bv = la[v], lb[v]
+            order = sorted(nbrs, key=lambda w: math.hypot(la[w][0] - av[0], la[w][1] - av[1])
+                           + math.hypot(lb[w][0] - bv[0], lb[w][1] - bv[1]))
             for u in order:
                 on_edge = [k for k in around if u in tris[k]]
                 if len(on_edge) != 2:
@@ -62,7 +68,7 @@ def simplify(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
                     if k in on_edge:
                         continue
                     t = [u if w == v else w for w in tris[k]]
-                    if not (_ccw(a, t[0], t[1], t[2], eps) and _ccw(b, t[0], t[1], t[2], eps)):
+                    if not (_ccw(la, t[0], t[1], t[2], eps) and _ccw(lb, t[0], t[1], t[2], eps)):
                         ok = False
                         break
                 if not ok:
@@ -87,14 +93,45 @@ def simplify(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
     t_out = renum[np.array([tris[k] for k in keep_t], dtype=np.int64)]
     out = CompatibleMesh(a[used], b[used], t_out, mesh.contour_vertices, renum[mesh.frame],
                          np.array([inside[k] for k in keep_t], dtype=bool), mesh.offsets)
-    return flip(out)
+    return smooth(flip(out))
 
 
-def _quality(pos: NDArray[np.float64], t: list[int]) -> float:
-    p0, p1, p2 = pos[t[0]], pos[t[1]], pos[t[2]]
-    area = 0.5 * ((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]))
-    sq = float(((p1 - p0) ** 2).sum() + ((p2 - p1) ** 2).sum() + ((p0 - p2) ** 2).sum())
-    return 4.0 * np.sqrt(3.0) * area / max(sq, 1e-300)
+def smooth(mesh: CompatibleMesh, rounds: int = 4) -> CompatibleMesh:
+    """``mesh`` with each Steiner vertex moved, on each side separately, to the mean of its
+    neighbours there wherever that keeps all its triangles counterclockwise (Laplacian
+    smoothing, Gauss–Seidel order): better shaped triangles, so that the embedding's weights
+    change smoothly with t. Contour and frame vertices stay."""
+    first = mesh.contour_vertices + len(mesh.frame)
+    tris = mesh.triangles
+    if first >= len(mesh.a):
+        return mesh
+    star: list[list[int]] = [[] for _ in range(len(mesh.a))]
+    for k, t in enumerate(tris.tolist()):
+        for v in t:
+            star[v].append(k)
+    sides = []
+    tl = tris.tolist()
+    for arr in (mesh.a, mesh.b):
+        scale = float(max(np.ptp(arr, axis=0).max(), 1e-300))
+        eps = 1e-12 * scale * scale
+        pos = arr.tolist()
+        for _ in range(rounds):
+            for v in range(first, len(pos)):
+                ks = star[v]
+                nb = {w for k in ks for w in tl[k] if w != v}
+                old = pos[v]
+                pos[v] = [sum(pos[w][0] for w in nb) / len(nb), sum(pos[w][1] for w in nb) / len(nb)]
+                if not all(_ccw(pos, *tl[k], eps) for k in ks):
+                    pos[v] = old
+        sides.append(np.array(pos, dtype=np.float64))
+    return CompatibleMesh(sides[0], sides[1], tris, mesh.contour_vertices, mesh.frame, mesh.inside, mesh.offsets)
+
+
+def _quality(pos: list[list[float]], t: list[int]) -> float:
+    (x0, y0), (x1, y1), (x2, y2) = pos[t[0]], pos[t[1]], pos[t[2]]
+    area = 0.5 * ((x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0))
+    sq = (x1 - x0) ** 2 + (y1 - y0) ** 2 + (x2 - x1) ** 2 + (y2 - y1) ** 2 + (x0 - x2) ** 2 + (y0 - y2) ** 2
+    return 4.0 * math.sqrt(3.0) * area / max(sq, 1e-300)
 
 
 def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
@@ -103,6 +140,7 @@ def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
     the rigid fit. Contour and frame edges stay."""
     tris = [list(t) for t in mesh.triangles.tolist()]
     a, b = mesh.a, mesh.b
+    la, lb = a.tolist(), b.tolist()
     fixed = mesh.constrained()
     scale = float(max(np.ptp(a, axis=0).max(), np.ptp(b, axis=0).max(), 1e-300))
     eps = 1e-12 * scale * scale
@@ -124,10 +162,10 @@ def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
             i = t1.index(p)
             x, y = t1[(i + 1) % 3], t1[(i + 2) % 3]  # t1 = (p, x, y) counterclockwise
             n1, n2 = [p, x, q], [p, q, y]
-            if not all(_ccw(s_, *n, eps) for s_ in (a, b) for n in (n1, n2)):
+            if not all(_ccw(s_, *n, eps) for s_ in (la, lb) for n in (n1, n2)):
                 continue
-            old = min(_quality(s_, t) for s_ in (a, b) for t in (t1, t2))
-            new = min(_quality(s_, t) for s_ in (a, b) for t in (n1, n2))
+            old = min(_quality(s_, t) for s_ in (la, lb) for t in (t1, t2))
+            new = min(_quality(s_, t) for s_ in (la, lb) for t in (n1, n2))
             if new > old * 1.05:
                 tris[ks[0]], tris[ks[1]] = n1, n2
                 touched.update(ks)
