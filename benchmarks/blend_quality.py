@@ -1,13 +1,14 @@
-"""Blend quality on the simple-icons pairs, against flubber run under node in the same run,
-with a gallery of the worst pairs.
+"""Blend quality on the simple-icons pairs for every vertex path, against flubber run under
+node in the same run, with a gallery of the worst pairs before and after.
 
-usage: python benchmarks/blend_quality.py [--method work|merge] [--no-flubber] [--limit N]
+usage: python benchmarks/blend_quality.py [--method work|merge] [--paths P,Q,...] [--no-flubber] [--limit N]
 
-Runs ../shared/tools/blend_quality.py (the outside measurement) for vecblend and, when node
-and flubber@0.4.2 are available (``npm install flubber@0.4.2`` in a folder named by
-FLUBBER_NODE_PATH, default ./node_modules), for flubber; writes the comparison to
-benchmarks/results/blend_quality.md and frame strips of the worst pairs to
-benchmarks/results/gallery/.
+Runs ../shared/tools/blend_quality.py (the outside measurement) for vecblend once per vertex
+path (default: linear, intrinsic, rigid, embedded, auto) and, when node and flubber@0.4.2
+are available (``npm install flubber@0.4.2`` in a folder named by FLUBBER_NODE_PATH, default
+./node_modules), for flubber; writes one table to
+benchmarks/results/blend_quality_<method>.md and frame strips of the pairs worst under the
+first path, drawn with the first and the last path, to benchmarks/results/gallery/.
 """
 
 from __future__ import annotations
@@ -22,7 +23,8 @@ import tempfile
 
 from _common import RESULTS, need_shared, write_table
 
-FIELDS = ("PAIRS_OK", "SELFX", "UNDER", "STALL", "ENDPOINT_FAIL", "ERRORS", "SETUP_MS_MED")
+FIELDS = ("PAIRS_OK", "SELFX", "UNDER", "STALL", "JUMPS", "ENDPOINT_FAIL", "ERRORS", "SETUP_MS_MED")
+PATHS = ("linear", "intrinsic", "rigid", "embedded", "auto")
 
 
 def run_tool(engine: str, extra: list[str], env: dict) -> tuple[dict, dict, str]:
@@ -37,7 +39,7 @@ def run_tool(engine: str, extra: list[str], env: dict) -> tuple[dict, dict, str]
     return summary, per_pair, r.stdout
 
 
-def gallery(per_pair: dict, method: str, count: int = 8) -> list[str]:
+def gallery(per_pair: dict, method: str, paths: tuple[str, str], count: int = 8) -> list[str]:
     from PIL import Image
 
     import vecblend
@@ -49,36 +51,43 @@ def gallery(per_pair: dict, method: str, count: int = 8) -> list[str]:
     names = []
     for bad, pid in worst:
         an, bn = pid.split(">")
-        m = vecblend.morph(vecblend.read_svg(icons / an), vecblend.read_svg(icons / bn), method=method)
-        strip = Image.new("RGB", (96 * 7, 96), "white")
-        for k, t in enumerate((0, 0.2, 0.4, 0.5, 0.6, 0.8, 1)):
-            png = vecblend.render_png(m.at(t), 96, 96, background="white")
-            strip.paste(Image.open(io.BytesIO(png)).convert("RGB"), (96 * k, 0))
+        a, b = vecblend.read_svg(icons / an), vecblend.read_svg(icons / bn)
+        strip = Image.new("RGB", (96 * 7, 96 * len(paths)), "white")
+        for row, path in enumerate(paths):  # before (top) and after (bottom)
+            m = vecblend.morph(a, b, method=method, path=path)
+            for k, t in enumerate((0, 0.2, 0.4, 0.5, 0.6, 0.8, 1)):
+                png = vecblend.render_png(m.at(t), 96, 96, background="white")
+                strip.paste(Image.open(io.BytesIO(png)).convert("RGB"), (96 * k, 96 * row))
         name = f"{an[:-4]}--{bn[:-4]}.png"
         strip.save(folder / name)
-        names.append(f"- `gallery/{name}`: {bad} defective frames of 9")
+        names.append(f"- `gallery/{name}`: {bad} defective frames of 9 with {paths[0]} (top), {paths[1]} below")
     return names
 
 
 def main() -> None:
     method = sys.argv[sys.argv.index("--method") + 1] if "--method" in sys.argv else "work"
+    paths = tuple(sys.argv[sys.argv.index("--paths") + 1].split(",")) if "--paths" in sys.argv else PATHS
     extra = ["--method", method]
     if "--limit" in sys.argv:
         extra += ["--limit", sys.argv[sys.argv.index("--limit") + 1]]
     env = dict(os.environ)
-    ours, per_pair, text = run_tool("vecblend", extra, env)
-    rows = [["vecblend " + method] + [ours.get(k, "?") for k in FIELDS]]
+    rows, texts, pairs = [], [], {}
+    for path in paths:
+        ours, per_pair, text = run_tool("vecblend", extra + ["--path", path], env)
+        rows.append([f"vecblend {method}, {path}"] + [ours.get(k, "?") for k in FIELDS])
+        texts += [f"{path}:", *text.strip().splitlines()]
+        pairs[path] = per_pair
     node_path = os.environ.get("FLUBBER_NODE_PATH", os.path.abspath("node_modules"))
     if "--no-flubber" not in sys.argv and os.path.isdir(os.path.join(node_path, "flubber")):
         theirs, _, _ = run_tool("flubber", extra[2:], dict(env, NODE_PATH=node_path))
         rows.append(["flubber 0.4.2"] + [theirs.get(k, "?") for k in FIELDS])
-        ratio = float(ours["PAIRS_OK"]) / max(float(theirs["PAIRS_OK"]), 1e-9)
-        rows.append(["vecblend / flubber"] + [f"{ratio:.2f}x"] + [""] * (len(FIELDS) - 1))
-    notes = ["PAIRS_OK, SELFX (frames with new knots), UNDER (underweight frames) in %; "
-             "targets (issue 4): PAIRS_OK ≥ 3× flubber (≥ 55%), SELFX below flubber, UNDER ≤ a third of "
-             "flubber's, no pair rejected, median setup below flubber's.", "", "Per set (vecblend):", "",
-             "```", *text.strip().splitlines(), "```", "", "Worst pairs:", *gallery(per_pair, method)]
-    write_table(f"blend_quality_{method}", f"Blend quality on simple-icons pairs ({method})",
+    notes = ["PAIRS_OK (pairs with no bad frame), SELFX (frames with new knots), UNDER (underweight "
+             "frames) in %; JUMPS: steps between frames bunched at one moment; SETUP_MS_MED: median "
+             "`morph()` in ms. Targets (issue 13): embedded SELFX 0.0%, UNDER ≤ 3%, clean ≥ 90%; "
+             "auto clean ≥ 85%, SELFX ≤ 5%, UNDER ≤ 3%, setup no worse than flubber's.", "",
+             "Per set:", "", "```", *texts, "```", "", "Worst pairs:",
+             *gallery(pairs[paths[0]], method, (paths[0], paths[-1]))]
+    write_table(f"blend_quality_{method}", f"Blend quality on simple-icons pairs ({method}), per vertex path",
                 ["engine", *FIELDS], rows, notes)
 
 

@@ -29,10 +29,10 @@ _BOUND = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53
 def orient(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64]) -> NDArray[np.int8]:
     """Signs of orient2d for rows of ``(n, 2)`` arrays (broadcasting), exactly."""
     a, b, c = np.broadcast_arrays(np.asarray(a, np.float64), np.asarray(b, np.float64), np.asarray(c, np.float64))
-    l = (a[..., 0] - c[..., 0]) * (b[..., 1] - c[..., 1])
-    r = (a[..., 1] - c[..., 1]) * (b[..., 0] - c[..., 0])
-    det = l - r
-    bound = _BOUND * (np.abs(l) + np.abs(r))
+    left = (a[..., 0] - c[..., 0]) * (b[..., 1] - c[..., 1])
+    right = (a[..., 1] - c[..., 1]) * (b[..., 0] - c[..., 0])
+    det = left - right
+    bound = _BOUND * (np.abs(left) + np.abs(right))
     sign = np.sign(det).astype(np.int8)
     unsure = np.abs(det) <= bound
     if unsure.any():

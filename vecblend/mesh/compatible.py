@@ -262,8 +262,8 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
     a_only = np.array(sorted(ca - shared), dtype=np.int64).reshape(-1, 2)
     b_only = np.array(sorted(cb - shared), dtype=np.int64).reshape(-1, 2)
     i, j = a_only[:, None, 0], a_only[:, None, 1]
-    k, l = b_only[None, :, 0], b_only[None, :, 1]
-    cross = ((i < k) & (k < j) & (j < l)) | ((k < i) & (i < l) & (l < j))
+    k, m_ = b_only[None, :, 0], b_only[None, :, 1]
+    cross = ((i < k) & (k < j) & (j < m_)) | ((k < i) & (i < m_) & (m_ < j))
     xa, xb = np.nonzero(cross)
     p, q = dom[a_only[xa, 0]], dom[a_only[xa, 1]]
     r, w = dom[b_only[xb, 0]], dom[b_only[xb, 1]]
@@ -338,8 +338,8 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     _check_side(rb, "B")
     turn_a = [signed_area(r) for r in ra]
     turn_b = [signed_area(r) for r in rb]
-    for k, (x, y) in enumerate(zip(turn_a, turn_b)):
-        if x == 0 or y == 0 or (x > 0) != (y > 0):
+    for k, (wa, wb) in enumerate(zip(turn_a, turn_b)):
+        if wa == 0 or wb == 0 or (wa > 0) != (wb > 0):
             raise MeshError(f"contour {k} turns the other way on side B")
     parents = _parents(ra)
     if parents != _parents(rb):
@@ -361,7 +361,7 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
         v = list(range(int(offsets[k]), int(offsets[k + 1])))
         return v if (turn_a[k] > 0) == positive else v[::-1]
 
-    faces = [(list(frame), [ids(k, False) for k, p in enumerate(parents) if p == -1])]
+    faces = [(frame.tolist(), [ids(k, False) for k, p in enumerate(parents) if p == -1])]
     faces += [(ids(c, True), [ids(k, False) for k, p in enumerate(parents) if p == c]) for c in range(len(ra))]
     all_a, all_b, all_t, all_in = [pa], [pb], [], []
     count = len(pa)
@@ -384,13 +384,13 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
         count += len(s)
     a, b = np.vstack(all_a), np.vstack(all_b)
     tris = np.vstack(all_t)
-    for pos, side in ((a, "A"), (b, "B")):
+    for pos, label in ((a, "A"), (b, "B")):
         o = orient(pos[tris[:, 0]], pos[tris[:, 1]], pos[tris[:, 2]])
         if np.any(o <= 0):
-            raise MeshError(f"{int(np.count_nonzero(o <= 0))} triangles fold over on side {side} (rounding)")
+            raise MeshError(f"{int(np.count_nonzero(o <= 0))} triangles fold over on side {label} (rounding)")
         u, v = pos[tris[:, 1]] - pos[tris[:, 0]], pos[tris[:, 2]] - pos[tris[:, 0]]
         area = 0.5 * np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]).sum()
         box = float(np.prod(hi - lo))
         if abs(area - box) > 1e-6 * box:
-            raise MeshError(f"the triangles do not tile the frame on side {side}")
+            raise MeshError(f"the triangles do not tile the frame on side {label}")
     return CompatibleMesh(a, b, tris, nv, frame, np.concatenate(all_in), offsets.astype(np.int64))

@@ -38,14 +38,14 @@ def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tup
     ``(i, j, w)`` with one entry per triangle corner and neighbour (sum duplicates)."""
     rows, cols, vals = [], [], []
     for k in range(3):
-        i, j, l = tris[:, k], tris[:, (k + 1) % 3], tris[:, (k + 2) % 3]
-        u, v = pos[j] - pos[i], pos[l] - pos[i]
+        i, j, o = tris[:, k], tris[:, (k + 1) % 3], tris[:, (k + 2) % 3]
+        u, v = pos[j] - pos[i], pos[o] - pos[i]
         lu, lv = np.hypot(u[:, 0], u[:, 1]), np.hypot(v[:, 0], v[:, 1])
         cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
         dot = (u * v).sum(axis=1)
         half = np.tan(0.5 * np.arctan2(cross, dot))  # the signed angle at i: positive when valid
         rows += [i, i]
-        cols += [j, l]
+        cols += [j, o]
         vals += [half / lu, half / lv]
     return np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
 

@@ -44,7 +44,7 @@ def _turns(mesh: CompatibleMesh) -> tuple[NDArray[np.float64], NDArray[np.float6
     stretch = rt @ m
     stretch = 0.5 * (stretch + np.transpose(stretch, (0, 2, 1)))
     theta = _unwrap(t, theta, np.abs(np.linalg.det(ea)) * np.where(mesh.inside, 1.0, OUTSIDE))
-    return inv, theta, stretch
+    return np.asarray(inv, dtype=np.float64), theta, np.asarray(stretch, dtype=np.float64)
 
 
 def _unwrap(tris: NDArray[np.int64], theta: NDArray[np.float64], area: NDArray[np.float64]) -> NDArray[np.float64]:

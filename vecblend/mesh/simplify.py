@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numpy.typing import NDArray
 
 from .compatible import CompatibleMesh
 
@@ -121,7 +120,7 @@ def smooth(mesh: CompatibleMesh, rounds: int = 4) -> CompatibleMesh:
                 nb = {w for k in ks for w in tl[k] if w != v}
                 old = pos[v]
                 pos[v] = [sum(pos[w][0] for w in nb) / len(nb), sum(pos[w][1] for w in nb) / len(nb)]
-                if not all(_ccw(pos, *tl[k], eps) for k in ks):
+                if not all(_ccw(pos, tl[k][0], tl[k][1], tl[k][2], eps) for k in ks):
                     pos[v] = old
         sides.append(np.array(pos, dtype=np.float64))
     return CompatibleMesh(sides[0], sides[1], tris, mesh.contour_vertices, mesh.frame, mesh.inside, mesh.offsets)
@@ -162,7 +161,7 @@ def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
             i = t1.index(p)
             x, y = t1[(i + 1) % 3], t1[(i + 2) % 3]  # t1 = (p, x, y) counterclockwise
             n1, n2 = [p, x, q], [p, q, y]
-            if not all(_ccw(s_, *n, eps) for s_ in (la, lb) for n in (n1, n2)):
+            if not all(_ccw(s_, n[0], n[1], n[2], eps) for s_ in (la, lb) for n in (n1, n2)):
                 continue
             old = min(_quality(s_, t) for s_ in (la, lb) for t in (t1, t2))
             new = min(_quality(s_, t) for s_ in (la, lb) for t in (n1, n2))
