@@ -129,6 +129,68 @@ def _tiny_copy(shape_of: NDArray[np.float64], at: NDArray[np.float64], others: l
     return at + (shape_of - c) * (0.2 * clear / radius)
 
 
+def _innermost(p: NDArray[np.float64], rings: list[NDArray[np.float64]]) -> int:
+    """Index of the smallest ring (by area) around point ``p``; -1: none."""
+    best, best_area = -1, np.inf
+    for j, r in enumerate(rings):
+        if _even_odd(p[None], r, np.roll(r, -1, axis=0))[0]:
+            a = abs(signed_area(r))
+            if a < best_area:
+                best, best_area = j, a
+    return best
+
+
+def _clearance(points: NDArray[np.float64], rings: list[NDArray[np.float64]]) -> NDArray[np.float64]:
+    """Per point its distance to the nearest edge of ``rings``."""
+    clear = np.full(len(points), np.inf)
+    for r in rings:
+        q0, q1 = r, np.roll(r, -1, axis=0)
+        d = q1 - q0
+        ll = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
+        s_ = np.clip(np.einsum("gij,ij->gi", points[:, None, :] - q0[None], d) / ll, 0.0, 1.0)
+        near = q0[None] + s_[..., None] * d[None]
+        clear = np.minimum(clear, np.hypot(near[..., 0] - points[:, None, 0], near[..., 1] - points[:, None, 1]).min(axis=1))
+    return clear
+
+
+def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64]], ids: list[int]) -> NDArray[np.float64]:
+    """``p`` if it lies inside contour ``parent`` (-1: the outer face) and inside none of the
+    other contours there (contour ``ids[i]`` is ``rings[i]``), a thousandth of the contours'
+    size clear of them; else the point of that face nearest ``p`` among those with at least
+    a quarter of its largest clearance (a 32 × 32 grid over the parent's box)."""
+    at = ids.index(parent) if parent in ids else -1
+    walls = [i for i, r in enumerate(rings) if i != at and
+             (at < 0 or _even_odd(r[:1], rings[at], np.roll(rings[at], -1, axis=0))[0])]
+
+    def face_of(q: NDArray[np.float64]) -> NDArray[np.bool_]:
+        ok = np.ones(len(q), dtype=bool)
+        if at >= 0:
+            ok &= _even_odd(q, rings[at], np.roll(rings[at], -1, axis=0))
+        for i in walls:
+            ok &= ~_even_odd(q, rings[i], np.roll(rings[i], -1, axis=0))
+        return ok
+
+    if not rings:
+        return p
+    everything = np.vstack(rings)
+    size = float(np.ptp(everything, axis=0).max())
+    if face_of(p[None])[0] and _clearance(p[None], rings)[0] >= 1e-3 * size:
+        return p
+    box = rings[at] if at >= 0 else everything
+    lo, hi = box.min(axis=0), box.max(axis=0)
+    if at < 0:  # the outer face: look around the contours too
+        pad = 0.25 * (hi - lo)
+        lo, hi = lo - pad, hi + pad
+    g = np.linspace(0.0, 1.0, 34)[1:-1]
+    grid = np.stack(np.meshgrid(lo[0] + g * (hi[0] - lo[0]), lo[1] + g * (hi[1] - lo[1])), axis=-1).reshape(-1, 2)
+    grid = grid[face_of(grid)]
+    if not len(grid):
+        raise MeshError("no room for a contour that grows or shrinks")
+    clear = _clearance(grid, rings)
+    cand = grid[clear >= 0.25 * clear.max()]
+    return cand[np.argmin(np.hypot(cand[:, 0] - p[0], cand[:, 1] - p[1]))]
+
+
 def _point(ring: NDArray[np.float64]) -> bool:
     """Whether all of a ring's vertices coincide (within rounding of its coordinates)."""
     return bool(np.ptp(ring, axis=0).max() <= 1e-12 * max(float(np.abs(ring).max()), 1.0))
@@ -327,13 +389,22 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     for k, (x, y) in enumerate(zip(ra, rb)):
         if x.shape != y.shape or len(x) < 3:
             raise MeshError(f"contour {k} has no polygon on both sides")
-    # contours that are a point on one side: a small copy of the other side there
-    for side, other in ((ra, rb), (rb, ra)):
+    # contours that are a point on one side: a small copy of the other side there, in the
+    # same face as the other side's contour (inside the same contour, outside its siblings)
+    point_a = [_point(r) for r in ra]
+    point_b = [_point(r) for r in rb]
+    for side, other, here, there in ((ra, rb, point_a, point_b), (rb, ra, point_b, point_a)):
+        solid = [k for k in range(len(side)) if not here[k]]
         for k in range(len(side)):
-            if _point(side[k]):
-                if _point(other[k]):
-                    raise MeshError(f"contour {k} is a point on both sides")
-                side[k] = _tiny_copy(other[k], side[k][0], [r for i, r in enumerate(side) if i != k])
+            if not here[k]:
+                continue
+            if there[k]:
+                raise MeshError(f"contour {k} is a point on both sides")
+            peers = [j for j in solid if not there[j]]
+            parent = _innermost(other[k][0], [other[j] for j in peers])
+            parent = peers[parent] if parent >= 0 else -1
+            at = _in_face(side[k][0], parent, [side[j] for j in solid], solid)
+            side[k] = _tiny_copy(other[k], at, [side[j] for j in solid])
     _check_side(ra, "A")
     _check_side(rb, "B")
     turn_a = [signed_area(r) for r in ra]

@@ -36,15 +36,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
-from ..knots import linear_contacts, ring_knots
-from ..mesh.compatible import MeshError, compatible_mesh
+from ..geometry.polygon import signed_area
+from ..knots import linear_contacts, relevant_pairs, ring_knots
+from ..mesh.compatible import FRAME_MARGIN, MeshError, compatible_mesh
 from ..mesh.embed import Embedding
 from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair
 from ..mesh.rigid import Rigid
 from ..mesh.simplify import simplify
 from .plan import MorphPlan
 
-__all__ = ["ShapePath", "MeshPath", "Meshed", "choose_paths", "MESH_PATHS"]
+__all__ = ["ShapePath", "MeshPath", "Meshed", "choose_paths", "contour_groups", "MESH_PATHS"]
 
 #: the path models that need a mesh
 MESH_PATHS = ("rigid", "embedded", "auto")
@@ -52,36 +53,37 @@ MESH_PATHS = ("rigid", "embedded", "auto")
 
 @dataclass(frozen=True)
 class ShapePath:
-    """The vertex path one shape got (``path``) and why (``reason``)."""
+    """The vertex path a group of one shape's contours got (``path``) and why (``reason``).
+    ``contours``: the group (contour indices in the plan's shape; all of them unless the
+    shape was split into groups that cannot meet or whose meeting changes nothing)."""
 
     shape: int
     path: str
     reason: str
+    contours: tuple[int, ...] = ()
 
 
 class MeshPath:
-    """One shape's frames on a mesh: the correction to add to its straight-line blend.
-    ``rows``: the shape's segment rows in the subdivided plan, one per flattened vertex
-    (the segment that starts there); ``flat``: its flattening; ``mover``: the mesh's path."""
+    """One group's frames on a mesh. ``rows``: the group's segment rows in the subdivided
+    plan, one per flattened vertex (the piece that starts there), in the mesh's order;
+    ``offsets``: where each contour's vertices start among them; ``mover``: the mesh's path."""
 
-    def __init__(self, shape: int, rows: tuple[int, int], flat: Flattening, mover: Rigid | Embedding):
-        self.shape = shape
+    def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding):
         self.rows = rows
-        self.flat = flat
+        self.offsets = offsets
         self.mover = mover
-        nv = len(flat.a)
-        if rows[1] - rows[0] != nv:
-            raise ValueError(f"{rows[1] - rows[0]} segment rows for {nv} flattened vertices")
+        nv = len(rows)
         nxt = np.arange(nv) + 1
-        nxt[flat.offsets[1:] - 1] = flat.offsets[:-1]
+        nxt[offsets[1:] - 1] = offsets[:-1]
         self._next = nxt
 
-    def place(self, t: float, base: NDArray[np.float64]) -> None:
-        """Move the shape's rows at t, ``base`` (``(k, 4, 2)``, their straight-line blend),
-        onto the mesh: each piece's ends to the mesh's vertices, and the piece carried by
-        the similarity that takes its blended chord to the new one (a piece whose blended
+    def place(self, t: float, out: NDArray[np.float64]) -> None:
+        """Move the group's rows of ``out`` (the frame at t, holding their straight-line
+        blend) onto the mesh: each piece's ends to the mesh's vertices, and the piece carried
+        by the similarity that takes its blended chord to the new one (a piece whose blended
         chord is a point becomes a straight segment)."""
-        pos = self.mover.at(t)[:len(self.flat.a)]
+        base = out[self.rows]
+        pos = self.mover.at(t)[:len(self.rows)]
         p0, p3 = pos, pos[self._next]
         b0 = base[:, 0].copy()
         cb = base[:, 3] - b0
@@ -98,19 +100,18 @@ class MeshPath:
             base[:, h] = p0 + np.where(tiny[:, None], straight * cn, moved)
         base[:, 0] = p0
         base[:, 3] = p3
-
-    def rings_at(self, t: float) -> list[NDArray[np.float64]]:
-        pos = self.mover.at(t)
-        off = self.flat.offsets
-        return [pos[off[c]:off[c + 1]] for c in range(len(off) - 1)]
+        out[self.rows] = base
 
 
 @dataclass(frozen=True, eq=False)
 class Meshed:
-    """A shape that got a mesh: its flattening and the path on the mesh (before the plan
-    is subdivided at the flattening's vertices)."""
+    """A group that got a mesh: its shape, its vertices in that shape's flattening (in the
+    mesh's order; ``offsets`` per contour), the shape's flattening and the path on the mesh
+    (before the plan is subdivided at the flattening's vertices)."""
 
     shape: int
+    vertices: NDArray[np.int64]
+    offsets: NDArray[np.int64]
     flat: Flattening
     mover: Rigid | Embedding
 
@@ -121,61 +122,110 @@ def _rings(flat: Flattening, side: int) -> list[NDArray[np.float64]]:
     return [pts[off[c]:off[c + 1]] for c in range(len(off) - 1)]
 
 
+def _is_point(r: NDArray[np.float64]) -> bool:
+    return bool(np.ptp(r, axis=0).max() <= 1e-12 * max(float(np.abs(r).max()), 1.0))
+
+
+def contour_groups(ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str,
+                   margin: float = FRAME_MARGIN) -> list[list[int]]:
+    """The contours split into groups that can be meshed apart: two contours share a group
+    when their crossing would change the fill (:func:`vecblend.knots.relevant_pairs`) and
+    their groups' frames (the box around both sides, grown by ``margin``, which no vertex
+    of a meshed path leaves) overlap. Contours whose crossing changes nothing (outlines
+    winding the same way under nonzero) or that cannot meet need no common mesh."""
+    n = len(ra)
+    wind = [signed_area(b) if _is_point(a) else signed_area(a) for a, b in zip(ra, rb)]
+    rel = relevant_pairs(wind, rule)
+    lo = np.array([np.minimum(a.min(axis=0), b.min(axis=0)) for a, b in zip(ra, rb)])
+    hi = np.array([np.maximum(a.max(axis=0), b.max(axis=0)) for a, b in zip(ra, rb)])
+    label = list(range(n))
+    while True:
+        groups: dict[int, list[int]] = {}
+        for i, g in enumerate(label):
+            groups.setdefault(g, []).append(i)
+        keys = sorted(groups)
+        frames = {}
+        for g in keys:
+            glo, ghi = lo[groups[g]].min(axis=0), hi[groups[g]].max(axis=0)
+            pad = margin * float((ghi - glo).max())
+            frames[g] = (glo - pad, ghi + pad)
+        merged = False
+        for x in range(len(keys)):
+            for y in range(x + 1, len(keys)):
+                g, h = keys[x], keys[y]
+                (al, ah), (bl, bh) = frames[g], frames[h]
+                if np.any(ah < bl) or np.any(bh < al):
+                    continue
+                if rel[np.ix_(groups[g], groups[h])].any():
+                    for i in groups[h]:
+                        label[i] = g
+                    merged = True
+                    break
+            if merged:
+                break
+        if not merged:
+            return [groups[g] for g in keys]
+
+
 def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64],
                  path: str) -> tuple[list[ShapePath], list[Meshed]]:
-    """Per shape of ``plan`` (sides ``sa``, ``sb`` as the frames blend them) the path it gets
-    under ``path`` (``"rigid"``, ``"embedded"`` or ``"auto"``) and, for those on a mesh,
-    their :class:`Meshed` record."""
+    """Per shape of ``plan`` (sides ``sa``, ``sb`` as the frames blend them), per group of
+    its contours (:func:`contour_groups`), the path it gets under ``path`` (``"rigid"``,
+    ``"embedded"`` or ``"auto"``) and, for the groups on a mesh, their :class:`Meshed`
+    record."""
     choices: list[ShapePath] = []
     meshes: list[Meshed] = []
     coff = plan.contour_offsets
     for k, s in enumerate(plan.shapes):
         cs = range(s.start, s.stop)
+        every = tuple(range(len(cs)))
         if not len(cs):
             choices.append(ShapePath(k, "linear", "no contours"))
             continue
         if not all(bool(plan.closed[c]) for c in cs):
-            choices.append(ShapePath(k, "linear", "open contours (strokes) have no mesh"))
+            choices.append(ShapePath(k, "linear", "open contours (strokes) have no mesh", every))
             continue
         r0, r1 = int(coff[s.start]), int(coff[s.stop])
         box = np.vstack([sa[r0:r1].reshape(-1, 2), sb[r0:r1].reshape(-1, 2)])
         diag = float(np.hypot(*np.ptp(box, axis=0)))
         if diag <= 0:
-            choices.append(ShapePath(k, "linear", "a point"))
+            choices.append(ShapePath(k, "linear", "a point", every))
             continue
         offsets = np.asarray(coff[s.start:s.stop + 1])
         flat = flatten_pair(sa, sb, offsets, config.MESH_TOLERANCE * diag, config.MESH_MAX_VERTICES)
         rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
         size = CHAMFER * diag  # coincident vertices (collapsed segments) spread apart, on both sides
         ra, rb = [chamfer(r, size) for r in _rings(flat, 0)], [chamfer(r, size) for r in _rings(flat, 1)]
-        if path == "auto":
-            if ring_knots([r for r in ra if np.any(r != r[0])], rule) or \
-                    ring_knots([r for r in rb if np.any(r != r[0])], rule):
-                choices.append(ShapePath(k, "linear", "the drawings themselves knot"))
-                continue
-            if not linear_contacts(ra, rb, rule):
-                choices.append(ShapePath(k, "linear", "proved knot-free"))
-                continue
-        try:
-            mesh = simplify(compatible_mesh(ra, rb))
-        except MeshError as e:
-            choices.append(ShapePath(k, "linear", f"no mesh: {e}"))
-            continue
-        rigid = Rigid(mesh)
-        if path in ("rigid", "auto"):
-            if path == "rigid":
-                choices.append(ShapePath(k, "rigid", "asked for"))
-                meshes.append(Meshed(k, flat, rigid))
-                continue
-            ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
-            off = flat.offsets
-            if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
-                       for x in (rigid.at(float(t)) for t in ts)):
-                choices.append(ShapePath(k, "rigid", f"the straight path knots; rigid frames check clean at "
-                                                     f"{config.RIGID_CHECKS} times"))
-                meshes.append(Meshed(k, flat, rigid))
-                continue
-        meshes.append(Meshed(k, flat, Embedding(mesh, rigid)))
-        choices.append(ShapePath(k, "embedded", "asked for" if path == "embedded" else
-                                 "the straight and rigid paths knot; embedded never does"))
+        for group in contour_groups(ra, rb, rule):
+            got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule)
+            choices.append(ShapePath(k, got[0], got[1], tuple(group)))
+            if got[2] is not None:
+                verts = np.concatenate([np.arange(flat.offsets[c], flat.offsets[c + 1]) for c in group])
+                goff = np.concatenate([[0], np.cumsum([flat.offsets[c + 1] - flat.offsets[c] for c in group])])
+                meshes.append(Meshed(k, verts.astype(np.int64), goff.astype(np.int64), flat, got[2]))
     return choices, meshes
+
+
+def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]],
+            rule: str) -> tuple[str, str, Rigid | Embedding | None]:
+    """One group's path, the reason, and its mesh path (None: straight lines)."""
+    if path == "auto":
+        if ring_knots([r for r in ra if not _is_point(r)], rule) or ring_knots([r for r in rb if not _is_point(r)], rule):
+            return "linear", "the drawings themselves knot", None
+        if not linear_contacts(ra, rb, rule):
+            return "linear", "proved knot-free", None
+    try:
+        mesh = simplify(compatible_mesh(ra, rb))
+    except MeshError as e:
+        return "linear", f"no mesh: {e}", None
+    rigid = Rigid(mesh)
+    if path == "rigid":
+        return "rigid", "asked for", rigid
+    if path == "auto":
+        ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
+        off = mesh.offsets
+        if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
+                   for x in (rigid.at(float(t)) for t in ts)):
+            return "rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times", rigid
+    return "embedded", ("asked for" if path == "embedded" else
+                        "the straight and rigid paths knot; embedded never does"), Embedding(mesh, rigid)

@@ -126,7 +126,9 @@ def report_of(plan: MorphPlan, path: str, turning: frozenset[int] = frozenset(),
     """The report of a planned morph sampled with vertex paths ``path``; ``turning``: the
     shapes (indices in the plan) whose aligned pose the frames blend as a turn; ``paths``:
     per shape the path it got and why (records with ``path`` and ``reason``)."""
-    chosen = {p.shape: p for p in paths}
+    chosen: dict[int, list[Any]] = {}
+    for p in paths:
+        chosen.setdefault(p.shape, []).append(p)
     shapes = []
     for k, s in enumerate(plan.shapes):
         cs = []
@@ -140,7 +142,14 @@ def report_of(plan: MorphPlan, path: str, turning: frozenset[int] = frozenset(),
             method = "point" if point is not None else ("as drawn" if drawn else plan.method)
             cs.append(ContourReport(c.kind, c.pair[0], c.pair[1], c.role, method, c.segments,
                                     float(c.cost) / config.WORK_PERIMETER, len(c.pins), point, c.early))
-        got = chosen.get(k)
+        got = chosen.get(k, [])
+        if len(got) == 1:
+            path_of, why = got[0].path, got[0].reason
+        elif got:  # groups of contours on their own paths
+            path_of = "/".join(sorted({g.path for g in got}))
+            why = "; ".join(f"contours {', '.join(map(str, g.contours))}: {g.path}, {g.reason}" for g in got)
+        else:
+            path_of = why = None
         shapes.append(ShapeReport(s.a, s.b, s.id, s.fade, s.alignment, s.mirror, tuple(cs), k in turning,
-                                  got.path if got else None, got.reason if got else None))
+                                  path_of, why))
     return MorphReport(plan.method, path, tuple(shapes), plan.notes)

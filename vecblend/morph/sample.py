@@ -188,6 +188,7 @@ class Morph:
         off = plan.contour_offsets
         self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
         self._meshes: list[MeshPath] = []
+        self._meshed_shapes: set[int] = set()
         self.paths: tuple[ShapePath, ...]
         if path in MESH_PATHS:
             if features is not None:  # the sides change with t: no mesh of the ends holds
@@ -196,7 +197,7 @@ class Morph:
             else:
                 chosen, meshed_shapes = choose_paths(plan, plan.segments_a, self._segments_b, path)
                 self.paths = tuple(chosen)
-                if meshed_shapes:  # their segments split at the mesh's vertices
+                if meshed_shapes:  # their shapes' segments split at the flattening's vertices
                     counts = np.ones(len(plan.segments_a), dtype=np.int64)
                     off = plan.contour_offsets
                     for ms in meshed_shapes:
@@ -208,11 +209,12 @@ class Morph:
                     shapes = plan.shapes
                     contours = plan.contours
                     for ms in meshed_shapes:
-                        s = shapes[ms.shape]
-                        self._meshes.append(MeshPath(ms.shape, (int(off[s.start]), int(off[s.stop])), ms.flat, ms.mover))
+                        first = int(off[shapes[ms.shape].start])
+                        self._meshes.append(MeshPath(first + ms.vertices, ms.offsets, ms.mover))
+                        self._meshed_shapes.add(ms.shape)
             meshed = np.zeros(len(contours), dtype=bool)
-            for mp in self._meshes:  # a meshed shape moves as one: no early contours
-                meshed[shapes[mp.shape].start:shapes[mp.shape].stop] = True
+            for k in self._meshed_shapes:  # a meshed shape moves as one: no early contours
+                meshed[shapes[k].start:shapes[k].stop] = True
             shrinks &= ~meshed
             early = plan.early & ~meshed
             self._groups = {"linear": np.arange(len(contours), dtype=np.int64)}
@@ -316,8 +318,8 @@ class Morph:
         for name, group in self._groups.items():
             PATH_MODELS[name](plan, sa, sb, group, tc, out)
         if 0.0 < ts < 1.0:
-            for mp in self._meshes:  # the meshed shapes: moved onto their meshes
-                mp.place(ts, out[mp.rows[0]:mp.rows[1]])
+            for mp in self._meshes:  # the meshed groups: moved onto their meshes
+                mp.place(ts, out)
         for _, r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
             c, s_ = np.cos(ts * theta), np.sin(ts * theta)
             pose = np.array([[c, -s_], [s_, c]]) @ ((1.0 - ts) * np.eye(2) + ts * stretch)
