@@ -10,12 +10,17 @@ by Floater, the solution of such a system over a triangulation with a strictly c
 boundary is a valid triangulation: no triangle folds over at any t. The contours are mesh
 edges, so no contour crosses itself or another contour of its shape, at any t.
 
-Interpolated weights alone blend mushily (concave parts fill in, motion bunches at the
-ends). So the weights at t are taken from the as-rigid-as-possible frame at t
-(:class:`~vecblend.mesh.rigid.Rigid`) for every vertex whose star is valid there (all its
-triangles counterclockwise, so its mean-value weights are positive), and interpolated for
-the others: any positive weights keep the guarantee, and where the rigid frame is valid the
-embedding reproduces it exactly.
+Interpolated weights alone blend mushily (concave parts fill in, shapes shrink, motion
+bunches at the ends). So the weights at t are taken from a *reference frame* at t for every
+vertex whose star is valid there (all its triangles counterclockwise, so its mean-value
+weights are positive), and interpolated for the others: any positive weights keep the
+guarantee, and where the reference is valid the embedding reproduces it exactly. The
+reference (``reference="linear"``, the default) puts the contour vertices where straight
+lines put them and re-embeds the rest of the mesh around them with the interpolated
+weights, so the embedding is the straight-line blend wherever that blend is untangled and
+departs from it only around the knots. With ``reference="rigid"`` the contour vertices come
+from the as-rigid-as-possible frame (:class:`~vecblend.mesh.rigid.Rigid`) instead; on icon
+pairs that came out worse (more underweight frames), so it is not the default.
 """
 
 from __future__ import annotations
@@ -53,9 +58,12 @@ def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tup
 class Embedding:
     """Vertex positions of a :class:`CompatibleMesh` at any t, valid at every t."""
 
-    def __init__(self, mesh: CompatibleMesh, rigid: Rigid | None = None):
+    def __init__(self, mesh: CompatibleMesh, rigid: Rigid | None = None, reference: str = "linear"):
+        if reference not in ("linear", "rigid"):
+            raise ValueError(f"reference must be 'linear' or 'rigid', got {reference!r}")
         self.mesh = mesh
-        self.rigid = rigid if rigid is not None else Rigid(mesh)
+        self.reference = reference
+        self._rigid = rigid
         nv = len(mesh.a)
         fixed = np.zeros(nv, dtype=bool)
         fixed[mesh.frame] = True
@@ -71,10 +79,10 @@ class Embedding:
         self._lam_b = self._normalised(mesh.b)
         tris = mesh.triangles
         self._corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
-        # the vertices between the shape and the frame (on no triangle inside a contour)
-        near = np.zeros(nv, dtype=bool)
-        near[tris[mesh.inside].ravel()] = True
-        self._outer = ~near & ~fixed
+        # the vertices that are not the contours' (Steiner vertices), re-embedded in a reference
+        self._steiner = np.zeros(nv, dtype=bool)
+        self._steiner[mesh.contour_vertices:] = True
+        self._steiner[mesh.frame] = False
 
     def _raw(self, pos: NDArray[np.float64]) -> NDArray[np.float64]:
         i, j, w = mean_value_weights(pos, self.mesh.triangles)
@@ -121,9 +129,18 @@ class Embedding:
         if t >= 1.0:
             return self.mesh.b.copy()
         lam = self.interpolated(t)
-        ref = self.rigid.at(t)
+        if self.reference == "linear":
+            # the contours where straight lines put them, the rest of the mesh re-embedded
+            # around them by the interpolated weights: valid wherever the contours are
+            ref = (1.0 - t) * self.mesh.a + t * self.mesh.b
+            ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
+            ref = self.solve(lam, ref, self._steiner)
+            return self.solve(self.weights(t, ref))
+        if self._rigid is None:
+            self._rigid = Rigid(self.mesh)
+        ref = self._rigid.at(t)
         ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
-        ref = self.solve(lam, ref, self._outer)  # the surroundings relaxed around the rigid shape
+        ref = self.solve(lam, ref, self._steiner)  # the rest relaxed around the rigid contours
         return self.solve(self.weights(t, ref))
 
     def solve(self, lam: NDArray[np.float64], known: NDArray[np.float64] | None = None,

@@ -218,6 +218,8 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
         mesh = simplify(compatible_mesh(ra, rb))
     except MeshError as e:
         return "linear", f"no mesh: {e}", None
+    if path == "embedded":
+        return "embedded", "asked for", Embedding(mesh)
     rigid = Rigid(mesh)
     if path == "rigid":
         return "rigid", "asked for", rigid
@@ -227,5 +229,4 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
         if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
                    for x in (rigid.at(float(t)) for t in ts)):
             return "rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times", rigid
-    return "embedded", ("asked for" if path == "embedded" else
-                        "the straight and rigid paths knot; embedded never does"), Embedding(mesh, rigid)
+    return "embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh, rigid)
