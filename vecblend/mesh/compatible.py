@@ -288,6 +288,8 @@ def _walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.floa
 def _triangulate(poly: NDArray[np.float64]) -> NDArray[np.int64]:
     from ._kernels import ear_clip
 
+    if len(poly) < 3 or not np.isfinite(poly).all():  # the kernel checks no bounds
+        raise MeshError("a face's boundary has fewer than three vertices")
     out = np.empty((max(len(poly) - 2, 1), 3), dtype=np.int64)
     n = ear_clip(np.ascontiguousarray(poly[:, 0]), np.ascontiguousarray(poly[:, 1]), out)
     if n != len(poly) - 2:
@@ -297,6 +299,58 @@ def _triangulate(poly: NDArray[np.float64]) -> NDArray[np.int64]:
 
 def _valid(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> bool:
     return bool(np.all(orient(poly[tris[:, 0]], poly[tris[:, 1]], poly[tris[:, 2]]) > 0))
+
+
+def _in_wedge(poly: NDArray[np.float64], at: NDArray[np.int64], to: NDArray[np.int64]) -> NDArray[np.bool_]:
+    """Whether the segment from vertex ``at`` towards vertex ``to`` leaves ``at`` into the
+    polygon's inside (strictly between its two sides there), per pair."""
+    n = len(poly)
+    p = poly[at]
+    dn = poly[(at + 1) % n] - p
+    dp = poly[(at - 1) % n] - p
+    d = poly[to] - p
+
+    def cross(u: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64]:
+        return u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+
+    convex = cross(dn, dp) > 0
+    inside_convex = (cross(dn, d) > 0) & (cross(d, dp) > 0)
+    inside_reflex = ~((cross(dp, d) >= 0) & (cross(d, dn) >= 0))
+    return np.where(convex, inside_convex, inside_reflex)
+
+
+def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.int64]:
+    """A triangulation of polygon ``poly`` that keeps every diagonal of ``tris`` (a
+    triangulation of the same vertex sequence) that is a diagonal of ``poly`` too — inside
+    it, crossing none of its sides — and ear-clips the pieces between them. Two diagonals of
+    one triangulation never interleave, so those kept never cross."""
+    n = len(poly)
+    chords = np.array(sorted(_chords(tris, n)), dtype=np.int64).reshape(-1, 2)
+    if len(chords):
+        i, j = chords[:, 0], chords[:, 1]
+        ok = _in_wedge(poly, i, j) & _in_wedge(poly, j, i)
+        e0, e1 = poly, np.roll(poly, -1, axis=0)
+        for k0 in range(0, len(chords), 256):
+            sl = slice(k0, k0 + 256)
+            p, q = poly[i[sl]], poly[j[sl]]
+            hit = segments_cross(p[:, None], q[:, None], e0[None], e1[None]).any(axis=1)
+            same = (np.all(poly[None] == p[:, None], axis=2) | np.all(poly[None] == q[:, None], axis=2))
+            on = point_on_segment(poly[None], p[:, None], q[:, None]) & ~same
+            ok[sl] &= ~hit & ~on.any(axis=1)
+        chords = chords[ok]
+    pieces = [list(range(n))]
+    for a, b in chords.tolist():
+        for k, piece in enumerate(pieces):
+            if a in piece and b in piece:
+                ia, ib = sorted((piece.index(a), piece.index(b)))
+                pieces[k] = piece[ia:ib + 1]
+                pieces.append(piece[ib:] + piece[:ia + 1])
+                break
+    out = []
+    for piece in pieces:
+        idx = np.array(piece, dtype=np.int64)
+        out.append(idx[_triangulate(poly[idx])])
+    return np.vstack(out)
 
 
 def _chords(tris: NDArray[np.int64], n: int) -> set[tuple[int, int]]:
@@ -444,6 +498,13 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
             tb = ta
         elif _valid(pa[w], tb):
             ta = tb
+        else:  # one side triangulated keeping the other's diagonals that are its own: few crossings
+            tb2, ta2 = _keeping(pb[w], ta), _keeping(pa[w], tb)
+            n = len(w)
+            if len(_chords(ta, n) ^ _chords(tb2, n)) <= len(_chords(ta2, n) ^ _chords(tb, n)):
+                tb = tb2
+            else:
+                ta = ta2
         tri, chords_a, s, chords_b, u = overlay(len(w), ta, tb)
         sa_ = pa[w[chords_a[:, 0]]] + s[:, None] * (pa[w[chords_a[:, 1]]] - pa[w[chords_a[:, 0]]])
         sb_ = pb[w[chords_b[:, 0]]] + u[:, None] * (pb[w[chords_b[:, 1]]] - pb[w[chords_b[:, 0]]])
