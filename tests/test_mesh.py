@@ -296,3 +296,12 @@ def test_cli_takes_every_path(tmp_path) -> None:
         assert main(["frame", str(SAMPLES / "heart.svg"), str(SAMPLES / "star.svg"), "-o", str(out),
                      "--path", path]) == 0
         assert out.read_text().startswith("<svg")
+
+
+def test_orient_is_exact_on_a_grid_of_collinear_points() -> None:
+    """Points on a 0.1 grid: many exact zeros, shared points and near-collinear triples that
+    rounding gets wrong (0.1 is not a float), all against rational arithmetic."""
+    rng = np.random.default_rng(1)
+    pts = rng.integers(-3, 4, (3000, 3, 2)).astype(np.float64) * 0.1
+    got = orient(pts[:, 0], pts[:, 1], pts[:, 2])
+    assert [int(g) for g in got] == [exact_orient(*p) for p in pts]

@@ -29,12 +29,19 @@ _BOUND = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53
 def orient(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64]) -> NDArray[np.int8]:
     """Signs of orient2d for rows of ``(n, 2)`` arrays (broadcasting), exactly."""
     a, b, c = np.broadcast_arrays(np.asarray(a, np.float64), np.asarray(b, np.float64), np.asarray(c, np.float64))
-    left = (a[..., 0] - c[..., 0]) * (b[..., 1] - c[..., 1])
-    right = (a[..., 1] - c[..., 1]) * (b[..., 0] - c[..., 0])
+    f1, f2 = a[..., 0] - c[..., 0], b[..., 1] - c[..., 1]
+    f3, f4 = a[..., 1] - c[..., 1], b[..., 0] - c[..., 0]
+    left, right = f1 * f2, f3 * f4
     det = left - right
     bound = _BOUND * (np.abs(left) + np.abs(right))
     sign = np.sign(det).astype(np.int8)
-    unsure = np.abs(det) <= bound
+    # a difference of floats is zero only when they are equal, and otherwise has the true
+    # sign; so when a factor is exactly zero its product is exactly zero, and the sign of
+    # the determinant is the other product's, exactly (unless a product underflows)
+    left_zero = (f1 == 0) | (f2 == 0)
+    right_zero = (f3 == 0) | (f4 == 0)
+    sure = (left_zero & (right_zero | (right != 0))) | (right_zero & (left != 0))
+    unsure = (np.abs(det) <= bound) & ~sure
     if unsure.any():
         for idx in zip(*np.nonzero(unsure)):
             ax, ay = Fraction(float(a[idx][0])), Fraction(float(a[idx][1]))

@@ -326,6 +326,7 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
     one triangulation never interleave, so those kept never cross."""
     n = len(poly)
     chords = np.array(sorted(_chords(tris, n)), dtype=np.int64).reshape(-1, 2)
+    scale = float(np.ptp(poly, axis=0).max())
     if len(chords):
         i, j = chords[:, 0], chords[:, 1]
         ok = _in_wedge(poly, i, j) & _in_wedge(poly, j, i)
@@ -335,7 +336,12 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
             p, q = poly[i[sl]], poly[j[sl]]
             hit = segments_cross(p[:, None], q[:, None], e0[None], e1[None]).any(axis=1)
             same = (np.all(poly[None] == p[:, None], axis=2) | np.all(poly[None] == q[:, None], axis=2))
-            on = point_on_segment(poly[None], p[:, None], q[:, None]) & ~same
+            # a vertex on the chord, or within rounding of it, makes a piece too thin to cut
+            d = q - p
+            ll = np.maximum((d * d).sum(axis=1), 1e-300)
+            f = np.clip(((poly[None] - p[:, None]) * d[:, None]).sum(axis=2) / ll[:, None], 0.0, 1.0)
+            gap = np.hypot(*(p[:, None] + f[..., None] * d[:, None] - poly[None]).transpose(2, 0, 1))
+            on = (gap <= 1e-9 * scale) & ~same
             ok[sl] &= ~hit & ~on.any(axis=1)
         chords = chords[ok]
     pieces = [list(range(n))]
@@ -499,12 +505,18 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
         elif _valid(pa[w], tb):
             ta = tb
         else:  # one side triangulated keeping the other's diagonals that are its own: few crossings
-            tb2, ta2 = _keeping(pb[w], ta), _keeping(pa[w], tb)
             n = len(w)
-            if len(_chords(ta, n) ^ _chords(tb2, n)) <= len(_chords(ta2, n) ^ _chords(tb, n)):
-                tb = tb2
-            else:
-                ta = ta2
+            best = None
+            for keep_a in (True, False):
+                try:
+                    pair = (ta, _keeping(pb[w], ta)) if keep_a else (_keeping(pa[w], tb), tb)
+                except MeshError:  # a piece ear clipping cannot take: the plain overlay then
+                    continue
+                differ = len(_chords(pair[0], n) ^ _chords(pair[1], n))
+                if best is None or differ < best[0]:
+                    best = (differ, pair)
+            if best is not None:
+                ta, tb = best[1]
         tri, chords_a, s, chords_b, u = overlay(len(w), ta, tb)
         sa_ = pa[w[chords_a[:, 0]]] + s[:, None] * (pa[w[chords_a[:, 1]]] - pa[w[chords_a[:, 0]]])
         sb_ = pb[w[chords_b[:, 0]]] + u[:, None] * (pb[w[chords_b[:, 1]]] - pb[w[chords_b[:, 0]]])
