@@ -7,7 +7,9 @@ triangulated compatibly out to a frame (:mod:`vecblend.mesh.compatible`), and a 
 contour vertices come from the mesh at t (:mod:`vecblend.mesh.rigid`,
 :mod:`vecblend.mesh.embed`).
 
-The written curves keep their Béziers. A meshed shape's segments are split at the
+The written curves keep their Béziers (all but the few pieces that bulge from their chord
+by more than ``BULGE_STRAIGHT`` of its length on either side, tight hooks that the
+flattening left in one piece: those are written straight). A meshed shape's segments are split at the
 flattening's vertices (the same curves, more nodes: :func:`~vecblend.morph.plan.subdivided`),
 so that every mesh vertex on a contour is a node. In a frame each piece is the straight
 blend of its two ends' pieces, moved so that its ends sit on the mesh's vertices at t: the
@@ -49,6 +51,8 @@ __all__ = ["ShapePath", "MeshPath", "Meshed", "choose_paths", "contour_groups", 
 
 #: the path models that need a mesh
 MESH_PATHS = ("rigid", "embedded", "auto")
+#: pieces bulging more than this part of their chord on either side are written straight
+BULGE_STRAIGHT = 0.25
 
 
 @dataclass(frozen=True)
@@ -68,10 +72,18 @@ class MeshPath:
     plan, one per flattened vertex (the piece that starts there), in the mesh's order;
     ``offsets``: where each contour's vertices start among them; ``mover``: the mesh's path."""
 
-    def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding):
+    def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding,
+                 sides: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None):
         self.rows = rows
         self.offsets = offsets
         self.mover = mover
+        # pieces whose handles stray from their chord by more than BULGE_STRAIGHT of its length on
+        # either side (tight hooks the flattening left in one piece) are written straight:
+        # the control points' hull bounds the curve, so the others stay near the mesh's edges
+        self._straight = np.zeros(len(rows), dtype=bool)
+        if sides is not None:
+            for side in sides:
+                self._straight |= bulge(side[rows]) > BULGE_STRAIGHT
         nv = len(rows)
         nxt = np.arange(nv) + 1
         nxt[offsets[1:] - 1] = offsets[:-1]
@@ -97,10 +109,28 @@ class MeshPath:
             rel = base[:, h] - b0
             w = z * (rel[:, 0] + 1j * rel[:, 1])
             moved = np.column_stack([w.real, w.imag])
-            base[:, h] = p0 + np.where(tiny[:, None], straight * cn, moved)
+            base[:, h] = p0 + np.where((tiny | self._straight)[:, None], straight * cn, moved)
         base[:, 0] = p0
         base[:, 3] = p3
         out[self.rows] = base
+
+
+def bulge(seg: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Per cubic ``(k, 4, 2)``: how far its handles lie from its chord (the segment between its
+    ends), a fraction of the chord's length (infinite for a chord of length zero with handles
+    off it, 0 for a point)."""
+    p0, p3 = seg[:, 0], seg[:, 3]
+    d = p3 - p0
+    ll = (d * d).sum(axis=1)
+    out = np.zeros(len(seg))
+    for h in (1, 2):
+        rel = seg[:, h] - p0
+        f = np.clip((rel * d).sum(axis=1) / np.where(ll > 0, ll, 1.0), 0.0, 1.0)
+        gap = np.hypot(*(rel - f[:, None] * d).T)
+        out = np.maximum(out, gap)
+    length = np.sqrt(ll)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(length > 0, out / np.where(length > 0, length, 1.0), np.where(out > 0, np.inf, 0.0))
 
 
 @dataclass(frozen=True, eq=False)
