@@ -4,9 +4,10 @@ the same vertex count on both sides, each vertex knowing its segment and paramet
 A segment is sampled at ``u = i/m`` (``i = 0 … m-1``; its end is the next segment's start),
 ``m`` the larger of the two sides' needs for the flatness tolerance (uniform subdivision
 of a cubic into m pieces strays at most ``0.75·d / m²`` from it, d the largest second
-difference of its control points) and for each piece to bulge at most ``BULGE`` of its
-own length (what carries the embedding's guarantee to the curves written,
-:mod:`vecblend.morph.meshpaths`). Lines get ``m = 1``.
+difference of its control points). Lines get ``m = 1``. (Cutting curves further, until
+each piece bulged at most 5% of its length, made the meshes larger and the embedded
+blends worse on icon pairs: 72.5% of 80 pairs clean against 80%; the few tight pieces
+are written straight instead, :mod:`vecblend.morph.meshpaths`.)
 
 Compatible outlines hold segments collapsed to a point on one side (a node of A that B
 matched to a stretch of its outline); their samples coincide there. A polygon with
@@ -26,8 +27,6 @@ __all__ = ["Flattening", "flatten_pair", "chamfer", "bezier_points", "CHAMFER"]
 
 #: how far (a fraction of the shape's diagonal) coincident vertices are spread at most
 CHAMFER = 2e-4
-#: the most a flattened piece bulges from its chord, a fraction of its length
-BULGE = 0.05
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,15 +59,7 @@ def _needs(seg: NDArray[np.float64], tol: float) -> NDArray[np.int64]:
     d1 = seg[:, 0] - 2 * seg[:, 1] + seg[:, 2]
     d2 = seg[:, 1] - 2 * seg[:, 2] + seg[:, 3]
     d = np.maximum(np.hypot(d1[:, 0], d1[:, 1]), np.hypot(d2[:, 0], d2[:, 1]))
-    flat = np.ceil(np.sqrt(0.75 * d / tol))
-    # and each piece's bulge a small part of its own length (a short, tight curve is within
-    # the tolerance as one piece but bulges as much as it is long): pieces of a cubic cut
-    # into m bulge by 0.75·d/m² and are ~L/m long (L: its control polygon's length)
-    steps = np.diff(seg, axis=1)
-    length = np.hypot(steps[..., 0], steps[..., 1]).sum(axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        tight = np.where(length > 0, np.ceil(0.75 * d / (BULGE * length)), 1.0)
-    return np.maximum(1, np.maximum(flat, np.minimum(tight, 64))).astype(np.int64)
+    return np.maximum(1, np.ceil(np.sqrt(0.75 * d / tol))).astype(np.int64)
 
 
 def flatten_pair(sa: NDArray[np.float64], sb: NDArray[np.float64], offsets: NDArray[np.int64],
