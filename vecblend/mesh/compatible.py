@@ -54,7 +54,12 @@ BRIDGE_CANDIDATES = 2048
 
 class MeshError(Exception):
     """No compatible mesh for these contours; the message says why (a contour that crosses
-    itself, contours nested differently on the two sides, ...)."""
+    itself, contours nested differently on the two sides, ...). ``contours``: the contours
+    to blame, when the failure is theirs (a mesh of the others may still exist)."""
+
+    def __init__(self, message: str, contours: tuple[int, ...] = ()):
+        super().__init__(message)
+        self.contours = contours
 
 
 @dataclass(frozen=True, eq=False)
@@ -200,12 +205,12 @@ def _check_side(rings: list[NDArray[np.float64]], side: str) -> None:
     geoms = [shapely.LinearRing(r) for r in rings]
     for k, g in enumerate(geoms):
         if not g.is_simple:
-            raise MeshError(f"contour {k} crosses or touches itself on side {side}")
+            raise MeshError(f"contour {k} crosses or touches itself on side {side}", (k,))
     tree = shapely.STRtree(geoms)
     pairs = tree.query(geoms, predicate="intersects")
     for i, j in pairs.T:
         if i < j:
-            raise MeshError(f"contours {i} and {j} meet on side {side}")
+            raise MeshError(f"contours {i} and {j} meet on side {side}", (int(min(i, j)), int(max(i, j))))
 
 
 def _parents(rings: list[NDArray[np.float64]]) -> list[int]:
@@ -448,7 +453,7 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     ra, rb = [np.asarray(r, np.float64) for r in rings_a], [np.asarray(r, np.float64) for r in rings_b]
     for k, (x, y) in enumerate(zip(ra, rb)):
         if x.shape != y.shape or len(x) < 3:
-            raise MeshError(f"contour {k} has no polygon on both sides")
+            raise MeshError(f"contour {k} has no polygon on both sides", (k,))
     # contours that are a point on one side: a small copy of the other side there, in the
     # same face as the other side's contour (inside the same contour, outside its siblings)
     point_a = [_point(r) for r in ra]
@@ -471,10 +476,12 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     turn_b = [signed_area(r) for r in rb]
     for k, (wa, wb) in enumerate(zip(turn_a, turn_b)):
         if wa == 0 or wb == 0 or (wa > 0) != (wb > 0):
-            raise MeshError(f"contour {k} turns the other way on side B")
+            raise MeshError(f"contour {k} turns the other way on side B", (k,))
     parents = _parents(ra)
-    if parents != _parents(rb):
-        raise MeshError("the contours nest differently on the two sides")
+    parents_b = _parents(rb)
+    if parents != parents_b:
+        moved = tuple(k for k, (x, y) in enumerate(zip(parents, parents_b)) if x != y)
+        raise MeshError("the contours nest differently on the two sides", moved)
     offsets = np.cumsum([0] + [len(r) for r in ra])
     nv = int(offsets[-1])
     pa = np.vstack(ra)

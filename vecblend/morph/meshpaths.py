@@ -226,8 +226,15 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
         size = CHAMFER * diag  # coincident vertices (collapsed segments) spread apart, on both sides
         ra, rb = [chamfer(r, size) for r in _rings(flat, 0)], [chamfer(r, size) for r in _rings(flat, 1)]
-        for group in contour_groups(ra, rb, rule):
+        queue = contour_groups(ra, rb, rule)
+        while queue:
+            group = queue.pop(0)
             got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule)
+            if got[3] and len(got[3]) < len(group):  # the others may mesh without the contours to blame
+                blamed = [group[i] for i in got[3]]
+                queue.append([c for c in group if c not in blamed])
+                queue.extend([c] for c in blamed)
+                continue
             choices.append(ShapePath(k, got[0], got[1], tuple(group)))
             if got[2] is not None:
                 verts = np.concatenate([np.arange(flat.offsets[c], flat.offsets[c + 1]) for c in group])
@@ -237,26 +244,28 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
 
 
 def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]],
-            rule: str) -> tuple[str, str, Rigid | Embedding | None]:
-    """One group's path, the reason, and its mesh path (None: straight lines)."""
+            rule: str) -> tuple[str, str, Rigid | Embedding | None, tuple[int, ...]]:
+    """One group's path, the reason, its mesh path (None: straight lines) and, when no mesh
+    holds it, the contours to blame (indices in the group; empty when it is not theirs)."""
     if path == "auto":
         if ring_knots([r for r in ra if not _is_point(r)], rule) or ring_knots([r for r in rb if not _is_point(r)], rule):
-            return "linear", "the drawings themselves knot", None
+            return "linear", "the drawings themselves knot", None, ()
         if not linear_contacts(ra, rb, rule):
-            return "linear", "proved knot-free", None
+            return "linear", "proved knot-free", None, ()
     try:
         mesh = simplify(compatible_mesh(ra, rb))
     except MeshError as e:
-        return "linear", f"no mesh: {e}", None
+        return "linear", f"no mesh: {e}", None, e.contours
     if path == "embedded":
-        return "embedded", "asked for", Embedding(mesh)
+        return "embedded", "asked for", Embedding(mesh), ()
     rigid = Rigid(mesh)
     if path == "rigid":
-        return "rigid", "asked for", rigid
+        return "rigid", "asked for", rigid, ()
     if path == "auto":
         ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
         off = mesh.offsets
         if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
                    for x in (rigid.at(float(t)) for t in ts)):
-            return "rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times", rigid
-    return "embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh, rigid)
+            return ("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times",
+                    rigid, ())
+    return "embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh, rigid), ()
