@@ -305,3 +305,15 @@ def test_orient_is_exact_on_a_grid_of_collinear_points() -> None:
     pts = rng.integers(-3, 4, (3000, 3, 2)).astype(np.float64) * 0.1
     got = orient(pts[:, 0], pts[:, 1], pts[:, 2])
     assert [int(g) for g in got] == [exact_orient(*p) for p in pts]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**31))
+def test_crosses_any_is_the_all_pairs_test(seed) -> None:
+    from vecblend.geometry.predicates import crosses_any
+
+    rng = np.random.default_rng(seed)
+    pts = rng.integers(0, 6, (40, 4)).astype(np.float64)  # a small grid: touching and collinear cases
+    p, q, e0, e1 = pts[:10, :2], pts[:10, 2:], pts[10:, :2], pts[10:, 2:]
+    want = segments_cross(p[:, None], q[:, None], e0[None], e1[None]).any(axis=1)
+    assert np.array_equal(crosses_any(p, q, e0, e1), want)

@@ -20,7 +20,7 @@ from fractions import Fraction
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["orient", "segments_cross", "point_on_segment"]
+__all__ = ["orient", "segments_cross", "crosses_any", "point_on_segment"]
 
 # Shewchuk's ccwerrboundA: (3 + 16ε)ε with ε = 2^-53
 _BOUND = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53
@@ -60,6 +60,26 @@ def segments_cross(p: NDArray[np.float64], q: NDArray[np.float64], r: NDArray[np
     o1, o2 = orient(p, q, r), orient(p, q, s)
     o3, o4 = orient(r, s, p), orient(r, s, q)
     return (o1 * o2 < 0) & (o3 * o4 < 0)
+
+
+def crosses_any(p: NDArray[np.float64], q: NDArray[np.float64], e0: NDArray[np.float64],
+                e1: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Per segment ``p[i]q[i]``: whether it properly crosses any of the segments ``e0[j]e1[j]``
+    (exactly, as :func:`segments_cross`), testing only the pairs whose boxes meet."""
+    p, q, e0, e1 = (np.asarray(x, np.float64).reshape(-1, 2) for x in (p, q, e0, e1))
+    out = np.zeros(len(p), dtype=bool)
+    if not len(p) or not len(e0):
+        return out
+    slo, shi = np.minimum(p, q), np.maximum(p, q)
+    elo, ehi = np.minimum(e0, e1), np.maximum(e0, e1)
+    for k0 in range(0, len(p), 256):
+        sl = slice(k0, k0 + 256)
+        meet = np.all((slo[sl, None] <= ehi[None]) & (shi[sl, None] >= elo[None]), axis=2)
+        i, j = np.nonzero(meet)
+        if len(i):
+            hit = segments_cross(p[sl][i], q[sl][i], e0[j], e1[j])
+            np.logical_or.at(out, k0 + i[hit], True)
+    return out
 
 
 def point_on_segment(x: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.bool_]:

@@ -80,3 +80,131 @@ def ear_clip(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> int:  # pragma: n
     out[count, 1] = i
     out[count, 2] = c
     return count + 1
+
+
+@numba.njit(cache=True, nogil=True)
+def _ccw2(ax: np.ndarray, ay: np.ndarray, a: int, b: int, c: int, eps: float) -> bool:  # pragma: no cover
+    return (ax[b] - ax[a]) * (ay[c] - ay[a]) - (ay[b] - ay[a]) * (ax[c] - ax[a]) > eps
+
+
+@numba.njit(cache=True, nogil=True)
+def collapse_round(tris: np.ndarray, alive: np.ndarray, ax: np.ndarray, ay: np.ndarray, bx: np.ndarray,
+                   by: np.ndarray, first: int, eps: float, gone: np.ndarray) -> int:  # pragma: no cover - numba
+    """One round of half-edge collapses of the vertices from ``first`` on (Steiner vertices)
+    onto a neighbour, nearest first (summed over both sides), kept only when every changed
+    triangle stays counterclockwise on both sides and the edge passes the link condition.
+    A collapse touches its vertex's neighbours, which wait for the next round (their stars
+    changed). ``tris``/``alive``/``gone`` are updated in place; returns the collapse count."""
+    nt = tris.shape[0]
+    nv = ax.shape[0]
+    count = np.zeros(nv + 1, np.int64)
+    for k in range(nt):
+        if alive[k]:
+            for c in range(3):
+                count[tris[k, c] + 1] += 1
+    for v in range(nv):
+        count[v + 1] += count[v]
+    fill = count[:-1].copy()
+    star = np.empty(count[nv], np.int64)
+    for k in range(nt):
+        if alive[k]:
+            for c in range(3):
+                v = tris[k, c]
+                star[fill[v]] = k
+                fill[v] += 1
+    touched = np.zeros(nv, np.bool_)
+    done = 0
+    for v in range(first, nv):
+        if gone[v] or touched[v]:
+            continue
+        s0, s1 = count[v], count[v + 1]
+        deg = s1 - s0
+        nb = np.empty(3 * deg, np.int64)
+        m = 0
+        for q in range(s0, s1):
+            k = star[q]
+            for c in range(3):
+                w = tris[k, c]
+                if w != v:
+                    seen = False
+                    for z in range(m):
+                        if nb[z] == w:
+                            seen = True
+                            break
+                    if not seen:
+                        nb[m] = w
+                        m += 1
+        dist = np.empty(m)
+        for z in range(m):
+            w = nb[z]
+            dist[z] = np.hypot(ax[w] - ax[v], ay[w] - ay[v]) + np.hypot(bx[w] - bx[v], by[w] - by[v])
+        order = np.argsort(dist)
+        for oz in range(m):
+            u = nb[order[oz]]
+            if touched[u]:
+                continue
+            # the two triangles on edge uv, and their far corners
+            on = 0
+            opp0 = -1
+            opp1 = -1
+            for q in range(s0, s1):
+                k = star[q]
+                if tris[k, 0] == u or tris[k, 1] == u or tris[k, 2] == u:
+                    on += 1
+                    for c in range(3):
+                        w = tris[k, c]
+                        if w != u and w != v:
+                            if opp0 < 0:
+                                opp0 = w
+                            else:
+                                opp1 = w
+            if on != 2 or opp0 < 0 or opp1 < 0:
+                continue
+            # link condition: the neighbours u and v share are exactly the two far corners
+            shared = 0
+            for q in range(count[u], count[u + 1]):
+                k = star[q]
+                for c in range(3):
+                    w = tris[k, c]
+                    if w == u or w == v:
+                        continue
+                    for z in range(m):
+                        if nb[z] == w:
+                            shared += 1
+                            break
+            # each shared neighbour is counted once per triangle of u it is in; the two far
+            # corners lie in two triangles of u each, any other shared vertex makes it more
+            if shared != 4:
+                continue
+            ok = True
+            for q in range(s0, s1):
+                k = star[q]
+                if tris[k, 0] == u or tris[k, 1] == u or tris[k, 2] == u:
+                    continue
+                a0, a1, a2 = tris[k, 0], tris[k, 1], tris[k, 2]
+                if a0 == v:
+                    a0 = u
+                elif a1 == v:
+                    a1 = u
+                else:
+                    a2 = u
+                if not (_ccw2(ax, ay, a0, a1, a2, eps) and _ccw2(bx, by, a0, a1, a2, eps)):
+                    ok = False
+                    break
+            if not ok:
+                continue
+            for q in range(s0, s1):
+                k = star[q]
+                if tris[k, 0] == u or tris[k, 1] == u or tris[k, 2] == u:
+                    alive[k] = False
+                else:
+                    for c in range(3):
+                        if tris[k, c] == v:
+                            tris[k, c] = u
+            gone[v] = True
+            touched[u] = True
+            for z in range(m):
+                touched[nb[z]] = True
+            done += 1
+            break
+    return done

@@ -42,7 +42,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from ..geometry.predicates import orient, point_on_segment, segments_cross
+from ..geometry.predicates import crosses_any, orient, point_on_segment
 
 __all__ = ["CompatibleMesh", "MeshError", "compatible_mesh", "FRAME_MARGIN"]
 
@@ -252,7 +252,7 @@ def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.
         for pos in sides:
             p, q = pos[bh], pos[bo]
             ep, eq = pos[edges[:, 0]], pos[edges[:, 1]]
-            ok &= ~np.any(segments_cross(p[:, None], q[:, None], ep[None], eq[None]), axis=1)
+            ok &= ~crosses_any(p, q, ep, eq)
             if not ok.any():
                 break
             other = (verts[None, :] != bh[:, None]) & (verts[None, :] != bo[:, None])
@@ -339,7 +339,7 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
         for k0 in range(0, len(chords), 256):
             sl = slice(k0, k0 + 256)
             p, q = poly[i[sl]], poly[j[sl]]
-            hit = segments_cross(p[:, None], q[:, None], e0[None], e1[None]).any(axis=1)
+            hit = crosses_any(p, q, e0, e1)
             same = (np.all(poly[None] == p[:, None], axis=2) | np.all(poly[None] == q[:, None], axis=2))
             # a vertex on the chord, or within rounding of it, makes a piece too thin to cut
             d = q - p

@@ -8,7 +8,8 @@ counterclockwise on both sides and the edge passes the link condition (the two v
 share exactly the two neighbours across the edge), so the result is again a valid
 compatible triangulation with every contour edge kept (contour edges have no Steiner end).
 Neighbours are tried nearest first (on both sides), and the vertices in rounds until no
-collapse is left. Then edges are flipped for shape on both sides (:func:`flip`) and the
+collapse is left (a numba kernel, :func:`vecblend.mesh._kernels.collapse_round`; a
+collapse's neighbours wait for the next round). Then edges are flipped for shape on both sides (:func:`flip`) and the
 Steiner vertices smoothed on each (:func:`smooth`).
 """
 
@@ -28,70 +29,30 @@ def _ccw(pos: list[list[float]], a: int, b: int, c: int, eps: float) -> bool:
     return (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]) > eps
 
 
-def simplify(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
+def simplify(mesh: CompatibleMesh, rounds: int = 32) -> CompatibleMesh:
     """``mesh`` with Steiner vertices collapsed (see the module docstring); vertices renumbered
     (the contour vertices and the frame keep their numbers)."""
-    tris = [list(t) for t in mesh.triangles.tolist()]
-    inside = mesh.inside.tolist()
-    alive = [True] * len(tris)
-    star: list[set[int]] = [set() for _ in range(len(mesh.a))]
-    for k, t in enumerate(tris):
-        for v in t:
-            star[v].add(k)
-    first_steiner = mesh.contour_vertices + len(mesh.frame)
+    from ._kernels import collapse_round
+
+    tris = np.ascontiguousarray(mesh.triangles, dtype=np.int64).copy()
+    alive = np.ones(len(tris), dtype=np.bool_)
     a, b = mesh.a, mesh.b
-    la, lb = a.tolist(), b.tolist()  # plain floats: these loops touch single points
     scale = float(max(np.ptp(a, axis=0).max(), np.ptp(b, axis=0).max(), 1e-300))
     eps = 1e-12 * scale * scale
-    gone = np.zeros(len(a), dtype=bool)
+    gone = np.zeros(len(a), dtype=np.bool_)
+    first = mesh.contour_vertices + len(mesh.frame)
+    if tris.size and int(tris.max()) >= len(a) or tris.min(initial=0) < 0:  # the kernel checks no bounds
+        raise ValueError("triangles name vertices the mesh does not have")
+    ax, ay = np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1])
+    bx, by = np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1])
     for _ in range(rounds):
-        changed = False
-        for v in range(first_steiner, len(a)):
-            if gone[v]:
-                continue
-            around = star[v]
-            nbrs = {w for k in around for w in tris[k] if w != v}
-            av, bv = la[v], lb[v]
-            order = sorted(nbrs, key=lambda w: math.hypot(la[w][0] - av[0], la[w][1] - av[1])
-                           + math.hypot(lb[w][0] - bv[0], lb[w][1] - bv[1]))
-            for u in order:
-                on_edge = [k for k in around if u in tris[k]]
-                if len(on_edge) != 2:
-                    continue
-                opposite = {w for k in on_edge for w in tris[k] if w not in (u, v)}
-                nbrs_u = {w for k in star[u] for w in tris[k] if w != u}
-                if (nbrs & nbrs_u) != opposite:
-                    continue
-                ok = True
-                for k in around:
-                    if k in on_edge:
-                        continue
-                    t = [u if w == v else w for w in tris[k]]
-                    if not (_ccw(la, t[0], t[1], t[2], eps) and _ccw(lb, t[0], t[1], t[2], eps)):
-                        ok = False
-                        break
-                if not ok:
-                    continue
-                for k in on_edge:
-                    alive[k] = False
-                    for w in tris[k]:
-                        star[w].discard(k)
-                for k in list(around):
-                    if alive[k]:
-                        tris[k] = [u if w == v else w for w in tris[k]]
-                        star[u].add(k)
-                star[v] = set()
-                gone[v] = True
-                changed = True
-                break
-        if not changed:
+        if collapse_round(tris, alive, ax, ay, bx, by, first, eps, gone) == 0:
             break
-    keep_t = [k for k in range(len(tris)) if alive[k]]
     used = ~gone
     renum = np.cumsum(used) - 1
-    t_out = renum[np.array([tris[k] for k in keep_t], dtype=np.int64)]
-    out = CompatibleMesh(a[used], b[used], t_out, mesh.contour_vertices, renum[mesh.frame],
-                         np.array([inside[k] for k in keep_t], dtype=bool), mesh.offsets)
+    t_out = renum[tris[alive]]
+    inside = mesh.inside[alive]
+    out = CompatibleMesh(a[used], b[used], t_out, mesh.contour_vertices, renum[mesh.frame], inside, mesh.offsets)
     return smooth(flip(out))
 
 
