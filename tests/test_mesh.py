@@ -266,8 +266,10 @@ def test_embedded_heart_to_star_is_knot_free_on_a_finer_flattening() -> None:
 
 
 def test_auto_proves_easy_pairs_and_meshes_knotted_ones() -> None:
-    a, b = _pair("heart.svg", "star.svg")
-    assert [(p.path, p.reason) for p in vecblend.morph(a, b).paths] == [("linear", "proved knot-free")]
+    a, b = _pair("heart.svg", "star.svg")  # both symmetric: the straight path keeps the mirror
+    assert [(p.path, p.reason) for p in vecblend.morph(a, b).paths] == [("linear", "straight lines keep the mirror, a mesh would not")]
+    bar_a, bar_b = _pair("bar_a.svg", "bar_b.svg")
+    assert [p.reason for p in vecblend.morph(bar_a, bar_b, symmetry="none").paths] == ["proved knot-free"]
     # two simple-icons (CC0) whose straight-line blend knots
     a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("autodesk.svg", "wattpad.svg"))
     lin = vecblend.morph(a, b, path="linear")

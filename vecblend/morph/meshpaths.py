@@ -26,8 +26,9 @@ closer to an edge than its bulge (the tests check frames on a finer flattening).
 :func:`vecblend.knots.linear_contacts` proves it meets no knot; else the rigid path when
 its frames at ``config.RIGID_CHECKS`` times check clean (:func:`vecblend.knots.ring_knots`);
 else the embedded path. Shapes a mesh cannot take (open contours, endpoints that knot,
-contours nested differently on the two sides) keep the straight-line path, and the report
-says why.
+contours nested differently on the two sides) keep the straight-line path, and so do
+shapes whose correspondence was made mirror-symmetric (their straight-line in-betweens
+are symmetric; a mesh's are not): the report says why.
 """
 
 from __future__ import annotations
@@ -220,6 +221,10 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         diag = float(np.hypot(*np.ptp(box, axis=0)))
         if diag <= 0:
             choices.append(ShapePath(k, "linear", "a point", every))
+            continue
+        if path == "auto" and s.mirror is not None:
+            # the straight path of a symmetric correspondence is symmetric at every t; no mesh is
+            choices.append(ShapePath(k, "linear", "straight lines keep the mirror, a mesh would not", every))
             continue
         offsets = np.asarray(coff[s.start:s.stop + 1])
         flat = flatten_pair(sa, sb, offsets, config.MESH_TOLERANCE * diag, config.MESH_MAX_VERTICES)
