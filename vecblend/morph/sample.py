@@ -270,6 +270,12 @@ class Morph:
         return turns, sb
 
     @property
+    def meshes(self) -> tuple[Any, ...]:
+        """The :class:`~vecblend.mesh.compatible.CompatibleMesh` of each group of contours
+        on a mesh path (rigid or embedded), in the order of :attr:`paths`' meshed entries."""
+        return tuple(mp.mover.mesh for mp in self._meshes)
+
+    @property
     def notes(self) -> list[str]:
         return list(self.plan.notes)
 
