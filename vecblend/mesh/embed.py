@@ -35,6 +35,9 @@ from .rigid import Rigid
 
 __all__ = ["Embedding", "mean_value_weights"]
 
+#: systems up to this many unknowns are solved dense (LAPACK), larger ones sparse (SuperLU)
+DENSE = 400
+
 
 def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
         NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
@@ -159,13 +162,20 @@ class Embedding:
         i, j, w = self._i[rows], self._j[rows], lam[rows]
         ri = index[i]
         free_j = free[j]
-        m = sp.csc_matrix((np.concatenate([np.ones(nf), -w[free_j]]),
-                           (np.concatenate([np.arange(nf), ri[free_j]]),
-                            np.concatenate([np.arange(nf), index[j[free_j]]]))), shape=(nf, nf))
-        rhs = np.zeros((nf, 2))
         fj = ~free_j
-        np.add.at(rhs, ri[fj], w[fj, None] * known[j[fj]])
+        rhs = np.column_stack([np.bincount(ri[fj], weights=w[fj] * known[j[fj], d], minlength=nf).astype(np.float64)
+                               for d in (0, 1)])
         out = known.copy()
-        if nf:
+        if not nf:
+            return out
+        rows, cols, vals = ri[free_j], index[j[free_j]], -w[free_j]
+        if nf <= DENSE:  # small systems: a dense LU beats building a sparse one
+            flat = np.bincount(rows * nf + cols, weights=vals, minlength=nf * nf).astype(np.float64).reshape(nf, nf)
+            flat[np.arange(nf), np.arange(nf)] += 1.0
+            out[verts] = np.linalg.solve(flat, rhs)
+        else:
+            m = sp.csc_matrix((np.concatenate([np.ones(nf), vals]),
+                               (np.concatenate([np.arange(nf), rows]), np.concatenate([np.arange(nf), cols]))),
+                              shape=(nf, nf))
             out[verts] = spla.splu(m).solve(rhs)
         return out
