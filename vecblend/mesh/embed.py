@@ -168,14 +168,14 @@ class Embedding:
         out = known.copy()
         if not nf:
             return out
-        rows, cols, vals = ri[free_j], index[j[free_j]], -w[free_j]
+        at_r, at_c, vals = ri[free_j], index[j[free_j]], -w[free_j]
         if nf <= DENSE:  # small systems: a dense LU beats building a sparse one
-            flat = np.bincount(rows * nf + cols, weights=vals, minlength=nf * nf).astype(np.float64).reshape(nf, nf)
+            flat = np.bincount(at_r * nf + at_c, weights=vals, minlength=nf * nf).astype(np.float64).reshape(nf, nf)
             flat[np.arange(nf), np.arange(nf)] += 1.0
             out[verts] = np.linalg.solve(flat, rhs)
         else:
             m = sp.csc_matrix((np.concatenate([np.ones(nf), vals]),
-                               (np.concatenate([np.arange(nf), rows]), np.concatenate([np.arange(nf), cols]))),
+                               (np.concatenate([np.arange(nf), at_r]), np.concatenate([np.arange(nf), at_c]))),
                               shape=(nf, nf))
             out[verts] = spla.splu(m).solve(rhs)
         return out
