@@ -50,8 +50,10 @@ def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tup
         u, v = pos[j] - pos[i], pos[o] - pos[i]
         lu, lv = np.hypot(u[:, 0], u[:, 1]), np.hypot(v[:, 0], v[:, 1])
         cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
-        dot = (u * v).sum(axis=1)
-        half = np.tan(0.5 * np.arctan2(cross, dot))  # the signed angle at i: positive when valid
+        dot = u[:, 0] * v[:, 0] + u[:, 1] * v[:, 1]
+        # tan(θ/2) = sin θ / (1 + cos θ) for the signed angle θ at i: positive when valid
+        with np.errstate(divide="ignore", invalid="ignore"):
+            half = cross / (lu * lv + dot)
         rows += [i, i]
         cols += [j, o]
         vals += [half / lu, half / lv]
@@ -83,6 +85,7 @@ class Embedding:
         tris = mesh.triangles
         self._corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
         # the vertices that are not the contours' (Steiner vertices), re-embedded in a reference
+        self._systems: dict[bytes, _System] = {}
         self._steiner = np.zeros(nv, dtype=bool)
         self._steiner[mesh.contour_vertices:] = True
         self._steiner[mesh.frame] = False
@@ -154,28 +157,50 @@ class Embedding:
         if free is None:
             free, known = ~self._fixed, self.mesh.a
         assert known is not None
-        verts = np.nonzero(free)[0]
-        nf = len(verts)
+        key = free.tobytes()
+        system = self._systems.get(key)
+        if system is None:  # the index work depends on the mask only: once per mask
+            system = self._systems[key] = _System(free, self._i, self._j)
+        return system.solve(lam, known)
+
+
+class _System:
+    """The index work of "each free vertex is its weights' combination of its neighbours"
+    for one mask of free vertices, so that a frame only fills in numbers."""
+
+    def __init__(self, free: NDArray[np.bool_], i: NDArray[np.int64], j: NDArray[np.int64]):
+        self.verts = np.nonzero(free)[0]
+        nf = self.nf = len(self.verts)
         index = np.full(len(free), -1, dtype=np.int64)
-        index[verts] = np.arange(nf)
-        rows = free[self._i]
-        i, j, w = self._i[rows], self._j[rows], lam[rows]
-        ri = index[i]
-        free_j = free[j]
-        fj = ~free_j
-        rhs = np.column_stack([np.bincount(ri[fj], weights=w[fj] * known[j[fj], d], minlength=nf).astype(np.float64)
-                               for d in (0, 1)])
+        index[self.verts] = np.arange(nf)
+        self.rows = np.nonzero(free[i])[0]
+        ri, jj = index[i[self.rows]], j[self.rows]
+        inner = free[jj]
+        self.inner = np.nonzero(inner)[0]
+        self.outer = np.nonzero(~inner)[0]
+        self.r_out, self.j_out = ri[self.outer], jj[self.outer]
+        self.r_in, self.c_in = ri[self.inner], index[jj[self.inner]]
+        self.flat = self.r_in * nf + self.c_in
+        self.diag = np.arange(nf) * (nf + 1)
+
+    def solve(self, lam: NDArray[np.float64], known: NDArray[np.float64]) -> NDArray[np.float64]:
+        nf = self.nf
         out = known.copy()
         if not nf:
             return out
-        at_r, at_c, vals = ri[free_j], index[j[free_j]], -w[free_j]
+        w = lam[self.rows]
+        wo = w[self.outer]
+        rhs = np.empty((nf, 2))
+        for d in (0, 1):
+            rhs[:, d] = np.bincount(self.r_out, weights=wo * known[self.j_out, d], minlength=nf)
+        vals = -w[self.inner]
         if nf <= DENSE:  # small systems: a dense LU beats building a sparse one
-            flat = np.bincount(at_r * nf + at_c, weights=vals, minlength=nf * nf).astype(np.float64).reshape(nf, nf)
-            flat[np.arange(nf), np.arange(nf)] += 1.0
-            out[verts] = np.linalg.solve(flat, rhs)
+            m = np.bincount(self.flat, weights=vals, minlength=nf * nf).astype(np.float64)
+            m[self.diag] += 1.0
+            out[self.verts] = np.linalg.solve(m.reshape(nf, nf), rhs)
         else:
-            m = sp.csc_matrix((np.concatenate([np.ones(nf), vals]),
-                               (np.concatenate([np.arange(nf), at_r]), np.concatenate([np.arange(nf), at_c]))),
+            a = sp.csc_matrix((np.concatenate([np.ones(nf), vals]),
+                               (np.concatenate([np.arange(nf), self.r_in]), np.concatenate([np.arange(nf), self.c_in]))),
                               shape=(nf, nf))
-            out[verts] = spla.splu(m).solve(rhs)
+            out[self.verts] = spla.splu(a).solve(rhs)
         return out
