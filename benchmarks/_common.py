@@ -6,11 +6,24 @@ import datetime
 import os
 import platform
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 SHARED = Path(os.environ.get("VECBLEND_SHARED", ROOT.parent / "shared"))
 RESULTS = ROOT / "benchmarks" / "results"
+
+
+def timed(f) -> float:
+    """Seconds one call of ``f()`` takes."""
+    t = time.perf_counter()
+    f()
+    return time.perf_counter() - t
+
+
+def best(f, n: int = 3) -> float:
+    """The fastest of ``n`` calls of ``f()``, in seconds (these machines are noisy)."""
+    return min(timed(f) for _ in range(n))
 
 
 def need_shared(*parts: str) -> Path:

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from _common import ROOT, SHARED, StealMeter, write_table
+from _common import ROOT, SHARED, StealMeter, best, write_table
 
 
 def poly(k: int, seed: int) -> np.ndarray:
@@ -31,15 +31,6 @@ def poly(k: int, seed: int) -> np.ndarray:
     ang = np.sort(rng.uniform(0, 2 * np.pi, k))
     r = 1 + 0.3 * rng.uniform(-1, 1, k)
     return np.column_stack([r * np.cos(ang), r * np.sin(ang)])
-
-
-def best(fn, reps: int = 7) -> float:
-    out = []
-    for _ in range(reps):
-        t = time.perf_counter()
-        fn()
-        out.append(time.perf_counter() - t)
-    return min(out)
 
 
 FLOOR_MODULE = """

@@ -14,12 +14,11 @@ from __future__ import annotations
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 
-from _common import ROOT, StealMeter, prebuild, raw_skia_pass, write_table
+from _common import ROOT, StealMeter, best, prebuild, raw_skia_pass, timed, write_table
 
 
 def grid(names: list[str], k: int):
@@ -39,16 +38,6 @@ def grid(names: list[str], k: int):
     return Drawing(tuple(shapes), width=240, height=240)
 
 
-def _timed(f) -> float:
-    t = time.perf_counter()
-    f()
-    return time.perf_counter() - t
-
-
-def best(f, n: int = 3) -> float:
-    return min(_timed(f) for _ in range(n))
-
-
 def gif_seconds() -> float:
     """The whole process: ``vecblend morph heart.svg star.svg -o x.gif --frames 300 --size 512``."""
     with tempfile.TemporaryDirectory() as d:
@@ -64,7 +53,7 @@ def main() -> None:
     b = grid(["star", "ring", "heart"], 12)
     vertices = sum(len(c) for s in a.shapes for c in s.contours)
     with StealMeter() as steal:
-        first = _timed(lambda: vecblend.morph(a, b))  # loads the kernels (compiled before, or now)
+        first = timed(lambda: vecblend.morph(a, b))  # loads the kernels (compiled before, or now)
         setup = best(lambda: vecblend.morph(a, b))
         m = vecblend.morph(a, b)
         ts = np.linspace(0, 1, 60)[1:-1]

@@ -18,18 +18,8 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 
-from _common import need_shared, write_table
-
-
-def best(f, n: int = 3) -> float:
-    out = []
-    for _ in range(n):
-        t0 = time.perf_counter()
-        f()
-        out.append(time.perf_counter() - t0)
-    return min(out)
+from _common import best, need_shared, write_table
 
 
 def main() -> None:
