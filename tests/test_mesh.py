@@ -319,3 +319,31 @@ def test_crosses_any_is_the_all_pairs_test(seed) -> None:
     p, q, e0, e1 = pts[:10, :2], pts[:10, 2:], pts[10:, :2], pts[10:, 2:]
     want = segments_cross(p[:, None], q[:, None], e0[None], e1[None]).any(axis=1)
     assert np.array_equal(crosses_any(p, q, e0, e1), want)
+
+
+def test_an_overlay_past_its_bound_is_refused(monkeypatch) -> None:
+    """No face may make more Steiner vertices than the bound: past it, no mesh (and the
+    morph says so and blends in straight lines)."""
+    import vecblend.mesh.compatible as compatible
+
+    t = np.linspace(0, 2 * np.pi, 60, endpoint=False)
+    a = np.column_stack([np.cos(t), np.sin(t)]) * (5 + np.cos(7 * t))[:, None]
+    b = np.column_stack([np.cos(t), np.sin(t)]) * (5 + np.sin(5 * t))[:, None]
+    assert len(compatible_mesh([a], [b]).a) > 64  # unbounded, this pair needs Steiner vertices
+    monkeypatch.setattr(compatible, "MAX_STEINER", 0)
+    with pytest.raises(MeshError, match="cross"):
+        compatible_mesh([a], [b])
+    m = vecblend.morph(*_pair("heart.svg", "star.svg"), path="embedded", symmetry="none")
+    assert [p.path for p in m.paths] == ["linear"] and "cross" in m.paths[0].reason
+    assert m.at(0.5).shapes
+
+
+def test_what_a_mesh_cannot_take_keeps_straight_lines_and_says_why() -> None:
+    line_a = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M10 10L90 90" stroke="black"/></svg>')
+    line_b = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M10 90L90 10" stroke="black"/></svg>')
+    m = vecblend.morph(line_a, line_b, path="embedded")
+    assert [(p.path, p.reason) for p in m.paths] == [("linear", "open contours (strokes) have no mesh")]
+    a, b = _pair("face_a.svg", "face_b.svg")
+    m = vecblend.morph(a, b, path="embedded", features=SAMPLES / "faces.features.json")
+    assert {p.reason for p in m.paths} == {"a feature-driven morph has no mesh"}
+    assert m.at(0.5).shapes

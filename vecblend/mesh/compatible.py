@@ -50,6 +50,8 @@ __all__ = ["CompatibleMesh", "MeshError", "compatible_mesh", "FRAME_MARGIN"]
 FRAME_MARGIN = 0.2
 #: bridge candidates tried per hole (nearest first) before giving up
 BRIDGE_CANDIDATES = 2048
+#: most Steiner vertices one face's overlay may make (past it: no mesh, said why)
+MAX_STEINER = 100_000
 
 
 class MeshError(Exception):
@@ -392,6 +394,8 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
     k, m_ = b_only[None, :, 0], b_only[None, :, 1]
     cross = ((i < k) & (k < j) & (j < m_)) | ((k < i) & (i < m_) & (m_ < j))
     xa, xb = np.nonzero(cross)
+    if len(xa) > MAX_STEINER:  # bounded work: a quadratic overlay of two big, unlike polygons
+        raise MeshError(f"the two sides' triangulations cross {len(xa)} times (more than {MAX_STEINER})")
     p, q = dom[a_only[xa, 0]], dom[a_only[xa, 1]]
     r, w = dom[b_only[xb, 0]], dom[b_only[xb, 1]]
     d1, d2, d0 = q - p, w - r, r - p
