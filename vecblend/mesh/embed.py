@@ -37,6 +37,8 @@ __all__ = ["Embedding", "mean_value_weights"]
 
 #: systems up to this many unknowns are solved dense (LAPACK), larger ones sparse (SuperLU)
 DENSE = 400
+#: parameters sampled to re-time the family of embeddings (:meth:`Embedding.timing`)
+RETIME_SAMPLES = 8
 
 
 def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
@@ -86,6 +88,7 @@ class Embedding:
         self._corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
         # the vertices that are not the contours' (Steiner vertices), re-embedded in a reference
         self._systems: dict[bytes, _System] = {}
+        self._timing: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
         self._steiner = np.zeros(nv, dtype=bool)
         self._steiner[mesh.contour_vertices:] = True
         self._steiner[mesh.frame] = False
@@ -129,7 +132,35 @@ class Embedding:
         return np.where(use, rigid, lam)
 
     def at(self, t: float) -> NDArray[np.float64]:
-        """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1."""
+        """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1. The family of
+        embeddings is re-timed so that the contours move evenly (:meth:`timing`)."""
+        if t <= 0.0:
+            return self.mesh.a.copy()
+        if t >= 1.0:
+            return self.mesh.b.copy()
+        if self._timing is None:
+            self._timing = self.timing()
+        knots, values = self._timing
+        return self.embedding(float(np.interp(t, knots, values)))
+
+    def timing(self, samples: int = RETIME_SAMPLES) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Where the contour vertices have moved by each sampled parameter, as the share of
+        their whole motion: ``(share, parameter)``, for inverting. The convex-combination
+        family bunches its motion near the ends; taking the frame at t from the parameter
+        where the share of motion is t spreads it evenly. Every frame of the family is valid,
+        so any re-timing is."""
+        s = np.linspace(0.0, 1.0, samples + 1)
+        nv = self.mesh.contour_vertices
+        pos = [self.mesh.a[:nv]] + [self.embedding(float(x))[:nv] for x in s[1:-1]] + [self.mesh.b[:nv]]
+        step = np.array([np.hypot(*(q - p).T).sum() for p, q in zip(pos, pos[1:])])
+        if not np.isfinite(step).all() or step.sum() <= 0:
+            return s, s
+        share = np.concatenate([[0.0], np.cumsum(step) / step.sum()])
+        keep = np.concatenate([[True], np.diff(share) > 0])  # strictly rising, for np.interp
+        return share[keep], s[keep]
+
+    def embedding(self, t: float) -> NDArray[np.float64]:
+        """The embedding for the weights at parameter ``t`` (not re-timed)."""
         if t <= 0.0:
             return self.mesh.a.copy()
         if t >= 1.0:
