@@ -39,6 +39,10 @@ __all__ = ["Embedding", "mean_value_weights"]
 DENSE = 400
 #: parameters sampled to re-time the family of embeddings (:meth:`Embedding.timing`)
 RETIME_SAMPLES = 8
+#: how much of the re-timing to apply: 1 moves the contours evenly, 0 keeps the family's own
+#: timing. On 80 icon pairs: 1 gave 9 jumps and 76% clean pairs, 0 gave 26 and 80%, 0.5 gave 19
+#: and 81%
+RETIME = 0.5
 
 
 def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
@@ -133,7 +137,8 @@ class Embedding:
 
     def at(self, t: float) -> NDArray[np.float64]:
         """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1. The family of
-        embeddings is re-timed so that the contours move evenly (:meth:`timing`)."""
+        embeddings is re-timed halfway towards contours that move evenly (:meth:`timing`,
+        ``RETIME``)."""
         if t <= 0.0:
             return self.mesh.a.copy()
         if t >= 1.0:
@@ -141,7 +146,7 @@ class Embedding:
         if self._timing is None:
             self._timing = self.timing()
         knots, values = self._timing
-        return self.embedding(float(np.interp(t, knots, values)))
+        return self.embedding(RETIME * float(np.interp(t, knots, values)) + (1.0 - RETIME) * t)
 
     def timing(self, samples: int = RETIME_SAMPLES) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Where the contour vertices have moved by each sampled parameter, as the share of
