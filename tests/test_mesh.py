@@ -347,3 +347,15 @@ def test_what_a_mesh_cannot_take_keeps_straight_lines_and_says_why() -> None:
     m = vecblend.morph(a, b, path="embedded", features=SAMPLES / "faces.features.json")
     assert {p.reason for p in m.paths} == {"a feature-driven morph has no mesh"}
     assert m.at(0.5).shapes
+
+
+def test_compatible_shapes_and_transfer_are_those_of_the_plan_as_made() -> None:
+    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("autodesk.svg", "wattpad.svg"))
+    lin, emb = vecblend.morph(a, b, path="linear"), vecblend.morph(a, b, path="embedded")
+    assert len(emb.plan.segments_a) > len(lin.plan.segments_a)  # cut at the mesh's vertices
+    for x, y in zip(lin.compatible_shapes()[0], emb.compatible_shapes()[0]):
+        for cx, cy in zip(x.contours, y.contours):
+            np.testing.assert_array_equal(cx.segments, cy.segments)
+    for x, y in zip(lin.transfer(a, 0), emb.transfer(a, 0)):
+        for cx, cy in zip(x.contours, y.contours):
+            np.testing.assert_array_equal(cx.segments, cy.segments)

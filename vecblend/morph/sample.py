@@ -7,8 +7,8 @@ is one fused lerp of the plan's two stacked arrays (contours that vanish by half
 appear from it, only change the per-contour progress); other vertex-path models fill their
 group of contours (:data:`PATH_MODELS`: intrinsic, per contour); the paths on meshes
 (``rigid``, ``embedded``, and ``auto``, the default, which picks per shape:
-:mod:`vecblend.morph.meshpaths`) add each meshed shape's correction to its straight-line
-blend. With features the frame is warp-then-blend: both sides are first carried to the
+:mod:`vecblend.morph.meshpaths`) then move each meshed group's pieces from their
+straight-line blend onto the mesh at t. With features the frame is warp-then-blend: both sides are first carried to the
 features at t.
 
 ``Morph.at(t)`` returns a :class:`~vecblend.model.Drawing` whose contours are read-only
@@ -162,7 +162,9 @@ class Morph:
     ``plan`` is the :class:`~vecblend.morph.plan.MorphPlan` it samples; ``path`` the
     vertex-path model, ``schedule`` the timing, ``features`` the features of a
     feature-driven morph (or ``None``). ``paths``: per shape the path it got and why
-    (:class:`~vecblend.morph.meshpaths.ShapePath`)."""
+    (:class:`~vecblend.morph.meshpaths.ShapePath`). When a shape gets a mesh, ``plan`` is
+    the given plan with that shape's segments cut at the mesh's vertices
+    (:func:`~vecblend.morph.plan.subdivided`: the same curves, more nodes)."""
 
     def __init__(self, a: Drawing, b: Drawing, plan: MorphPlan, path: str = "auto",
                  schedule: Schedule | None = None, features: Any = None, turn: bool = True):
@@ -170,6 +172,7 @@ class Morph:
         self.a = a
         self.b = b
         self.plan = plan
+        self._recipes = plan  # the plan as made: what transfer() rebuilds other masters by
         self.path = path
         self.schedule = schedule or Schedule()
         self.features = features
@@ -407,8 +410,9 @@ class Morph:
         """Both drawings' shapes rebuilt with one structure: the same shapes, contours and
         segment counts on both sides (a contour or shape without a partner is a contour
         collapsed to the point it grows from or shrinks to), so that interpolating their
-        points is the morph's linear blend. Paint is each side's own."""
-        plan = self.plan
+        points is the morph's linear blend. Paint is each side's own. (The plan as made: a
+        shape on a mesh path is not cut at its mesh's vertices here.)"""
+        plan = self._recipes
         off = plan.contour_offsets
         sides: tuple[list[Shape], list[Shape]] = ([], [])
         for s in plan.shapes:
@@ -424,7 +428,7 @@ class Morph:
         rebuilt for :meth:`compatible_shapes` (:func:`vecblend.morph.transfer.transfer`)."""
         from .transfer import transfer
 
-        return transfer(self.plan, self.a if side == 0 else self.b, x, side)
+        return transfer(self._recipes, self.a if side == 0 else self.b, x, side)
 
     def iter_frames(self, n: int) -> Iterator[Drawing]:
         """The drawings at ``n`` evenly spaced t from 0 to 1 inclusive, one at a time."""
