@@ -32,7 +32,7 @@ other masters by its recipes; renderers, font tools and reports read it.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any, Literal, Mapping, Sequence, Union
+from typing import Any, Callable, Literal, Mapping, Sequence, Union
 
 import numpy as np
 from numpy.typing import NDArray
@@ -422,11 +422,18 @@ def plan_morph(
     pairs = _shape_pairs(a, b, infos_a, infos_b, pairing)
     overrides = _contour_overrides(contour_pairing, pairs, a, b)
     shapes = []
+    box: list[tuple[float, float, float, float]] = []  # both drawings' box, when a leftover needs it
+
+    def union_box() -> tuple[float, float, float, float]:
+        if not box:
+            box.append(_union_box(a, b))
+        return box[0]
+
     for i, j in _ordered(pairs):
         if i is not None and j is not None:
             shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_list, used, carried,
                                       overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j],
-                                      alignment != "none" and align is None, symmetry == "auto"))
+                                      alignment != "none" and align is None, symmetry == "auto", union_box))
         elif i is not None:
             shapes.append(_lone_shape(a, i, True, infos_a[i].roles))
         else:
@@ -606,7 +613,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 override: list[tuple[int, int]] | None,
                 seen: Shape, flat_a: list[NDArray[np.float64]],
                 flat_b: list[NDArray[np.float64]], auto_align: bool,
-                keep_symmetry: bool) -> tuple[dict[str, Any], list[_Planned]]:
+                keep_symmetry: bool,
+                union_box: Callable[[], tuple[float, float, float, float]]) -> tuple[dict[str, Any], list[_Planned]]:
     """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
     and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
     carried. With ``auto_align``, the alignment of the two shapes is estimated and A's
@@ -710,11 +718,11 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     outlines_a = [f for f, r in zip(flat_a, ia.roles) if r == "outer"]
     outlines_b = [f for f, r in zip(flat_b, ib.roles) if r == "outer"]
 
-    # and never outside both drawings' boxes together
-    box = _union_box(a, b)
-
+    # and never outside both drawings' boxes together (computed once per plan, when needed:
+    # the bounds of every shape of both drawings)
     def place(p: NDArray[np.float64], outlines: list[NDArray[np.float64]], inside: bool,
               axis: Mirror | None = None) -> NDArray[np.float64]:
+        box = union_box()
         out_of_box = not (box[0] <= p[0] <= box[2] and box[1] <= p[1] <= box[3])
         return _inside(p, outlines, fallback=out_of_box, axis=axis) if inside or out_of_box else p
 
