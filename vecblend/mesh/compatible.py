@@ -42,6 +42,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
+from ..geometry.polygon import signed_area
 from ..geometry.predicates import crosses_any, orient, point_on_segment
 
 __all__ = ["CompatibleMesh", "MeshError", "compatible_mesh", "FRAME_MARGIN"]
@@ -97,11 +98,6 @@ class CompatibleMesh:
         keep = np.ones(len(self.a), dtype=bool)
         keep[self.frame] = False
         return np.nonzero(keep)[0]
-
-
-def signed_area(ring: NDArray[np.float64]) -> float:
-    x, y = ring[:, 0], ring[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
 def _even_odd(points: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.bool_]:
