@@ -1,31 +1,34 @@
-"""Vertex paths on compatible meshes, per shape: ``rigid``, ``embedded`` (guaranteed) and
-the default ``auto`` that picks, with the reason for each choice.
+"""Vertex paths on compatible meshes, per group of a shape's contours: ``rigid``,
+``embedded`` (guaranteed) and the default ``auto`` that picks, with the reason for each
+choice.
 
-A shape's compatible contours are flattened with provenance (:mod:`vecblend.mesh.flatten`,
-within ``config.MESH_TOLERANCE`` of the shape's diagonal), both endpoint polygons are
-triangulated compatibly out to a frame (:mod:`vecblend.mesh.compatible`), and a frame's
-contour vertices come from the mesh at t (:mod:`vecblend.mesh.rigid`,
-:mod:`vecblend.mesh.embed`).
+A shape's contours are split into groups that must share a mesh (:func:`contour_groups`:
+their crossing changes the fill and they can meet); each group's compatible contours are
+flattened with provenance (:mod:`vecblend.mesh.flatten`, within ``config.MESH_TOLERANCE``
+of the shape's diagonal), both endpoint polygons are triangulated compatibly out to a
+frame (:mod:`vecblend.mesh.compatible`), and a frame's contour vertices come from the
+mesh at t (:mod:`vecblend.mesh.rigid`, :mod:`vecblend.mesh.embed`). A group no mesh holds
+sheds the contours to blame (the error names them) and the rest is tried again.
 
-The written curves keep their Béziers (all but the few pieces that bulge from their chord
-by more than ``BULGE_STRAIGHT`` of its length on either side, tight hooks that the
-flattening left in one piece: those are written straight). A meshed shape's segments are split at the
+The written curves keep their Béziers. A meshed shape's segments are split at the
 flattening's vertices (the same curves, more nodes: :func:`~vecblend.morph.plan.subdivided`),
 so that every mesh vertex on a contour is a node. In a frame each piece is the straight
 blend of its two ends' pieces, moved so that its ends sit on the mesh's vertices at t: the
 similarity (turn and scale) taking its blended chord to the mesh's edge carries its
 handles. So the written curve passes through every vertex of the valid polygon, and
-between two of them it bulges from that polygon's edge by the same fraction of the edge
-as the blended piece bulges from its chord — a fraction the flattening keeps small (within
-``config.MESH_TOLERANCE`` of the shape's diagonal on either side). That is how the
-guarantee of the embedding — no contour crosses itself or another, at any t — carries to
-the curves: exactly for the polygon, and for the curves wherever no other edge comes
-closer to an edge than its bulge (the tests check frames on a finer flattening).
+between two of them stays within the hull of its control points, which lie within the
+same fraction of the edge's length from the edge as the blended piece's do from its chord:
+at most ``BULGE_STRAIGHT`` (pieces bulging more on either side, tight hooks the flattening
+left in one piece, are written straight), for most pieces far less. That is how the
+guarantee of the embedding — no contour crosses itself or another contour of its group,
+at any t — carries to the curves: exactly for the polygon, and for the curves wherever no
+other edge comes closer to an edge than that bulge (rare: razor-thin spikes of the polygon,
+where collapsed segments were spread apart).
 
-``auto``, per shape, cheapest first: the straight-line path when
+``auto``, per group, cheapest first: the straight-line path when
 :func:`vecblend.knots.linear_contacts` proves it meets no knot; else the rigid path when
 its frames at ``config.RIGID_CHECKS`` times check clean (:func:`vecblend.knots.ring_knots`);
-else the embedded path. Shapes a mesh cannot take (open contours, endpoints that knot,
+else the embedded path. Groups a mesh cannot take (open contours, endpoints that knot,
 contours nested differently on the two sides) keep the straight-line path, and so do
 shapes whose correspondence was made mirror-symmetric (their straight-line in-betweens
 are symmetric; a mesh's are not): the report says why.
