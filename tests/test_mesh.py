@@ -359,3 +359,11 @@ def test_compatible_shapes_and_transfer_are_those_of_the_plan_as_made() -> None:
     for x, y in zip(lin.transfer(a, 0), emb.transfer(a, 0)):
         for cx, cy in zip(x.contours, y.contours):
             np.testing.assert_array_equal(cx.segments, cy.segments)
+
+
+def test_the_retiming_is_a_rising_map_of_the_whole_motion() -> None:
+    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("autodesk.svg", "wattpad.svg"))
+    emb = Embedding(vecblend.morph(a, b, path="embedded").meshes[0])
+    share, param = emb.timing()
+    assert share[0] == 0.0 and share[-1] == pytest.approx(1.0) and param[0] == 0.0 and param[-1] == 1.0
+    assert np.all(np.diff(share) > 0) and np.all(np.diff(param) > 0)

@@ -41,8 +41,9 @@ DENSE = 400
 RETIME_SAMPLES = 8
 #: how much of the re-timing to apply: 1 moves the contours evenly, 0 keeps the family's own
 #: timing. On 80 icon pairs: 1 gave 9 jumps and 76% clean pairs, 0 gave 26 and 80%, 0.5 gave 19
-#: and 81%
-RETIME = 0.5
+#: and 81%; on 320 pairs 0.5 took the jumps from 68 to 43 with the other figures level, but
+#: DejaVu Sans -> C059 Roman fell from 62 to 58 clean glyphs of 68 (more stalls), so it is off
+RETIME = 0.0
 
 
 def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
@@ -136,13 +137,15 @@ class Embedding:
         return np.where(use, rigid, lam)
 
     def at(self, t: float) -> NDArray[np.float64]:
-        """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1. The family of
-        embeddings is re-timed halfway towards contours that move evenly (:meth:`timing`,
-        ``RETIME``)."""
+        """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1. With ``RETIME`` above
+        0 the family of embeddings is re-timed towards contours that move evenly
+        (:meth:`timing`); it is 0 (see its note)."""
         if t <= 0.0:
             return self.mesh.a.copy()
         if t >= 1.0:
             return self.mesh.b.copy()
+        if RETIME == 0.0:
+            return self.embedding(t)
         if self._timing is None:
             self._timing = self.timing()
         knots, values = self._timing
