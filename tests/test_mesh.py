@@ -367,3 +367,12 @@ def test_the_retiming_is_a_rising_map_of_the_whole_motion() -> None:
     share, param = emb.timing()
     assert share[0] == 0.0 and share[-1] == pytest.approx(1.0) and param[0] == 0.0 and param[-1] == 1.0
     assert np.all(np.diff(share) > 0) and np.all(np.diff(param) > 0)
+
+
+def test_the_report_counts_the_contours_own_segments() -> None:
+    a, b = _pair("heart.svg", "star.svg")
+    plain = vecblend.morph(a, b, path="linear").report().to_dict()
+    meshed = vecblend.morph(a, b, path="embedded").report().to_dict()
+    count = [[c["segments"] for c in s["contours"]] for s in plain["shapes"]]
+    assert [[c["segments"] for c in s["contours"]] for s in meshed["shapes"]] == count
+    assert meshed["shapes"][0]["path"] == "embedded"

@@ -443,7 +443,7 @@ class Morph:
     def report(self) -> MorphReport:
         """What was paired with what, how, at what cost, and what grew or vanished where
         (:class:`~vecblend.morph.report.MorphReport`; ``str()`` of it is a table)."""
-        return report_of(self.plan, self.path, frozenset(k for k, *_ in self._turns), self.paths)
+        return report_of(self._recipes, self.path, frozenset(k for k, *_ in self._turns), self.paths)
 
 
 def morph(
