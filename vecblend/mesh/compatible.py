@@ -42,10 +42,10 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from ..geometry.polygon import signed_area
+from ..geometry.polygon import nearest_on_edges, signed_area
 from ..geometry.predicates import crosses_any, orient, point_on_segment
 
-__all__ = ["CompatibleMesh", "MeshError", "compatible_mesh", "FRAME_MARGIN"]
+__all__ = ["CompatibleMesh", "MeshError", "compatible_mesh", "is_point", "FRAME_MARGIN"]
 
 #: the frame's margin around both endpoints, a fraction of their joint box's larger side
 FRAME_MARGIN = 0.2
@@ -112,17 +112,7 @@ def _even_odd(points: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np
 
 def _tiny_copy(shape_of: NDArray[np.float64], at: NDArray[np.float64], others: list[NDArray[np.float64]]) -> NDArray[np.float64]:
     """``shape_of`` shrunk to a fifth of the clearance around point ``at`` and put there."""
-    clear = np.inf
-    for r in others:
-        if len(r) == 0:
-            continue
-        p, q = r, np.roll(r, -1, axis=0)
-        d = q - p
-        ll = np.einsum("ij,ij->i", d, d)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = np.clip(np.where(ll > 0, np.einsum("ij,ij->i", at - p, d) / ll, 0.0), 0.0, 1.0)
-        near = p + s[:, None] * d
-        clear = min(clear, float(np.hypot(*(near - at).T).min()))
+    clear = float(_clearance(at[None], others)[0])
     c = shape_of.mean(axis=0)
     radius = float(np.hypot(*(shape_of - c).T).max())
     if not np.isfinite(clear):
@@ -144,16 +134,15 @@ def _innermost(p: NDArray[np.float64], rings: list[NDArray[np.float64]]) -> int:
 
 
 def _clearance(points: NDArray[np.float64], rings: list[NDArray[np.float64]]) -> NDArray[np.float64]:
-    """Per point its distance to the nearest edge of ``rings``."""
-    clear = np.full(len(points), np.inf)
-    for r in rings:
-        q0, q1 = r, np.roll(r, -1, axis=0)
-        d = q1 - q0
-        ll = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
-        s_ = np.clip(np.einsum("gij,ij->gi", points[:, None, :] - q0[None], d) / ll, 0.0, 1.0)
-        near = q0[None] + s_[..., None] * d[None]
-        clear = np.minimum(clear, np.hypot(near[..., 0] - points[:, None, 0], near[..., 1] - points[:, None, 1]).min(axis=1))
-    return clear
+    """Per point its distance to the nearest edge of ``rings`` (infinite with no edge)."""
+    rings = [r for r in rings if len(r)]
+    if not rings:
+        return np.full(len(points), np.inf)
+    p0 = np.vstack(rings)
+    p1 = np.vstack([np.roll(r, -1, axis=0) for r in rings])
+    k, f = nearest_on_edges(points, p0, p1)
+    near = p0[k] + f[:, None] * (p1[k] - p0[k])
+    return np.hypot(near[:, 0] - points[:, 0], near[:, 1] - points[:, 1])
 
 
 def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64]], ids: list[int]) -> NDArray[np.float64]:
@@ -194,7 +183,7 @@ def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64
     return cand[np.argmin(np.hypot(cand[:, 0] - p[0], cand[:, 1] - p[1]))]
 
 
-def _point(ring: NDArray[np.float64]) -> bool:
+def is_point(ring: NDArray[np.float64]) -> bool:
     """Whether all of a ring's vertices coincide (within rounding of its coordinates)."""
     return bool(np.ptp(ring, axis=0).max() <= 1e-12 * max(float(np.abs(ring).max()), 1.0))
 
@@ -212,19 +201,13 @@ def _check_side(rings: list[NDArray[np.float64]], side: str) -> None:
 
 
 def _parents(rings: list[NDArray[np.float64]]) -> list[int]:
-    """Per contour the innermost contour around it (-1: none)."""
-    n = len(rings)
-    areas = [abs(signed_area(r)) for r in rings]
+    """Per contour the innermost contour around it (-1: none). The contours are simple and
+    meet nowhere (checked first), so one vertex tells."""
     out = []
-    for i in range(n):
-        best, best_area = -1, np.inf
-        for j in range(n):
-            if j == i or areas[j] <= areas[i]:
-                continue
-            r = rings[j]
-            if _even_odd(rings[i][:1], r, np.roll(r, -1, axis=0))[0] and areas[j] < best_area:
-                best, best_area = j, areas[j]
-        out.append(best)
+    for i in range(len(rings)):
+        others = [j for j in range(len(rings)) if j != i]
+        k = _innermost(rings[i][0], [rings[j] for j in others])
+        out.append(others[k] if k >= 0 else -1)
     return out
 
 
@@ -456,8 +439,8 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
             raise MeshError(f"contour {k} has no polygon on both sides", (k,))
     # contours that are a point on one side: a small copy of the other side there, in the
     # same face as the other side's contour (inside the same contour, outside its siblings)
-    point_a = [_point(r) for r in ra]
-    point_b = [_point(r) for r in rb]
+    point_a = [is_point(r) for r in ra]
+    point_b = [is_point(r) for r in rb]
     for side, other, here, there in ((ra, rb, point_a, point_b), (rb, ra, point_b, point_a)):
         solid = [k for k in range(len(side)) if not here[k]]
         for k in range(len(side)):

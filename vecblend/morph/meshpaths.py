@@ -44,7 +44,7 @@ from numpy.typing import NDArray
 from .. import config
 from ..geometry.polygon import signed_area
 from ..knots import linear_contacts, relevant_pairs, ring_knots
-from ..mesh.compatible import FRAME_MARGIN, MeshError, compatible_mesh
+from ..mesh.compatible import FRAME_MARGIN, MeshError, compatible_mesh, is_point
 from ..mesh.embed import Embedding
 from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair
 from ..mesh.rigid import Rigid
@@ -156,10 +156,6 @@ def _rings(flat: Flattening, side: int) -> list[NDArray[np.float64]]:
     return [pts[off[c]:off[c + 1]] for c in range(len(off) - 1)]
 
 
-def _is_point(r: NDArray[np.float64]) -> bool:
-    return bool(np.ptp(r, axis=0).max() <= 1e-12 * max(float(np.abs(r).max()), 1.0))
-
-
 def contour_groups(ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str,
                    margin: float = FRAME_MARGIN) -> list[list[int]]:
     """The contours split into groups that can be meshed apart: two contours share a group
@@ -168,7 +164,7 @@ def contour_groups(ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]],
     of a meshed path leaves) overlap. Contours whose crossing changes nothing (outlines
     winding the same way under nonzero) or that cannot meet need no common mesh."""
     n = len(ra)
-    wind = [signed_area(b) if _is_point(a) else signed_area(a) for a, b in zip(ra, rb)]
+    wind = [signed_area(b) if is_point(a) else signed_area(a) for a, b in zip(ra, rb)]
     rel = relevant_pairs(wind, rule)
     lo = np.array([np.minimum(a.min(axis=0), b.min(axis=0)) for a, b in zip(ra, rb)])
     hi = np.array([np.maximum(a.max(axis=0), b.max(axis=0)) for a, b in zip(ra, rb)])
@@ -256,7 +252,7 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
     """One group's path, the reason, its mesh path (None: straight lines) and, when no mesh
     holds it, the contours to blame (indices in the group; empty when it is not theirs)."""
     if path == "auto":
-        if ring_knots([r for r in ra if not _is_point(r)], rule) or ring_knots([r for r in rb if not _is_point(r)], rule):
+        if ring_knots([r for r in ra if not is_point(r)], rule) or ring_knots([r for r in rb if not is_point(r)], rule):
             return "linear", "the drawings themselves knot", None, ()
         if not linear_contacts(ra, rb, rule):
             return "linear", "proved knot-free", None, ()
