@@ -361,14 +361,6 @@ def test_compatible_shapes_and_transfer_are_those_of_the_plan_as_made() -> None:
             np.testing.assert_array_equal(cx.segments, cy.segments)
 
 
-def test_the_retiming_is_a_rising_map_of_the_whole_motion() -> None:
-    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("autodesk.svg", "wattpad.svg"))
-    emb = Embedding(vecblend.morph(a, b, path="embedded").meshes[0])
-    share, param = emb.timing()
-    assert share[0] == 0.0 and share[-1] == pytest.approx(1.0) and param[0] == 0.0 and param[-1] == 1.0
-    assert np.all(np.diff(share) > 0) and np.all(np.diff(param) > 0)
-
-
 def test_the_report_counts_the_contours_own_segments() -> None:
     a, b = _pair("heart.svg", "star.svg")
     plain = vecblend.morph(a, b, path="linear").report().to_dict()

@@ -37,13 +37,6 @@ __all__ = ["Embedding", "mean_value_weights"]
 
 #: systems up to this many unknowns are solved dense (LAPACK), larger ones sparse (SuperLU)
 DENSE = 400
-#: parameters sampled to re-time the family of embeddings (:meth:`Embedding.timing`)
-RETIME_SAMPLES = 8
-#: how much of the re-timing to apply: 1 moves the contours evenly, 0 keeps the family's own
-#: timing. On 80 icon pairs: 1 gave 9 jumps and 76% clean pairs, 0 gave 26 and 80%, 0.5 gave 19
-#: and 81%; on 320 pairs 0.5 took the jumps from 68 to 43 with the other figures level, but
-#: DejaVu Sans -> C059 Roman fell from 62 to 58 clean glyphs of 68 (more stalls), so it is off
-RETIME = 0.0
 
 
 def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
@@ -93,7 +86,6 @@ class Embedding:
         self._corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
         # the vertices that are not the contours' (Steiner vertices), re-embedded in a reference
         self._systems: dict[bytes, _System] = {}
-        self._timing: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
         self._steiner = np.zeros(nv, dtype=bool)
         self._steiner[mesh.contour_vertices:] = True
         self._steiner[mesh.frame] = False
@@ -114,12 +106,10 @@ class Embedding:
         frames came out underweight and knotted where the curves bulge: measured, not kept.)"""
         return (1.0 - t) * self._lam_a + t * self._lam_b
 
-    def weights(self, t: float, frame: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+    def weights(self, t: float, frame: NDArray[np.float64]) -> NDArray[np.float64]:
         """Normalised weights per directed edge at t: from ``frame``'s mean-value weights
         where every triangle around the vertex is counterclockwise in it, else interpolated."""
         lam = self.interpolated(t)
-        if frame is None:
-            return lam
         tris = self.mesh.triangles
         p0, p1, p2 = frame[tris[:, 0]], frame[tris[:, 1]], frame[tris[:, 2]]
         area = (p1[:, 0] - p0[:, 0]) * (p2[:, 1] - p0[:, 1]) - (p1[:, 1] - p0[:, 1]) * (p2[:, 0] - p0[:, 0])
@@ -137,38 +127,12 @@ class Embedding:
         return np.where(use, rigid, lam)
 
     def at(self, t: float) -> NDArray[np.float64]:
-        """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1. With ``RETIME`` above
-        0 the family of embeddings is re-timed towards contours that move evenly
-        (:meth:`timing`); it is 0 (see its note)."""
-        if t <= 0.0:
-            return self.mesh.a.copy()
-        if t >= 1.0:
-            return self.mesh.b.copy()
-        if RETIME == 0.0:
-            return self.embedding(t)
-        if self._timing is None:
-            self._timing = self.timing()
-        knots, values = self._timing
-        return self.embedding(RETIME * float(np.interp(t, knots, values)) + (1.0 - RETIME) * t)
-
-    def timing(self, samples: int = RETIME_SAMPLES) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Where the contour vertices have moved by each sampled parameter, as the share of
-        their whole motion: ``(share, parameter)``, for inverting. The convex-combination
-        family bunches its motion near the ends; taking the frame at t from the parameter
-        where the share of motion is t spreads it evenly. Every frame of the family is valid,
-        so any re-timing is."""
-        s = np.linspace(0.0, 1.0, samples + 1)
-        nv = self.mesh.contour_vertices
-        pos = [self.mesh.a[:nv]] + [self.embedding(float(x))[:nv] for x in s[1:-1]] + [self.mesh.b[:nv]]
-        step = np.array([np.hypot(*(q - p).T).sum() for p, q in zip(pos, pos[1:])])
-        if not np.isfinite(step).all() or step.sum() <= 0:
-            return s, s
-        share = np.concatenate([[0.0], np.cumsum(step) / step.sum()])
-        keep = np.concatenate([[True], np.diff(share) > 0])  # strictly rising, for np.interp
-        return share[keep], s[keep]
-
-    def embedding(self, t: float) -> NDArray[np.float64]:
-        """The embedding for the weights at parameter ``t`` (not re-timed)."""
+        """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1. (The family keeps
+        its own timing. Re-timed towards contours that move evenly — sampling where the
+        contours have moved by each parameter and inverting — it bunched its motion less at
+        the ends: halfway, 43 jumps instead of 68 on 320 icon pairs, the other figures level;
+        but DejaVu Sans -> C059 Roman fell from 62 to 58 clean glyphs of 68, more stalls.
+        Measured, not kept.)"""
         if t <= 0.0:
             return self.mesh.a.copy()
         if t >= 1.0:

@@ -77,17 +77,14 @@ class MeshPath:
     ``offsets``: where each contour's vertices start among them; ``mover``: the mesh's path."""
 
     def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding,
-                 sides: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None):
+                 sides: tuple[NDArray[np.float64], NDArray[np.float64]]):
         self.rows = rows
         self.offsets = offsets
         self.mover = mover
         # pieces whose handles stray from their chord by more than BULGE_STRAIGHT of its length on
         # either side (tight hooks the flattening left in one piece) are written straight:
         # the control points' hull bounds the curve, so the others stay near the mesh's edges
-        self._straight = np.zeros(len(rows), dtype=bool)
-        if sides is not None:
-            for side in sides:
-                self._straight |= bulge(side[rows]) > BULGE_STRAIGHT
+        self._straight = (bulge(sides[0][rows]) > BULGE_STRAIGHT) | (bulge(sides[1][rows]) > BULGE_STRAIGHT)
         nv = len(rows)
         nxt = np.arange(nv) + 1
         nxt[offsets[1:] - 1] = offsets[:-1]
@@ -272,4 +269,4 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
                    for x in (rigid.at(float(t)) for t in ts)):
             return ("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times",
                     rigid, ())
-    return "embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh, rigid), ()
+    return "embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh), ()

@@ -223,12 +223,9 @@ def _assemble(shapes: list[tuple[dict[str, Any], list[tuple[NDArray[np.float64],
     )
 
 
-def subdivided(plan: MorphPlan, counts: NDArray[np.int64],
-               *others: NDArray[np.float64]) -> tuple[MorphPlan, list[NDArray[np.float64]]]:
+def subdivided(plan: MorphPlan, counts: NDArray[np.int64]) -> MorphPlan:
     """``plan`` with segment row ``r`` split into ``counts[r]`` pieces at ``u = i/counts[r]``
-    on both sides (and in each of ``others``, arrays laid out like the plan's), the records'
-    rows renumbered: the same curves, more nodes. Returns the new plan and the new
-    ``others``."""
+    on both sides, the records' rows renumbered: the same curves, more nodes."""
     from ..geometry.bezier import subcurves
 
     counts = np.asarray(counts, dtype=np.int64)
@@ -247,9 +244,8 @@ def subdivided(plan: MorphPlan, counts: NDArray[np.int64],
     for s in plan.shapes:
         cs = tuple(replace(c, start=int(new_row[c.start]), stop=int(new_row[c.stop])) for c in s.contours)
         shapes.append(replace(s, contours=cs))
-    out = replace(plan, shapes=tuple(shapes), segments_a=split(plan.segments_a), segments_b=split(plan.segments_b),
-                  contour_offsets=_frozen(new_row[plan.contour_offsets]))
-    return out, [split(x) for x in others]
+    return replace(plan, shapes=tuple(shapes), segments_a=split(plan.segments_a), segments_b=split(plan.segments_b),
+                   contour_offsets=_frozen(new_row[plan.contour_offsets]))
 
 
 def flat_opacity(d: Drawing, s: Shape) -> Paint:

@@ -206,7 +206,7 @@ class Morph:
                     for ms in meshed_shapes:
                         s0 = int(off[shapes[ms.shape].start])
                         counts[s0:s0 + len(ms.flat.counts)] = ms.flat.counts
-                    plan = self.plan = subdivided(plan, counts)[0]
+                    plan = self.plan = subdivided(plan, counts)
                     self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
                     off = plan.contour_offsets
                     shapes = plan.shapes
