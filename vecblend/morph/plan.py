@@ -753,26 +753,24 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 return place(target, outlines, inside, m_other)
             return place(target, outlines, inside)
 
-        shrunk: dict[int, Any] = {}
-        for p, c in enumerate(ca):
-            if p in done_a:
-                continue
-            target = point(fwd, c, p, outlines_b, shrunk, 0)
-            shrunk[p] = target
-            planned.append((c.segments, _point_contour(c, target), dict(
-                kind="shrinks", closed=c.closed, pair=(p, None), cost=0.0, role=ia.roles[p],
-                early=_leaves_early(ia.roles[p], sa.paint.fill_rule), pins=_NO_PINS,
-                recipe_a=FromContour(p, rev_a[p], None), recipe_b=AtPoint(_point(target)))))
-        grown: dict[int, Any] = {}
-        for q, c in enumerate(cb):
-            if q in done_b:
-                continue
-            source = point(back, c, q, outlines_a, grown, 1)
-            grown[q] = source
-            planned.append((_point_contour(c, source), c.segments, dict(
-                kind="grows", closed=c.closed, pair=(None, q), cost=0.0, role=ib.roles[q],
-                early=_leaves_early(ib.roles[q], sb.paint.fill_rule), pins=_NO_PINS,
-                recipe_a=AtPoint(_point(source)), recipe_b=FromContour(q, rev_b[q], None))))
+        # A's leftovers shrink to a point of B's shape, B's grow from a point of A's
+        for side, (cs, done, fit, outlines, info, paint, rev) in enumerate((
+                (ca, done_a, fwd, outlines_b, ia, sa.paint, rev_a), (cb, done_b, back, outlines_a, ib, sb.paint, rev_b))):
+            placed: dict[int, Any] = {}
+            for k, c in enumerate(cs):
+                if k in done:
+                    continue
+                at = point(fit, c, k, outlines, placed, side)
+                placed[k] = at
+                own, dot = FromContour(k, rev[k], None), AtPoint(_point(at))
+                rec = dict(closed=c.closed, cost=0.0, role=info.roles[k], pins=_NO_PINS,
+                           early=_leaves_early(info.roles[k], paint.fill_rule))
+                if side == 0:
+                    planned.append((c.segments, _point_contour(c, at), dict(
+                        rec, kind="shrinks", pair=(k, None), recipe_a=own, recipe_b=dot)))
+                else:
+                    planned.append((_point_contour(c, at), c.segments, dict(
+                        rec, kind="grows", pair=(None, k), recipe_a=dot, recipe_b=own)))
         return planned
 
     rule = sa.paint.fill_rule
