@@ -79,8 +79,9 @@ def ring_knots(rings: Sequence[NDArray[np.float64]], fill_rule: str = "nonzero")
     a, b = a[rel_ab], b[rel_ab]
     if not len(a):
         return []
-    pts = shapely.intersection(shapely.linestrings(np.stack([p[a], q[a]], axis=1)),
-                               shapely.linestrings(np.stack([p[b], q[b]], axis=1)))
+    at = np.full(len(p), -1, dtype=np.intp)  # edge -> its segment in the tree
+    at[idx] = np.arange(len(idx))
+    pts = shapely.intersection(segs[at[a]], segs[at[b]])
     out = []
     for i, j, g in zip(owner[a].tolist(), owner[b].tolist(), pts):
         c = g.centroid if not g.is_empty else None
@@ -114,6 +115,10 @@ def knots(drawing: Drawing, per_segment: int = 16) -> list[Knot]:
         for i, j, pt in ring_knots(rings, shape.paint.fill_rule):
             out.append(Knot(k, (closed[i][1], closed[j][1]), pt))
     return out
+
+
+def _cross(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
+    return x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]
 
 
 def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[NDArray[np.float64]],
@@ -158,12 +163,9 @@ def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[ND
         e0, de = r0[ei] - q0[ei], (r1[ei] - q1[ei]) - (r0[ei] - q0[ei])
         w0, dw = p0[vi] - q0[ei], (p1[vi] - q1[ei]) - (p0[vi] - q0[ei])
 
-        def cross(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
-            return x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]
-
-        c0 = cross(e0, w0)
-        c1 = cross(e0, dw) + cross(de, w0)
-        c2 = cross(de, dw)
+        c0 = _cross(e0, w0)
+        c1 = _cross(e0, dw) + _cross(de, w0)
+        c2 = _cross(de, dw)
         roots = []
         flat = np.abs(c2) <= eps
         lin = flat & (np.abs(c1) > eps)
