@@ -37,6 +37,7 @@ are symmetric; a mesh's are not): the report says why.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -45,11 +46,13 @@ from .. import config
 from ..geometry.polygon import signed_area
 from ..knots import linear_contacts, relevant_pairs, ring_knots
 from ..mesh.compatible import FRAME_MARGIN, MeshError, compatible_mesh, is_point
-from ..mesh.embed import Embedding
 from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair
-from ..mesh.rigid import Rigid
 from ..mesh.simplify import simplify
 from .plan import MorphPlan
+
+if TYPE_CHECKING:  # the paths themselves need scipy's sparse solvers: loaded with the first mesh
+    from ..mesh.embed import Embedding
+    from ..mesh.rigid import Rigid
 
 __all__ = ["ShapePath", "MeshPath", "Meshed", "choose_paths", "contour_groups", "MESH_PATHS"]
 
@@ -257,6 +260,9 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
         mesh = simplify(compatible_mesh(ra, rb))
     except MeshError as e:
         return "linear", f"no mesh: {e}", None, e.contours
+    from ..mesh.embed import Embedding
+    from ..mesh.rigid import Rigid
+
     if path == "embedded":
         return "embedded", "asked for", Embedding(mesh), ()
     rigid = Rigid(mesh)
