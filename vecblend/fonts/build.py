@@ -1,34 +1,35 @@
-"""Point-compatible master fonts from two incompatible ones, and a variable font from them.
+"""Point-compatible master fonts from two that are not, and a variable font from them.
 
-The masters are subset to the same characters (fontTools' subsetter: outlines, metrics and
-names; no hinting, no layout tables, which the masters rarely share), then glyph by glyph:
+Whole fonts by default: every glyph both masters have by name (``chars`` or ``glyphs``
+take a subset, with the components it uses). Glyph by glyph (:mod:`.glyphs`) a glyph is
+kept, kept as a composite, rebuilt through the morph, or left out; one glyph's trouble
+never stops the build, and :class:`BuildReport` (with a per-glyph report file) says what
+became of each.
 
-- glyphs whose TrueType outlines are already compatible (the same contour ends and the same
-  on/off-curve flags) are kept exactly as they are;
-- the others are made compatible (:func:`~vecblend.fonts.masters.compatible_glyphs`) and
-  written back as TrueType glyphs converted together (:func:`~vecblend.fonts.pens.tt_glyphs`),
-  composites decomposed.
-
-A designspace file (fontTools' ``designspaceLib``) names the two masters on one axis, and
-fontTools' ``varLib.build`` makes the variable font. fontTools' ``varLib.interpolatable``
-then checks the two masters; its findings are returned with ours.
+Both masters are then cut to the same glyphs by fontTools' subsetter (outlines, metrics,
+names and layout; hinting dropped), the second put in the first's glyph order and its
+layout tables in the first's structure (:mod:`.otl`). A designspace (fontTools'
+``designspaceLib``) names the two masters on one axis and fontTools' ``varLib`` builds
+the variable font: TrueType masters make a TrueType (``gvar``) font, CFF masters a CFF2
+one. ``varLib.interpolatable`` then checks the variable font itself (:mod:`.check`).
 """
 
 from __future__ import annotations
 
-import functools
+import io
+import json
 import logging
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterable, Sequence
 
-from ..errors import FontError, VecblendError
+from ..errors import FontError
 from ..io import atomic_write
-from .masters import compatible_glyphs
-from .pens import glyph_drawing, load_font, tt_glyphs
+from .glyphs import Flavour, GlyphResult, components, flavour, glyph_pair, outline_signature
+from .pens import load_font, t2_charstrings
 
-__all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts", "glyph_pair"]
+__all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts"]
 
 ASCII = "".join(chr(c) for c in range(0x20, 0x7F))
 # interpolatable's findings that make masters unusable for a variable font
@@ -37,20 +38,52 @@ STRUCTURAL = ("path_count", "node_count", "node_incompatibility", "contour_order
 
 @dataclass
 class BuildReport:
-    """What :func:`compatible_fonts` wrote and found."""
+    """What :func:`compatible_fonts` wrote and found.
 
+    ``glyphs``: every glyph considered, by name, as a :class:`~vecblend.fonts.glyphs.GlyphResult`
+    (kept, composite, rebuilt or left out); ``only_a``/``only_b``: glyphs one master has
+    and the other lacks (not in the variable font); ``layout``: what became of the layout
+    tables; ``interpolatable``: ``varLib.interpolatable``'s findings on the variable font,
+    per glyph; ``varlib``: varLib's warnings while building."""
+
+    flavour: Flavour
     masters: tuple[Path, Path]
     designspace: Path
     variable: Path
-    changed: dict[str, list[str]] = field(default_factory=dict)  # glyph -> problems we fixed
-    kept: int = 0  # glyphs already compatible, kept as they were
-    interpolatable: dict[str, list[str]] = field(default_factory=dict)  # glyph -> interpolatable's findings
-    varlib: list[str] = field(default_factory=list)  # varLib's warnings while building (e.g. a glyph skipped)
+    report: Path
+    glyphs: dict[str, GlyphResult] = field(default_factory=dict)
+    only_a: list[str] = field(default_factory=list)
+    only_b: list[str] = field(default_factory=list)
+    layout: list[str] = field(default_factory=list)
+    interpolatable: dict[str, list[str]] = field(default_factory=dict)
+    varlib: list[str] = field(default_factory=list)
+
+    @property
+    def changed(self) -> dict[str, list[str]]:
+        """Rebuilt glyphs and the problems fixed in each."""
+        return {n: list(r.problems) for n, r in self.glyphs.items() if r.action == "rebuilt"}
+
+    def count(self, action: str) -> int:
+        return sum(r.action == action for r in self.glyphs.values())
+
+    @property
+    def kept(self) -> int:
+        """Glyphs kept as they were (outlines or composites)."""
+        return self.count("kept") + self.count("composite")
 
     def structural(self) -> dict[str, list[str]]:
         """interpolatable's findings that a variable font cannot carry."""
         out = {g: [p for p in ps if p in STRUCTURAL] for g, ps in self.interpolatable.items()}
         return {g: ps for g, ps in out.items() if ps}
+
+    def summary(self) -> str:
+        """One line: what was done to how many glyphs."""
+        n = len(self.glyphs)
+        dec = sum(r.decomposed and r.action == "rebuilt" for r in self.glyphs.values())
+        return (f"{n} glyphs: {self.count('kept')} kept, {self.count('composite')} composites kept, "
+                f"{self.count('rebuilt')} rebuilt ({dec} decomposed), {self.count('left out')} left out; "
+                f"{len(self.only_a)} only in the first master, {len(self.only_b)} only in the second; "
+                f"{self.flavour} outlines, hinting dropped")
 
 
 class _Collect(logging.Handler):
@@ -62,19 +95,54 @@ class _Collect(logging.Handler):
         self.messages.append(record.getMessage())
 
 
-def _subset(font: Any, chars: str) -> Any:
+def _glyph_names(fa: Any, fb: Any, chars: str | None, glyphs: Sequence[str] | None,
+                 source: str) -> tuple[list[str], list[str], list[str]]:
+    """The glyphs to build (in the first master's order), and those only one master has."""
+    order_a, in_b = fa.getGlyphOrder(), set(fb.getGlyphOrder())
+    if chars is None and glyphs is None:
+        in_a = set(order_a)
+        return ([g for g in order_a if g in in_b], [g for g in order_a if g not in in_b],
+                [g for g in fb.getGlyphOrder() if g not in in_a])
+    cmap = fa.getBestCmap()
+    wanted = {".notdef"} | {cmap[ord(c)] for c in chars or "" if ord(c) in cmap}
+    unknown = [g for g in glyphs or () if g not in fa.getGlyphOrder()]
+    if unknown:
+        raise FontError(f"no glyphs named {', '.join(unknown[:8])}", source)
+    wanted |= set(glyphs or ())
+    todo = list(wanted)
+    while todo:  # the components the wanted glyphs are built from, in either master
+        g = todo.pop()
+        for font in (fa, fb):
+            if g in font.getGlyphOrder():
+                for c in components(font, g) or ():
+                    if c[0] not in wanted:
+                        wanted.add(c[0])
+                        todo.append(c[0])
+    ordered = [g for g in order_a if g in wanted]
+    return [g for g in ordered if g in in_b], [g for g in ordered if g not in in_b], []
+
+
+def _subset(font: Any, names: Iterable[str]) -> None:
+    """Keep ``names`` (and nothing GSUB reaches from them), their outlines, metrics,
+    names and layout; drop hinting and tables that index glyphs we cannot vary."""
     from fontTools import subset
 
     opts = subset.Options()
     opts.hinting = False
-    opts.layout_features = []
+    opts.desubroutinize = True
+    opts.layout_features = ["*"]
+    opts.layout_scripts = ["*"]
+    opts.layout_closure = False
+    opts.legacy_kern = True
     opts.notdef_outline = True
     opts.glyph_names = True
     opts.name_IDs = ["*"]
     opts.name_languages = ["*"]
-    opts.drop_tables += ["GSUB", "GPOS", "GDEF", "kern", "hdmx", "VDMX", "LTSH", "BASE", "JSTF", "MATH"]
+    opts.name_legacy = True
+    # MATH's variants and assemblies would pull in glyphs; varLib does not vary it
+    opts.drop_tables += ["FFTM", "hdmx", "VDMX", "LTSH", "MATH"]
     sub = subset.Subsetter(opts)
-    sub.populate(unicodes=[ord(c) for c in chars])
+    sub.populate(glyphs=list(names))
     log = logging.getLogger("fontTools.subset")
     level = log.level
     log.setLevel(logging.ERROR)  # "FFTM NOT subset; dropped" and the like
@@ -82,43 +150,58 @@ def _subset(font: Any, chars: str) -> Any:
         sub.subset(font)
     finally:
         log.setLevel(level)
-    return font
 
 
-def _modern_os2(font: Any) -> None:
-    """varLib's MVAR reads the OS/2 fields of version 2 and later (x-height, cap height):
-    old fonts (DejaVu has version 1) get them, measured from 'x' and 'H'."""
+def _bounds(font: Any, name: str) -> tuple[float, float, float, float] | None:
+    if "glyf" in font:
+        glyf = font["glyf"]
+        g = glyf[name]
+        g.recalcBounds(glyf)
+        return (g.xMin, g.yMin, g.xMax, g.yMax) if g.numberOfContours else None
+    cs = font["CFF "].cff.topDictIndex[0].CharStrings
+    return cs[name].calcBounds(cs)
+
+
+def _metrics(font: Any) -> None:
+    """Left side bearings from the outlines as they are now, and the OS/2 fields of
+    version 2 and later that varLib's MVAR reads (old fonts, DejaVu's version 1, lack
+    x-height and cap height: measured from 'x' and 'H')."""
+    hmtx = font["hmtx"]
+    for name in font.getGlyphOrder():
+        b = _bounds(font, name)
+        hmtx[name] = (hmtx[name][0], int(b[0]) if b else 0)
     os2 = font["OS/2"] if "OS/2" in font else None
     if os2 is None or os2.version >= 2:
         return
-    glyf, cmap = font["glyf"], font.getBestCmap()
+    cmap = font.getBestCmap()
 
     def top(ch: str) -> int:
         name = cmap.get(ord(ch))
-        if name is None:
-            return 0
-        g = glyf[name]
-        g.recalcBounds(glyf)
-        return int(getattr(g, "yMax", 0))
+        b = _bounds(font, name) if name is not None else None
+        return int(b[3]) if b else 0
 
     os2.version = 4
     os2.sxHeight, os2.sCapHeight = top("x"), top("H")
     os2.usDefaultChar, os2.usBreakChar, os2.usMaxContext = 0, 32, 0
 
 
-def _same_structure(ga: Any, gb: Any) -> bool:
-    if ga.isComposite() or gb.isComposite():
-        return False
-    if ga.numberOfContours != gb.numberOfContours:
-        return False
-    if ga.numberOfContours == 0:
-        return True
-    return list(ga.endPtsOfContours) == list(gb.endPtsOfContours) and [f & 1 for f in ga.flags] == [f & 1 for f in gb.flags]
+def _put(fonts: Sequence[Any], kind: Flavour, r: GlyphResult) -> None:
+    """A rebuilt glyph into both (whole, unsubset) masters."""
+    assert r.glyphs is not None
+    if kind == "TrueType":
+        for ft, g in zip(fonts, r.glyphs):
+            ft["glyf"][r.name] = g
+        return
+    tops = [ft["CFF "].cff.topDictIndex[0] for ft in fonts]
+    olds = [t.CharStrings[r.name] for t in tops]
+    privates = [o.private for o in olds]
+    widths = [ft["hmtx"][r.name][0] - getattr(p, "nominalWidthX", 0) for ft, p in zip(fonts, privates)]
+    new = t2_charstrings(list(r.glyphs), widths, privates, [ft["CFF "].cff.GlobalSubrs for ft in fonts])
+    for t, cs in zip(tops, new):
+        t.CharStrings[r.name] = cs
 
 
 def _font_bytes(font: Any) -> bytes:
-    import io
-
     buf = io.BytesIO()
     font.save(buf)
     return buf.getvalue()
@@ -128,29 +211,15 @@ def _weight(font: Any, fallback: float) -> float:
     return float(font["OS/2"].usWeightClass) if "OS/2" in font else fallback
 
 
-def _font(path: str) -> Any:
-    """A font read once per process while the file is unchanged (a worker builds many
-    glyphs of the same masters)."""
-    st = os.stat(path)
-    return _font_at(path, st.st_mtime_ns, st.st_size)
-
-
-@functools.lru_cache(maxsize=8)
-def _font_at(path: str, _mtime: int, _size: int) -> Any:
-    return load_font(path)
-
-
-def glyph_pair(paths: tuple[str, str], name: str, same: bool, max_err: float,
-               params: dict[str, Any]) -> tuple[list[str], Any, Any] | None:
-    """One glyph of two masters made compatible: ``None`` when it already is (``same``:
-    its TrueType structures agree) and nothing needs changing; else the problems fixed and
-    the two new TrueType glyphs. Runs anywhere the font files are (a pool's worker)."""
-    da, db = glyph_drawing(_font(paths[0]), name), glyph_drawing(_font(paths[1]), name)
-    cg = compatible_glyphs(da, db, **params)
-    if not cg.problems and same:
-        return None
-    na, nb = tt_glyphs([cg.a, cg.b], max_err=max_err)
-    return [p["type"] for p in cg.problems] or ["components"], na, nb
+def _glyph_work(paths: tuple[str, str], fonts: Sequence[Any], names: Sequence[str], kind: Flavour, max_err: float,
+                params: dict[str, Any], executor: Any, progress: Callable[[Sequence[str]], Any] | None
+                ) -> dict[str, GlyphResult]:
+    same = [outline_signature(fonts[0], n) == outline_signature(fonts[1], n) != ("composite",) for n in names]
+    n = len(names)
+    args = ([paths] * n, names, same, [kind] * n, [max_err] * n, [params] * n)
+    results = map(glyph_pair, *args) if executor is None else executor.map(glyph_pair, *args)
+    wrapped = progress(names) if progress else names
+    return {name: r for name, r in zip(wrapped, results)}
 
 
 def compatible_fonts(
@@ -158,7 +227,8 @@ def compatible_fonts(
     font_b: Any,
     out_dir: str | os.PathLike[str],
     *,
-    chars: str = ASCII,
+    chars: str | None = None,
+    glyphs: Sequence[str] | None = None,
     axis: str = "wght",
     values: tuple[float, float] | None = None,
     max_err: float = 1.0,
@@ -166,95 +236,120 @@ def compatible_fonts(
     executor: Any = None,
     **params: Any,
 ) -> BuildReport:
-    """Write two point-compatible master fonts, a designspace and a variable font.
+    """Write two point-compatible master fonts, a designspace, a variable font and a
+    per-glyph report (JSON lines) into ``out_dir``.
 
-    ``font_a`` is the default master. ``values`` are the masters' positions on ``axis``
-    (default: their OS/2 weight classes). ``progress`` wraps the glyph list (e.g. ``tqdm``).
-    ``executor``: a ``concurrent.futures.Executor`` (a process pool, or a Dask client's
-    ``get_executor()``) the glyphs are made compatible on, each with :func:`glyph_pair`
-    (the font files must be readable there under the same paths); the fonts written are the
-    same. ``params`` go to the morph. Returns a :class:`BuildReport`."""
-    from fontTools.designspaceLib import AxisDescriptor, DesignSpaceDocument, SourceDescriptor
-    from fontTools.varLib import build as varlib_build
-    from fontTools.varLib import interpolatable
+    ``font_a`` is the default master; both are paths (TrueType or CFF, not mixed).
+    ``chars``/``glyphs``: build only these characters / glyph names (and the components
+    they use); default, every glyph both masters have. ``values`` are the masters'
+    positions on ``axis`` (default: their OS/2 weight classes). ``progress`` wraps the
+    glyph list (e.g. ``tqdm``). ``executor``: a ``concurrent.futures.Executor`` (a process
+    pool, or a Dask client's ``get_executor()``) the glyphs are made compatible on, each
+    with :func:`~vecblend.fonts.glyphs.glyph_pair` (the font files must be readable there
+    under the same paths); the fonts written are the same. ``params`` go to the morph."""
+    from fontTools.ttLib.reorderGlyphs import reorderGlyphs
 
-    paths = []
-    fonts = []
-    for f in (font_a, font_b):
-        src = os.fspath(f)
-        ft = load_font(src)
-        if "glyf" not in ft:
-            raise FontError("compatible_fonts writes TrueType masters; this font has no glyf table", src)
-        paths.append(src)
-        fonts.append(_subset(ft, chars))
-    fa, fb = fonts
-    order = fa.getGlyphOrder()
-    missing = [g for g in order if g not in fb.getGlyphOrder()]
-    if missing:
-        raise FontError(f"the second master has no glyphs named {', '.join(missing[:8])}", paths[1])
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    report_changed: dict[str, list[str]] = {}
-    kept = 0
-    glyf_a, glyf_b = fa["glyf"], fb["glyf"]
-    # drawn from the unsubset fonts (drawing needs every component)
-    pair = (os.path.abspath(paths[0]), os.path.abspath(paths[1]))
-    same = [_same_structure(glyf_a[name], glyf_b[name]) for name in order]
-    if executor is None:
-        results: Any = map(glyph_pair, [pair] * len(order), order, same, [max_err] * len(order), [params] * len(order))
-    else:
-        results = executor.map(glyph_pair, [pair] * len(order), order, same, [max_err] * len(order),
-                               [params] * len(order))
-    names = iter(progress(order) if progress else order)
-    try:
-        for name, result in zip(names, results):
-            if result is None:
-                kept += 1  # compatible already, start points and contour order included
-                continue
-            problems, na, nb = result
-            glyf_a[name], glyf_b[name] = na, nb
-            report_changed[name] = problems
-    except VecblendError as e:
-        raise FontError(f"glyph {name!r}: {e}", paths[0]) from None
-    for ft in fonts:
-        _modern_os2(ft)
-        glyf, hmtx = ft["glyf"], ft["hmtx"]
-        for name in order:
-            g = glyf[name]
-            g.recalcBounds(glyf)
-            adv = hmtx[name][0]
-            hmtx[name] = (adv, getattr(g, "xMin", 0) if g.numberOfContours else 0)
-    stems = [Path(p).stem for p in paths]
-    master_paths = (out / f"{stems[0]}-compatible.ttf", out / f"{stems[1]}-compatible.ttf")
-    for ft, p in zip(fonts, master_paths):
-        atomic_write(p, _font_bytes(ft))
-    va, vb = values if values is not None else (_weight(fa, 400.0), _weight(fb, 700.0))
+    from .check import interpolatable_findings
+    from .otl import align_layout
+
+    paths = (os.path.abspath(os.fspath(font_a)), os.path.abspath(os.fspath(font_b)))
+    fonts = [load_font(p) for p in paths]
+    kinds = [flavour(f) for f in fonts]
+    if kinds[0] != kinds[1]:
+        raise FontError(f"the masters' outlines differ in kind ({kinds[0]} and {kinds[1]}); "
+                        "convert one first (e.g. fontTools' otf2ttf)", paths[1])
+    kind = kinds[0]
+    va, vb = values if values is not None else (_weight(fonts[0], 400.0), _weight(fonts[1], 700.0))
     if va == vb:
         raise FontError(f"both masters sit at {axis}={va}; give values=(a, b)", paths[1])
+    names, only_a, only_b = _glyph_names(fonts[0], fonts[1], chars, glyphs, paths[0])
+    known = set(names)
+    comps = {n: components(fonts[0], n) for n in names}
+    composite = {n for n in names if comps[n] is not None and comps[n] == components(fonts[1], n)}
+    results = _glyph_work(paths, fonts, [n for n in names if n not in composite], kind, max_err, params,
+                          executor, progress)
+    while True:  # a composite is kept only while all its components are
+        left = {n for n, r in results.items() if r.action == "left out"}
+        broken = sorted(n for n in composite if any(c[0] in left or c[0] not in known for c in comps[n] or ()))
+        if not broken:
+            break
+        composite -= set(broken)
+        results.update(_glyph_work(paths, fonts, broken, kind, max_err, params, None, None))
+    results.update({n: GlyphResult(n, "composite") for n in composite})
+    for r in results.values():
+        if r.action == "rebuilt":
+            _put(fonts, kind, r)
+    final = [n for n in names if results[n].action != "left out"]
+    dropped = [t for t in ("MATH",) if any(t in ft for ft in fonts)]
+    for ft in fonts:
+        _subset(ft, final)
+    sets = [set(ft.getGlyphOrder()) for ft in fonts]
+    if sets[0] != sets[1]:  # the subsetter's closure reached a glyph one master lacks
+        extra = sorted(sets[0] ^ sets[1])
+        raise FontError(f"the masters' glyphs differ after subsetting ({', '.join(extra[:8])})", paths[0])
+    reorderGlyphs(fonts[1], fonts[0].getGlyphOrder())
+    layout = align_layout(fonts[0], fonts[1]) + [f"{t}: left out (varLib does not vary it)" for t in dropped]
+    for ft in fonts:
+        _metrics(ft)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    stems = [Path(p).stem for p in paths]
+    ext = ".ttf" if kind == "TrueType" else ".otf"
+    master_paths = (out / f"{stems[0]}-compatible{ext}", out / f"{stems[1]}-compatible{ext}")
+    for ft, p in zip(fonts, master_paths):
+        atomic_write(p, _font_bytes(ft))
+    ds_path = out / f"{stems[0]}-{stems[1]}.designspace"
+    _designspace(ds_path, master_paths, axis, (va, vb))
+    vf_path = out / f"{stems[0]}-{stems[1]}-VF{ext}"
+    warnings = _build_variable(ds_path, vf_path)
+    found = interpolatable_findings(vf_path)
+    report_path = out / f"{stems[0]}-{stems[1]}-glyphs.jsonl"
+    report = BuildReport(kind, master_paths, ds_path, vf_path, report_path, {n: results[n] for n in names},
+                         only_a, only_b, layout, found, warnings)
+    _write_report(report)
+    return report
+
+
+def _designspace(path: Path, masters: Sequence[Path], axis: str, values: tuple[float, float]) -> None:
+    from fontTools.designspaceLib import AxisDescriptor, DesignSpaceDocument, SourceDescriptor
+
     doc = DesignSpaceDocument()
     ax = AxisDescriptor()
     ax.tag, ax.name = axis, {"wght": "Weight", "wdth": "Width"}.get(axis, axis)
-    ax.minimum, ax.default, ax.maximum = min(va, vb), va, max(va, vb)
+    ax.minimum, ax.default, ax.maximum = min(values), values[0], max(values)
     doc.addAxis(ax)
-    for p, v in zip(master_paths, (va, vb)):
+    for p, v in zip(masters, values):
         s = SourceDescriptor()
         s.path, s.filename = str(p.resolve()), p.name
         s.location = {ax.name: v}
         doc.addSource(s)
-    ds_path = out / f"{stems[0]}-{stems[1]}.designspace"
-    doc.write(str(ds_path))
+    doc.write(str(path))
+
+
+def _build_variable(ds_path: Path, vf_path: Path) -> list[str]:
+    """fontTools' varLib on the designspace; its warnings (e.g. a glyph skipped)."""
+    from fontTools.varLib import build as varlib_build
+
     warnings = _Collect()
     varlib_log = logging.getLogger("fontTools.varLib")
     varlib_log.addHandler(warnings)
     try:
         vf, _model, _masters = varlib_build(str(ds_path))
     except Exception as e:  # varLib raises many kinds (VarLibError, KeyError, ...)
-        raise FontError(f"fontTools' varLib could not build the variable font ({e})", str(ds_path)) from None
+        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise FontError(f"fontTools' varLib could not build the variable font ({first})", str(ds_path)) from None
     finally:
         varlib_log.removeHandler(warnings)
-    vf_path = out / f"{stems[0]}-{stems[1]}-VF.ttf"
     atomic_write(vf_path, _font_bytes(vf))
-    sets = [load_font(p).getGlyphSet() for p in master_paths]
-    found = interpolatable.test(sets, glyphs=order, names=[p.name for p in master_paths])
-    interp = {g: sorted({p["type"] for p in ps}) for g, ps in found.items() if ps}
-    return BuildReport(master_paths, ds_path, vf_path, report_changed, kept, interp, warnings.messages)
+    return warnings.messages
+
+
+def _write_report(report: BuildReport) -> None:
+    lines = []
+    for name, r in report.glyphs.items():
+        lines.append(json.dumps({"glyph": name, "action": r.action, "problems": list(r.problems),
+                                 "decomposed": r.decomposed, "interpolatable": report.interpolatable.get(name, [])}))
+    lines += [json.dumps({"glyph": g, "action": "left out", "problems": [f"only in {which} master"]})
+              for which, gs in (("the first", report.only_a), ("the second", report.only_b)) for g in gs]
+    lines += [json.dumps({"layout": note}) for note in report.layout]
+    atomic_write(report.report, ("\n".join(lines) + "\n").encode())

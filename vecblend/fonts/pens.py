@@ -11,7 +11,8 @@ viewBox spans the font's descender to ascender and the glyph's advance. Drawing 
 - :func:`glyph_drawing` loads one glyph of a TTF/OTF, or of a variable font at a location.
 - :func:`draw` replays a drawing into any fontTools pen (``SVGPathPen``, ``T2CharStringPen``,
   a ``Cu2QuPen`` around a ``TTGlyphPen``, ...); :func:`tt_glyphs` converts compatible
-  masters to TrueType glyphs together, so that their quadratic splines stay compatible.
+  masters to TrueType glyphs together, so that their quadratic splines stay compatible;
+  :func:`t2_charstrings` writes them as CFF charstrings with the same operators in each.
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ __all__ = [
     "glyph_name",
     "load_font",
     "point_compatible",
+    "t2_charstrings",
     "tt_glyphs",
 ]
 
@@ -293,4 +295,34 @@ def tt_glyphs(masters: Sequence[Drawing], *, max_err: float = 1.0) -> list[Any]:
         g.program = ttProgram.Program()
         g.program.fromBytecode(b"")
         out.append(g)
+    return out
+
+
+def t2_charstrings(masters: Sequence[Drawing], widths: Sequence[float | None], privates: Sequence[Any],
+                   global_subrs: Sequence[Any]) -> list[Any]:
+    """CFF charstrings (``T2CharString``) for point-compatible masters: a segment is a
+    line in all of them only when it is straight in all (``rlineto``), else a curve in all
+    (``rrcurveto``), so that varLib can merge them into one CFF2 charstring. ``widths``
+    are the charstrings' encoded widths (the advance less the private dict's
+    ``nominalWidthX``; ``None`` leaves the width out); ``privates`` and ``global_subrs``
+    are each master's. Coordinates are rounded to whole units; no hints.
+
+    >>> from vecblend import Contour, Shape, Drawing
+    >>> tri = lambda s: Drawing((Shape((Contour.polygon([(0, 0), (s, 0), (0, -s)]),)),))
+    >>> [cs.program for cs in t2_charstrings([tri(10), tri(20)], [None, None], [None, None], [[], []])]
+    [[0, 'hmoveto', 10, 'hlineto', -10, 10, 'rlineto', 'endchar'], [0, 'hmoveto', 20, 'hlineto', -20, 20, 'rlineto', 'endchar']]
+    """
+    from fontTools.pens.t2CharStringPen import T2CharStringPen
+
+    _require_compatible(masters, "t2_charstrings")
+    per_master = [_contours(d) for d in masters]
+    lines = [[all(_is_line(c.segments[i]) for c in cs) for i in range(len(cs[0]))] for cs in zip(*per_master)]
+    out = []
+    for contours, width, private, subrs in zip(per_master, widths, privates, global_subrs):
+        pen = T2CharStringPen(width, None)
+        for c, ls in zip(contours, lines):
+            _draw_contour(c.segments, c.closed, ls, pen)
+        # specialised operators (hlineto, vvcurveto...) may differ between masters: varLib
+        # merges outlines through a pen, where they are the same lines and curves
+        out.append(pen.getCharString(private=private, globalSubrs=subrs))
     return out

@@ -1,0 +1,90 @@
+"""fontTools' own checks of a built variable font.
+
+- :func:`interpolatable_findings`: ``fonttools varLib.interpolatable`` run on the variable
+  font itself (its masters read back from ``gvar``/``CFF2``), every kind of finding;
+- :func:`instance_deviation`: fontTools' instancer at each master's location against that
+  master, point for point, in font units;
+- :func:`ttx_round_trip`: the font written as TTX (XML), read back and compiled again.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import logging
+import os
+from typing import Any, Mapping, Sequence
+
+__all__ = ["instance_deviation", "interpolatable_findings", "ttx_round_trip"]
+
+
+def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) -> dict[str, list[str]]:
+    """``varLib.interpolatable`` on the variable font, as its command line runs it: per
+    glyph with a finding, the kinds found (``kink``, ``underweight``, ``wrong_start_point``,
+    ...)."""
+    from fontTools.varLib import interpolatable
+
+    out = io.StringIO()  # not --output: interpolatable leaves that file open
+    log = logging.getLogger("fontTools")
+    level = log.level
+    try:
+        with contextlib.redirect_stdout(out):
+            interpolatable.main([os.fspath(variable), "--json", "--jobs", str(jobs)])
+    finally:
+        log.setLevel(level)
+    text = out.getvalue().strip()
+    found = json.loads(text) if text else {}
+    return {g: sorted({p["type"] for p in ps}) for g, ps in found.items() if ps}
+
+
+def _points(glyphset: Any, name: str) -> list[tuple[float, float]]:
+    from fontTools.pens.recordingPen import DecomposingRecordingPen
+
+    pen = DecomposingRecordingPen(glyphset)
+    glyphset[name].draw(pen)
+    return [tuple(p) for _op, args in pen.value for p in args]
+
+
+def instance_deviation(variable: Any, masters: Sequence[Any], locations: Sequence[Mapping[str, float]],
+                       glyphs: Sequence[str] | None = None) -> tuple[float, str]:
+    """The largest distance (font units, per coordinate) between a point of fontTools'
+    instance at each master's location and the same point of that master, and the glyph
+    where it is (``""`` when none differs); a glyph whose points differ in number counts as
+    infinitely far. ``variable`` and ``masters`` are ``TTFont`` objects or paths."""
+    from fontTools.ttLib import TTFont
+    from fontTools.varLib import instancer
+
+    def font(f: Any) -> Any:
+        return f if isinstance(f, TTFont) else TTFont(os.fspath(f))
+
+    worst, where = 0.0, ""
+    for master, loc in zip(masters, locations):
+        inst = instancer.instantiateVariableFont(font(variable), dict(loc))
+        gi, gm = inst.getGlyphSet(), font(master).getGlyphSet()
+        for name in glyphs or font(master).getGlyphOrder():
+            pi, pm = _points(gi, name), _points(gm, name)
+            if len(pi) != len(pm):
+                return float("inf"), name
+            d = max((max(abs(a[0] - b[0]), abs(a[1] - b[1])) for a, b in zip(pi, pm)), default=0.0)
+            if gi[name].width != gm[name].width:
+                d = max(d, abs(gi[name].width - gm[name].width))
+            if d > worst:
+                worst, where = d, name
+    return worst, where
+
+
+def ttx_round_trip(font: Any) -> Any:
+    """The font (a ``TTFont`` or path) written as TTX, read back and compiled again (a
+    ``TTFont``); fontTools raises where a table does not survive."""
+    from fontTools.ttLib import TTFont
+
+    ft = font if isinstance(font, TTFont) else TTFont(os.fspath(font))
+    xml = io.StringIO()
+    ft.saveXML(xml)
+    back = TTFont()
+    back.importXML(io.StringIO(xml.getvalue()))
+    buf = io.BytesIO()
+    back.save(buf)
+    buf.seek(0)
+    return TTFont(buf)

@@ -1,0 +1,136 @@
+"""One glyph of two masters: what it needs to become compatible, and the work itself.
+
+A glyph is
+
+- **kept** when its outlines are compatible already (TrueType: the same contour ends and
+  on/off-curve flags; CFF: the same moves, lines and curves) and the morph finds nothing
+  to change (no contour turned, reordered or started elsewhere);
+- kept as a **composite** when both masters build it from the same components with the
+  same transforms (TrueType): only the components' offsets vary, and the components are
+  made compatible once, as glyphs of their own;
+- **rebuilt** otherwise: drawn (composites decomposed), made compatible by the morph
+  (:func:`~vecblend.fonts.masters.compatible_glyphs`) and written back as TrueType glyphs
+  (:func:`~vecblend.fonts.pens.tt_glyphs`) or CFF charstrings
+  (:func:`~vecblend.fonts.pens.t2_charstrings`);
+- **left out** when one master lacks it, or the morph cannot make it compatible.
+
+:func:`glyph_pair` does one glyph's work where the font files are (a pool's or a Dask
+worker's process) and never raises for the glyph itself: a failure comes back as a
+:class:`GlyphResult` saying why.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+from dataclasses import dataclass
+from typing import Any, Literal
+
+from ..errors import FontError, VecblendError
+from .masters import compatible_glyphs
+from .pens import glyph_drawing, load_font, tt_glyphs
+
+__all__ = ["Action", "Flavour", "GlyphResult", "components", "flavour", "glyph_pair", "outline_signature"]
+
+Action = Literal["kept", "composite", "rebuilt", "left out"]
+Flavour = Literal["TrueType", "CFF"]
+
+# component flags that change where a component lands (the rest: metrics, overlap hints)
+_PLACEMENT_FLAGS = 0x0002 | 0x0004 | 0x0800 | 0x1000  # ARGS_ARE_XY_VALUES, ROUND_XY_TO_GRID, (UN)SCALED_COMPONENT_OFFSET
+
+
+@dataclass(frozen=True)
+class GlyphResult:
+    """What became of one glyph: ``action``, the problems fixed in ``varLib.interpolatable``'s
+    words (``path_count``, ``node_count``, ``contour_order``, ...; ``components`` when a
+    composite was decomposed) or, when left out, why; ``decomposed``: a composite in either
+    master now drawn as outlines."""
+
+    name: str
+    action: Action
+    problems: tuple[str, ...] = ()
+    decomposed: bool = False
+    glyphs: tuple[Any, Any] | None = None  # the two new glyphs (TrueType) or drawings (CFF), when rebuilt
+
+
+def flavour(font: Any) -> Flavour:
+    """``"TrueType"`` (a ``glyf`` table) or ``"CFF"`` (a ``CFF`` table); a CFF2 or
+    bitmap-only font is refused."""
+    if "glyf" in font:
+        return "TrueType"
+    if "CFF " in font:
+        return "CFF"
+    what = "a CFF2 (variable) font" if "CFF2" in font else "a font without outlines (no glyf or CFF table)"
+    raise FontError(f"cannot use {what} as a master", str(getattr(font, "vecblend_source", "<font>")))
+
+
+def components(font: Any, name: str) -> tuple[tuple[str, Any, int], ...] | None:
+    """A TrueType composite's components as (glyph, 2×2 transform or ``None``, placement
+    flags), in order; ``None`` for a simple glyph, an empty one or a CFF glyph."""
+    if "glyf" not in font:
+        return None
+    g = font["glyf"][name]
+    if not g.isComposite():
+        return None
+    out = []
+    for c in g.components:
+        t = getattr(c, "transform", None)
+        out.append((c.glyphName, None if t is None else tuple(map(tuple, t)), c.flags & _PLACEMENT_FLAGS))
+    return tuple(out)
+
+
+def outline_signature(font: Any, name: str) -> tuple[Any, ...]:
+    """What must agree for a glyph's outlines to interpolate point for point as they are:
+    TrueType, the contour ends and on/off-curve flags; CFF, the sequence of pen operations
+    and their point counts. Composites have none (``("composite",)``)."""
+    if "glyf" in font:
+        g = font["glyf"][name]
+        if g.isComposite():
+            return ("composite",)
+        if g.numberOfContours <= 0:
+            return ()
+        return tuple(g.endPtsOfContours), bytes(f & 1 for f in g.flags)
+    from fontTools.pens.recordingPen import RecordingPen
+
+    pen = RecordingPen()
+    font.getGlyphSet()[name].draw(pen)
+    return tuple((op, len(args)) for op, args in pen.value)
+
+
+def _font(path: str) -> Any:
+    """A font read once per process while the file is unchanged (a worker builds many
+    glyphs of the same masters)."""
+    st = os.stat(path)
+    return _font_at(path, st.st_mtime_ns, st.st_size)
+
+
+@functools.lru_cache(maxsize=8)
+def _font_at(path: str, _mtime: int, _size: int) -> Any:
+    return load_font(path)
+
+
+def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max_err: float,
+               params: dict[str, Any]) -> GlyphResult:
+    """One glyph of two masters made compatible: kept when it already is (``same``: its
+    outline signatures agree) and the morph changes nothing; else rebuilt, its two new
+    glyphs (TrueType ``Glyph`` objects, or compatible drawings for CFF) in ``glyphs``; or
+    left out, with the reason. Runs anywhere the font files are."""
+    fa, fb = _font(paths[0]), _font(paths[1])
+    decomposed = components(fa, name) is not None or components(fb, name) is not None
+    try:
+        da, db = glyph_drawing(fa, name), glyph_drawing(fb, name)
+        cg = compatible_glyphs(da, db, **params)
+        problems = tuple(dict.fromkeys(p["type"] for p in cg.problems))
+        if not problems and same:
+            return GlyphResult(name, "kept")
+        if decomposed:
+            problems += ("components",)
+        if kind == "TrueType":
+            ga, gb = tt_glyphs([cg.a, cg.b], max_err=max_err)
+            pair: tuple[Any, Any] = (ga, gb)
+        else:
+            pair = (cg.a, cg.b)
+    except VecblendError as e:
+        return GlyphResult(name, "left out", (str(e).splitlines()[0],), decomposed)
+    # a glyph whose flags differ (a curve straight in one master) needs no other change
+    return GlyphResult(name, "rebuilt", problems or ("node_incompatibility",), decomposed, pair)
