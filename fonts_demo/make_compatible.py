@@ -6,12 +6,16 @@ example (fontmake refuses this pair: "Compatibility check failed"):
   python fonts_demo/make_compatible.py /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf \\
       /usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf -o out/
 
-Writes OUT/<A>-compatible.ttf, OUT/<B>-compatible.ttf, OUT/<A>-<B>.designspace and
-OUT/<A>-<B>-VF.ttf (fontTools' varLib), then checks the masters with fontTools'
-varLib.interpolatable and prints what it finds. Glyphs already compatible are kept as
-they are; the others are rebuilt through vecblend's correspondence. Hinting and layout
-tables (GSUB/GPOS/kern) are left out. Exit status 1 when interpolatable still finds a
-structural problem or varLib warns (e.g. skips a glyph).
+Every glyph both masters have by name (--chars / --glyphs to subset). Writes
+OUT/<A>-compatible.ttf and OUT/<B>-compatible.ttf (.otf for CFF masters),
+OUT/<A>-<B>.designspace, OUT/<A>-<B>-VF.ttf (fontTools' varLib; CFF masters give a CFF2
+.otf) and OUT/<A>-<B>-glyphs.jsonl (what became of each glyph), then checks the variable
+font with fontTools' varLib.interpolatable and prints a summary. Glyphs already compatible
+are kept as they are, composites with the same components stay composites, the others are
+rebuilt through vecblend's correspondence; a glyph that cannot be made compatible is left
+out and reported. Layout (GDEF, GSUB, GPOS) is carried, GPOS varying between the masters;
+hinting is dropped. Exit status 1 when interpolatable finds a structural problem in the
+variable font or varLib warns (e.g. skips a glyph); other findings are listed.
 """
 
 from __future__ import annotations
@@ -24,13 +28,12 @@ from _common import run
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from vecblend.fonts.build import ASCII
-
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("font_a", metavar="FONT_A", help="the default master (TrueType)")
-    p.add_argument("font_b", metavar="FONT_B", help="the other master (TrueType)")
+    p.add_argument("font_a", metavar="FONT_A", help="the default master (TrueType or CFF)")
+    p.add_argument("font_b", metavar="FONT_B", help="the other master (the same kind)")
     p.add_argument("-o", "--output", required=True, metavar="OUT_DIR", help="folder for the fonts (made if missing)")
-    p.add_argument("--chars", default=ASCII, help="characters to keep (default: printable ASCII)")
+    p.add_argument("--chars", help="only these characters (and the components they use; default: every glyph)")
+    p.add_argument("--glyphs", nargs="+", metavar="NAME", help="only these glyph names (with --chars: these too)")
     p.add_argument("--axis", default="wght", help="axis tag (default: %(default)s)")
     p.add_argument("--values", nargs=2, type=float, metavar=("A", "B"),
                    help="the masters' places on the axis (default: their OS/2 weight classes)")
@@ -46,7 +49,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     from vecblend.fonts.build import compatible_fonts
 
     def build(executor=None):
-        return compatible_fonts(args.font_a, args.font_b, args.output, chars=args.chars, axis=args.axis,
+        return compatible_fonts(args.font_a, args.font_b, args.output, chars=args.chars, glyphs=args.glyphs, axis=args.axis,
                                 values=tuple(args.values) if args.values else None, max_err=args.max_err,
                                 method=args.method, executor=executor,
                                 progress=lambda names: tqdm(names, desc="glyphs", unit="glyph", leave=False, disable=None))
@@ -58,15 +61,20 @@ def main(argv: Sequence[str] | None = None) -> int:
             r = build(client.get_executor())
     else:
         r = build()
-    print(f"{len(r.changed)} glyphs made compatible, {r.kept} kept as they were")
-    for name, probs in sorted(r.changed.items()):
-        print(f"  {name}: {', '.join(sorted(set(probs)))}")
-    for path in (*r.masters, r.designspace, r.variable):
+    print(r.summary())
+    for name, g in r.glyphs.items():
+        if g.action == "left out":
+            print(f"  left out {name}: {'; '.join(g.problems)}")
+    for note in r.layout:
+        print(f"layout: {note}")
+    for path in (*r.masters, r.designspace, r.variable, r.report):
         print(f"wrote {path}")
     structural = r.structural()
     other = {g: ps for g, ps in r.interpolatable.items() if g not in structural}
-    print(f"interpolatable: {len(structural)} glyphs with structural problems, {len(other)} with others"
-          + "".join(f"\n  {g}: {', '.join(ps)}" for g, ps in sorted(r.interpolatable.items())))
+    shown = sorted(r.interpolatable.items())
+    print(f"interpolatable on the variable font: {len(structural)} glyphs with structural problems, "
+          f"{len(other)} with others" + "".join(f"\n  {g}: {', '.join(ps)}" for g, ps in shown[:40])
+          + (f"\n  ... ({len(shown) - 40} more in {r.report})" if len(shown) > 40 else ""))
     for w in r.varlib:
         print(f"varLib: {w}")
     return 1 if structural or r.varlib else 0

@@ -319,7 +319,7 @@ def test_make_compatible_and_multi_axis_scripts(tmp_path) -> None:
     run = _script("_common").run
     mc = _script("make_compatible")
     assert run(mc.main, [str(SANS), str(BOLD), "-o", str(tmp_path / "out"), "--chars", SUBSET_CHARS]) == 0
-    assert sorted(p.suffix for p in (tmp_path / "out").iterdir()) == [".designspace", ".ttf", ".ttf", ".ttf"]
+    assert sorted(p.suffix for p in (tmp_path / "out").iterdir()) == [".designspace", ".jsonl", ".ttf", ".ttf", ".ttf"]
     ma = _script("multi_axis")
     out = tmp_path / "grid.png"
     args = ["--regular", str(SANS), "--bold", str(BOLD), "--condensed", str(SANS), "--condensed-bold", str(BOLD),
