@@ -112,13 +112,18 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
     Contours pair, turn and start as :func:`vecblend.morph` decides (already compatible
     contour pairs are kept point for point); a contour without a partner becomes a
     contour collapsed to a point in the other master (where it grows from or shrinks to).
-    ``params`` go to :func:`vecblend.morph`."""
+    Where segments are cut, the cuts fall so that nodes smooth in both masters stay
+    smooth in between (:func:`~vecblend.fonts.smooth.keep_smooth`). ``params`` go to
+    :func:`vecblend.morph`."""
     from ..morph.sample import morph
+
+    from .smooth import keep_smooth
 
     params.setdefault("path", "linear")  # a variable font blends in straight lines
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
-    return CompatibleGlyphs(a.replace(shapes=sa), b.replace(shapes=sb), _problems(a, b, m))
+    ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b)
+    return CompatibleGlyphs(ca, cb, _problems(a, b, m))
 
 
 def _already_compatible(a: Drawing, b: Drawing) -> bool:

@@ -310,7 +310,7 @@ def t2_charstrings(masters: Sequence[Drawing], widths: Sequence[float | None], p
     >>> from vecblend import Contour, Shape, Drawing
     >>> tri = lambda s: Drawing((Shape((Contour.polygon([(0, 0), (s, 0), (0, -s)]),)),))
     >>> [cs.program for cs in t2_charstrings([tri(10), tri(20)], [None, None], [None, None], [[], []])]
-    [[0, 'hmoveto', 10, 'hlineto', -10, 10, 'rlineto', 'endchar'], [0, 'hmoveto', 20, 'hlineto', -20, 20, 'rlineto', 'endchar']]
+    [[0, 0, 'rmoveto', 10, 0, 'rlineto', -10, 10, 'rlineto', 'endchar'], [0, 0, 'rmoveto', 20, 0, 'rlineto', -20, 20, 'rlineto', 'endchar']]
     """
     from fontTools.pens.t2CharStringPen import T2CharStringPen
 
@@ -322,7 +322,7 @@ def t2_charstrings(masters: Sequence[Drawing], widths: Sequence[float | None], p
         pen = T2CharStringPen(width, None)
         for c, ls in zip(contours, lines):
             _draw_contour(c.segments, c.closed, ls, pen)
-        # specialised operators (hlineto, vvcurveto...) may differ between masters: varLib
-        # merges outlines through a pen, where they are the same lines and curves
-        out.append(pen.getCharString(private=private, globalSubrs=subrs))
+        # not specialised: the specialiser turns a curve that rounding made degenerate into
+        # a line in one master and not the other (varLib re-specialises the merged CFF2)
+        out.append(pen.getCharString(private=private, globalSubrs=subrs, optimize=False))
     return out
