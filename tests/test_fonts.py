@@ -17,7 +17,7 @@ from fontTools.pens.ttGlyphPen import TTGlyphPen
 from fontTools.ttLib import TTFont
 from fontTools.varLib import instancer, interpolatable
 
-from vecblend import Contour, Drawing, IncompatibleError, Shape, morph, parse_svg, render_array
+from vecblend import Contour, Drawing, IncompatibleError, Shape, parse_svg, render_array
 from vecblend.errors import FontError
 from vecblend.fonts import (
     blend_masters,
@@ -245,7 +245,10 @@ def test_variable_font_instances_match_our_blend(built, t: float) -> None:
     fa, fb = TTFont(SANS), TTFont(BOLD)
     inst = instancer.instantiateVariableFont(TTFont(built.variable), {"wght": 400 + t * 300})
     for char in SUBSET_CHARS:
-        want = morph(glyph_drawing(fa, char), glyph_drawing(fb, char)).at(t)
+        # the blend of the compatible masters: the morph's correspondence, its cuts moved
+        # along the outlines where that keeps smooth nodes smooth
+        cg = compatible_glyphs(glyph_drawing(fa, char), glyph_drawing(fb, char))
+        want = blend_masters([cg.a, cg.b], [{}, {"wght": 1}], {"wght": t})
         got = glyph_drawing(inst, char)
         # quadratic conversion within 1 unit, coordinates rounded to whole units
         assert hausdorff(got, want) <= 1.5, char

@@ -26,7 +26,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 from ..errors import FontError
 from ..io import atomic_write
-from .glyphs import Flavour, GlyphResult, components, flavour, glyph_pair, outline_signature
+from .glyphs import Flavour, GlyphResult, align_components, components, flavour, glyph_pair, outline_signature
 from .pens import load_font, t2_charstrings
 
 __all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts"]
@@ -264,8 +264,8 @@ def compatible_fonts(
         raise FontError(f"both masters sit at {axis}={va}; give values=(a, b)", paths[1])
     names, only_a, only_b = _glyph_names(fonts[0], fonts[1], chars, glyphs, paths[0])
     known = set(names)
+    composite = {n for n in names if align_components(fonts[0], fonts[1], n)}
     comps = {n: components(fonts[0], n) for n in names}
-    composite = {n for n in names if comps[n] is not None and comps[n] == components(fonts[1], n)}
     results = _glyph_work(paths, fonts, [n for n in names if n not in composite], kind, max_err, params,
                           executor, progress)
     while True:  # a composite is kept only while all its components are

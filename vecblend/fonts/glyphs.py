@@ -30,7 +30,8 @@ from ..errors import FontError, VecblendError
 from .masters import compatible_glyphs
 from .pens import glyph_drawing, load_font, tt_glyphs
 
-__all__ = ["Action", "Flavour", "GlyphResult", "components", "flavour", "glyph_pair", "outline_signature"]
+__all__ = ["Action", "Flavour", "GlyphResult", "align_components", "components", "flavour", "glyph_pair",
+           "outline_signature"]
 
 Action = Literal["kept", "composite", "rebuilt", "left out"]
 Flavour = Literal["TrueType", "CFF"]
@@ -77,6 +78,34 @@ def components(font: Any, name: str) -> tuple[tuple[str, Any, int], ...] | None:
         t = getattr(c, "transform", None)
         out.append((c.glyphName, None if t is None else tuple(map(tuple, t)), c.flags & _PLACEMENT_FLAGS))
     return tuple(out)
+
+
+def align_components(fa: Any, fb: Any, name: str) -> bool:
+    """Put the second master's components of a TrueType composite in the order of the
+    first's, where both use the same components in another order (DejaVu Sans builds
+    ``uni01C1`` from two bars right then left, Bold left then right: kept in that order,
+    the bars would cross over each other). Identical components pair by the nearest
+    offsets. Returns whether both now use the same components in the same order."""
+    ca, cb = components(fa, name), components(fb, name)
+    if ca is None or cb is None or len(ca) != len(cb) or sorted(map(repr, ca)) != sorted(map(repr, cb)):
+        return False
+    if ca == cb and len(set(map(repr, ca))) == len(ca):
+        return True
+    import numpy as np
+    from scipy.optimize import linear_sum_assignment
+
+    ga, gb = fa["glyf"][name], fb["glyf"][name]
+    order = [0] * len(cb)
+    for key in dict.fromkeys(map(repr, ca)):
+        ia = [i for i, c in enumerate(ca) if repr(c) == key]
+        ib = [i for i, c in enumerate(cb) if repr(c) == key]
+        pa = np.array([(ga.components[i].x, ga.components[i].y) for i in ia], dtype=float)
+        pb = np.array([(gb.components[i].x, gb.components[i].y) for i in ib], dtype=float)
+        rows, cols = linear_sum_assignment(((pa[:, None] - pb[None]) ** 2).sum(axis=2))
+        for r, c in zip(rows, cols):
+            order[ia[r]] = ib[c]
+    gb.components = [gb.components[i] for i in order]
+    return True
 
 
 def outline_signature(font: Any, name: str) -> tuple[Any, ...]:
