@@ -38,7 +38,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--values", nargs=2, type=float, metavar=("A", "B"),
                    help="the masters' places on the axis (default: their OS/2 weight classes)")
     p.add_argument("--max-err", type=float, default=1.0, help="cubic-to-quadratic tolerance, font units (default: %(default)s)")
-    p.add_argument("--method", choices=["work", "merge"], default="work", help="correspondence for incompatible glyphs")
+    p.add_argument("--method", choices=["merge", "work"], default="merge",
+                   help="correspondence tried first for incompatible glyphs; the other where fontTools' "
+                        "interpolatable finds fewer problems with it (default: %(default)s)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="make the glyphs compatible on this Dask cluster "
                                                         "(the fonts must be readable there under the same paths)")
     p.add_argument("--workers", type=int, metavar="N", help="... or on a local Dask cluster of N processes")

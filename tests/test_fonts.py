@@ -247,7 +247,9 @@ def test_variable_font_instances_match_our_blend(built, t: float) -> None:
     for char in SUBSET_CHARS:
         # the blend of the compatible masters: the morph's correspondence, its cuts moved
         # along the outlines where that keeps smooth nodes smooth
-        cg = compatible_glyphs(glyph_drawing(fa, char), glyph_drawing(fb, char))
+        name = fa.getBestCmap()[ord(char)]
+        cg = compatible_glyphs(glyph_drawing(fa, char), glyph_drawing(fb, char),
+                               method=built.glyphs[name].method or "work")
         want = blend_masters([cg.a, cg.b], [{}, {"wght": 1}], {"wght": t})
         got = glyph_drawing(inst, char)
         # quadratic conversion within 1 unit, coordinates rounded to whole units

@@ -2,6 +2,8 @@
 
 - :func:`interpolatable_findings`: ``fonttools varLib.interpolatable`` run on the variable
   font itself (its masters read back from ``gvar``/``CFF2``), every kind of finding;
+- :func:`glyph_findings`: the same checks on one glyph's compatible masters, before any
+  font is written (the build uses it to choose between correspondences);
 - :func:`instance_deviation`: fontTools' instancer at each master's location against that
   master, point for point, in font units;
 - :func:`ttx_round_trip`: the font written as TTX (XML), read back and compiled again.
@@ -16,7 +18,7 @@ import logging
 import os
 from typing import Any, Mapping, Sequence
 
-__all__ = ["instance_deviation", "interpolatable_findings", "ttx_round_trip"]
+__all__ = ["glyph_findings", "instance_deviation", "interpolatable_findings", "ttx_round_trip"]
 
 
 def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) -> dict[str, list[str]]:
@@ -36,6 +38,34 @@ def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) 
     text = out.getvalue().strip()
     found = json.loads(text) if text else {}
     return {g: sorted({p["type"] for p in ps}) for g, ps in found.items() if ps}
+
+
+class _Recorded:
+    """A glyph for interpolatable's glyph sets: a recording, replayed."""
+
+    def __init__(self, recording: Any, width: float) -> None:
+        self.recording, self.width = recording, width
+
+    def draw(self, pen: Any) -> None:
+        self.recording.replay(pen)
+
+    def drawPoints(self, pen: Any) -> None:  # noqa: N802 (fontTools' name)
+        from fontTools.pens.pointPen import SegmentToPointPen
+
+        self.recording.replay(SegmentToPointPen(pen))
+
+
+def glyph_findings(masters: Sequence[Any], *, upem: int = 1000) -> list[str]:
+    """``varLib.interpolatable``'s findings (kinds, sorted) on point-compatible glyph
+    masters (drawings, e.g. :class:`~vecblend.fonts.masters.CompatibleGlyphs`' ``a`` and
+    ``b``), drawn with the same pen operations in each as the fonts will have them."""
+    from fontTools.varLib import interpolatable
+
+    from .pens import record_compatible
+
+    sets = [{"g": _Recorded(r, 0.0)} for r in record_compatible(masters)]
+    found = interpolatable.test(sets, glyphs=["g"], upem=upem)
+    return sorted({p["type"] for p in found.get("g", [])})
 
 
 def _points(glyphset: Any, name: str) -> list[tuple[float, float]]:

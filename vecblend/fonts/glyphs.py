@@ -30,10 +30,14 @@ from ..errors import FontError, VecblendError
 from .masters import compatible_glyphs
 from .pens import glyph_drawing, load_font, tt_glyphs
 
-__all__ = ["Action", "Flavour", "GlyphResult", "align_components", "components", "flavour", "glyph_pair",
+__all__ = ["METHODS", "Action", "Flavour", "GlyphResult", "align_components", "components", "flavour", "glyph_pair",
            "outline_signature"]
 
 Action = Literal["kept", "composite", "rebuilt", "left out"]
+# the correspondences tried for a glyph, the first first: circle-projection merging
+# (merge) pairs a weight's nodes as a designer would far more often than least work
+# (DejaVu Sans + Bold: interpolatable finds problems in 13 rebuilt glyphs against 66)
+METHODS = ("merge", "work")
 Flavour = Literal["TrueType", "CFF"]
 
 # component flags that change where a component lands (the rest: metrics, overlap hints)
@@ -45,13 +49,14 @@ class GlyphResult:
     """What became of one glyph: ``action``, the problems fixed in ``varLib.interpolatable``'s
     words (``path_count``, ``node_count``, ``contour_order``, ...; ``components`` when a
     composite was decomposed) or, when left out, why; ``decomposed``: a composite in either
-    master now drawn as outlines."""
+    master now drawn as outlines; ``method``: the correspondence that rebuilt it."""
 
     name: str
     action: Action
     problems: tuple[str, ...] = ()
     decomposed: bool = False
     glyphs: tuple[Any, Any] | None = None  # the two new glyphs (TrueType) or drawings (CFF), when rebuilt
+    method: str = ""  # the correspondence that rebuilt it
 
 
 def flavour(font: Any) -> Flavour:
@@ -144,14 +149,28 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
     outline signatures agree) and the morph changes nothing; else rebuilt, its two new
     glyphs (TrueType ``Glyph`` objects, or compatible drawings for CFF) in ``glyphs``; or
     left out, with the reason. Runs anywhere the font files are."""
+    from .check import glyph_findings
+
     fa, fb = _font(paths[0]), _font(paths[1])
     decomposed = components(fa, name) is not None or components(fb, name) is not None
+    params = dict(params)
+    first = params.pop("method", METHODS[0])
+    upem = int(fa["head"].unitsPerEm)
     try:
         da, db = glyph_drawing(fa, name), glyph_drawing(fb, name)
-        cg = compatible_glyphs(da, db, **params)
+        cg = compatible_glyphs(da, db, method=first, **params)
         problems = tuple(dict.fromkeys(p["type"] for p in cg.problems))
         if not problems and same:
             return GlyphResult(name, "kept")
+        # interpolatable is the referee: where it finds kinks, underweight contours or a
+        # better start point, the other correspondence is tried and the better one kept
+        found = glyph_findings([cg.a, cg.b], upem=upem)
+        for other in [m for m in METHODS if m != first] if found else []:
+            alt = compatible_glyphs(da, db, method=other, **params)
+            alt_found = glyph_findings([alt.a, alt.b], upem=upem)
+            if len(alt_found) < len(found):
+                cg, found, first = alt, alt_found, other
+        problems = tuple(dict.fromkeys(p["type"] for p in cg.problems))
         if decomposed:
             problems += ("components",)
         if kind == "TrueType":
@@ -162,4 +181,4 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
     except VecblendError as e:
         return GlyphResult(name, "left out", (str(e).splitlines()[0],), decomposed)
     # a glyph whose flags differ (a curve straight in one master) needs no other change
-    return GlyphResult(name, "rebuilt", problems or ("node_incompatibility",), decomposed, pair)
+    return GlyphResult(name, "rebuilt", problems or ("node_incompatibility",), decomposed, pair, first)

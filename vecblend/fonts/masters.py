@@ -120,6 +120,9 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
     from .smooth import keep_smooth
 
     params.setdefault("path", "linear")  # a variable font blends in straight lines
+    # masters are drawn in one frame: a pose found between them (a circle's nodes turned by
+    # one node "matching" after a 30° turn) is not a correspondence a type designer wants
+    params.setdefault("alignment", "none")
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
     ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b)

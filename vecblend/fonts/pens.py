@@ -36,6 +36,7 @@ __all__ = [
     "glyph_name",
     "load_font",
     "point_compatible",
+    "record_compatible",
     "t2_charstrings",
     "tt_glyphs",
 ]
@@ -271,10 +272,11 @@ def tt_glyphs(masters: Sequence[Drawing], *, max_err: float = 1.0) -> list[Any]:
     points: list[list[tuple[int, int]]] = [[] for _ in masters]
     flags: list[int] = []
     ends: list[int] = []
+    lines = _joint_lines(per_master)
     for k in range(len(per_master[0])):
         cs = [p[k] for p in per_master]
         for i in range(len(cs[0])):
-            if all(_is_line(c.segments[i]) for c in cs):
+            if lines[k][i]:
                 splines = [[_up(c.segments[i, 0]), _up(c.segments[i, 3])] for c in cs]
             else:
                 curves = [[_up(p) for p in c.segments[i]] for c in cs]
@@ -298,14 +300,37 @@ def tt_glyphs(masters: Sequence[Drawing], *, max_err: float = 1.0) -> list[Any]:
     return out
 
 
+def _joint_lines(per_master: Sequence[Sequence[Contour]]) -> list[list[bool]]:
+    """Per contour and segment: straight in every master (drawn as a line in all of them)."""
+    return [[all(_is_line(c.segments[i]) for c in cs) for i in range(len(cs[0]))] for cs in zip(*per_master)]
+
+
+def record_compatible(masters: Sequence[Drawing]) -> list[Any]:
+    """Point-compatible masters drawn into fontTools ``RecordingPen`` s, y up, with the
+    same pen operations in each: a segment is a ``lineTo`` in all of them only when it is
+    straight in all, else a ``curveTo`` in all."""
+    from fontTools.pens.recordingPen import RecordingPen
+
+    _require_compatible(masters, "record_compatible")
+    per_master = [_contours(d) for d in masters]
+    lines = _joint_lines(per_master)
+    out = []
+    for contours in per_master:
+        pen = RecordingPen()
+        for c, ls in zip(contours, lines):
+            _draw_contour(c.segments, c.closed, ls, pen)
+        out.append(pen)
+    return out
+
+
 def t2_charstrings(masters: Sequence[Drawing], widths: Sequence[float | None], privates: Sequence[Any],
                    global_subrs: Sequence[Any]) -> list[Any]:
-    """CFF charstrings (``T2CharString``) for point-compatible masters: a segment is a
-    line in all of them only when it is straight in all (``rlineto``), else a curve in all
-    (``rrcurveto``), so that varLib can merge them into one CFF2 charstring. ``widths``
-    are the charstrings' encoded widths (the advance less the private dict's
-    ``nominalWidthX``; ``None`` leaves the width out); ``privates`` and ``global_subrs``
-    are each master's. Coordinates are rounded to whole units; no hints.
+    """CFF charstrings (``T2CharString``) for point-compatible masters, with the same
+    operators in each (:func:`record_compatible`: ``rlineto`` where a segment is straight
+    in all masters, else ``rrcurveto``), so that varLib can merge them into one CFF2
+    charstring. ``widths`` are the charstrings' encoded widths (the advance less the
+    private dict's ``nominalWidthX``; ``None`` leaves the width out); ``privates`` and
+    ``global_subrs`` are each master's. Coordinates are rounded to whole units; no hints.
 
     >>> from vecblend import Contour, Shape, Drawing
     >>> tri = lambda s: Drawing((Shape((Contour.polygon([(0, 0), (s, 0), (0, -s)]),)),))
@@ -314,14 +339,10 @@ def t2_charstrings(masters: Sequence[Drawing], widths: Sequence[float | None], p
     """
     from fontTools.pens.t2CharStringPen import T2CharStringPen
 
-    _require_compatible(masters, "t2_charstrings")
-    per_master = [_contours(d) for d in masters]
-    lines = [[all(_is_line(c.segments[i]) for c in cs) for i in range(len(cs[0]))] for cs in zip(*per_master)]
     out = []
-    for contours, width, private, subrs in zip(per_master, widths, privates, global_subrs):
+    for rec, width, private, subrs in zip(record_compatible(masters), widths, privates, global_subrs):
         pen = T2CharStringPen(width, None)
-        for c, ls in zip(contours, lines):
-            _draw_contour(c.segments, c.closed, ls, pen)
+        rec.replay(pen)
         # not specialised: the specialiser turns a curve that rounding made degenerate into
         # a line in one master and not the other (varLib re-specialises the merged CFF2)
         out.append(pen.getCharString(private=private, globalSubrs=subrs, optimize=False))
