@@ -177,7 +177,7 @@ class _Pairs:
     """What a list of PairPos subtables does for a glyph pair, the first that applies."""
 
     def __init__(self, subtables: list[Any]) -> None:
-        self.tables = []
+        self.tables: list[tuple[int, Any, Any, Any, Any]] = []
         for st in subtables:
             if st.Format == 1:
                 sets = {g: ps for g, ps in zip(st.Coverage.glyphs, st.PairSet)}
@@ -242,7 +242,7 @@ def _fill_pairs2(st: Any, source: list[Any], counts: Counter[str]) -> None:
 # -- cursive and mark attachment -------------------------------------------------------------
 
 def _fill_cursive(st: Any, source: list[Any], counts: Counter[str]) -> None:
-    theirs = {}
+    theirs: dict[str, Any] = {}
     for s in reversed(source):
         theirs.update(zip(s.Coverage.glyphs, s.EntryExitRecord))
     for g, rec in zip(st.Coverage.glyphs, st.EntryExitRecord):
@@ -258,7 +258,7 @@ def _fill_cursive(st: Any, source: list[Any], counts: Counter[str]) -> None:
 # per mark-attachment lookup type: the base coverage, array, records and anchor names
 _BASES = {
     4: ("BaseCoverage", "BaseArray", "BaseRecord", "BaseAnchor"),
-    5: ("LigatureCoverage", "LigatureArray", "LigatureAttach", None),
+    5: ("LigatureCoverage", "LigatureArray", "LigatureAttach", ""),
     6: ("Mark2Coverage", "Mark2Array", "Mark2Record", "Mark2Anchor"),
 }
 _MARKS = {4: "MarkCoverage", 5: "MarkCoverage", 6: "Mark1Coverage"}
