@@ -55,10 +55,11 @@ def align_layout(default: Any, other: Any) -> list[str]:
         theirs = other["GPOS"].table if "GPOS" in other else None
         other["GPOS"] = copy.deepcopy(default["GPOS"])
         if theirs is not None:
-            _carry_gpos(other["GPOS"].table, theirs, counts)
+            _carry_gpos(other["GPOS"].table, theirs, default["GPOS"].table, default.getReverseGlyphMap(), counts)
         carried, kept = counts["carried"], counts["kept"]
         notes.append(f"GPOS: the first master's structure; {carried} values from the second master, "
-                     f"{kept} the first master's where the second has none"
+                     f"{kept} the first master's where the second has none (marks it does not place), "
+                     f"{counts['exceptions']} kerning pairs added to both as exceptions to the classes"
                      + ("" if theirs is not None else " (the second master has no GPOS)"))
     if "kern" in default:
         notes.append("kern (legacy table): the first master's, not varied (GPOS kerning is)")
@@ -91,8 +92,9 @@ def _features(table: Any) -> list[set[str]]:
     return tags
 
 
-def _carry_gpos(mine: Any, theirs: Any, counts: Counter[str]) -> None:
-    """Fill ``mine`` (a copy of the first master's GPOS) with ``theirs``' values."""
+def _carry_gpos(mine: Any, theirs: Any, original: Any, glyph_map: dict[str, int], counts: Counter[str]) -> None:
+    """Fill ``mine`` (a copy of ``original``, the first master's GPOS) with ``theirs``'
+    values. Kerning exceptions go into both ``mine`` and ``original``."""
     if not mine.LookupList or not theirs.LookupList:
         return
     fa, fb = _features(mine), _features(theirs)
@@ -107,6 +109,9 @@ def _carry_gpos(mine: Any, theirs: Any, counts: Counter[str]) -> None:
             if len(mine_same) == len(theirs_same):
                 cands = [theirs_same[mine_same.index(i)]]
         source = [st for j in cands for st in _subtables(lb[j])]
+        if kind == 2:
+            _carry_pairs(lookup, original.LookupList.Lookup[i], source, glyph_map, counts)
+            continue
         for st in _subtables(lookup):
             fill = _FILL.get((kind, getattr(st, "Format", 0)))
             if fill is not None:
@@ -206,37 +211,103 @@ class _Pairs:
         return None
 
 
-def _fill_pairs1(st: Any, source: list[Any], counts: Counter[str]) -> None:
-    pairs = _Pairs(source)
+def _fill_pairs1(st: Any, pairs: _Pairs, counts: Counter[str]) -> None:
     for first, ps in zip(st.Coverage.glyphs, st.PairSet):
         for rec in ps.PairValueRecord:
-            v = pairs.value(first, rec.SecondGlyph)
-            if v is None:
-                counts["kept"] += 1
-                continue
+            # where the second master does not kern the pair, it is not kerned there
+            v = pairs.value(first, rec.SecondGlyph) or (None, None)
             rec.Value1 = _value_like(rec.Value1, v[0], st.ValueFormat1)
             rec.Value2 = _value_like(rec.Value2, v[1], st.ValueFormat2)
             counts["carried"] += 1
 
 
-def _fill_pairs2(st: Any, source: list[Any], counts: Counter[str]) -> None:
-    pairs = _Pairs(source)
+def _fill_pairs2(st: Any, pairs: _Pairs, counts: Counter[str]) -> None:
     firsts = _class_members(st.ClassDef1, st.Coverage.glyphs)
     seconds = _class_members(st.ClassDef2)
     for c1, row in enumerate(st.Class1Record):
         reps1 = firsts.get(c1, [])[:_REPRESENTATIVES]
         for c2, rec in enumerate(row.Class2Record):
-            reps2 = seconds.get(c2, [])[:_REPRESENTATIVES] if c2 else []
-            found = [v for a in reps1 for b in reps2 if (v := pairs.value(a, b)) is not None]
+            if not c2:
+                continue  # "every other glyph": left as it is
+            reps2 = seconds.get(c2, [])[:_REPRESENTATIVES]
+            found = [pairs.value(a, b) or (None, None) for a in reps1 for b in reps2]
             if not found:
-                if c2:
-                    counts["kept"] += 1
                 continue
             best = _majority([v[0] for v in found], st.ValueFormat1)
             second = next(v[1] for v in found if v[0] is best)
             rec.Value1 = _value_like(rec.Value1, best, st.ValueFormat1)
             rec.Value2 = _value_like(rec.Value2, second, st.ValueFormat2)
             counts["carried"] += 1
+
+
+def _kerned(subtables: list[Any]) -> set[tuple[str, str]]:
+    """Every glyph pair a list of PairPos subtables gives a nonzero value (class 0 of the
+    second class definition, "every other glyph", aside)."""
+    out: set[tuple[str, str]] = set()
+    for st in subtables:
+        if st.Format == 1:
+            out.update((g, r.SecondGlyph) for g, ps in zip(st.Coverage.glyphs, st.PairSet)
+                       for r in ps.PairValueRecord if _key(r.Value1) or _key(r.Value2))
+        elif st.Format == 2:
+            firsts = _class_members(st.ClassDef1, st.Coverage.glyphs)
+            seconds = _class_members(st.ClassDef2)
+            for c1, row in enumerate(st.Class1Record):
+                for c2, rec in enumerate(row.Class2Record):
+                    if c2 and (_key(rec.Value1) or _key(rec.Value2)):
+                        out.update((a, b) for a in firsts.get(c1, []) for b in seconds.get(c2, []))
+    return out
+
+
+def _key(v: Any) -> tuple[int, ...]:
+    """A value record's numbers, zero where absent (no record: all zero)."""
+    vals = tuple(int(getattr(v, n, 0) or 0) for n, _bit in _VALUE_FIELDS)
+    return vals if any(vals) else ()
+
+
+def _pair_key(v: tuple[Any, Any] | None) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    return ((), ()) if v is None else (_key(v[0]), _key(v[1]))
+
+
+def _carry_pairs(lookup: Any, original: Any, source: list[Any], glyph_map: dict[str, int],
+                 counts: Counter[str]) -> None:
+    """A kerning lookup of the first master's structure (``lookup``, a copy of ``original``)
+    given the second master's values (``source``: its matching subtables), cell by cell;
+    then every pair the cells cannot give as the second master kerns it — its classes split
+    the first master's — is added to both masters as an exception, a glyph-pair subtable
+    placed first (it applies before the classes do)."""
+    from fontTools.otlLib.builder import buildPairPosGlyphsSubtable, buildValue
+
+    if lookup.LookupType != 2:
+        return  # an extension lookup: its cells are filled, no exceptions added
+    truth = _Pairs(source)
+    subs = list(lookup.SubTable)
+    for st in subs:
+        (_fill_pairs1 if st.Format == 1 else _fill_pairs2)(st, truth, counts)
+    got, own = _Pairs(subs), _Pairs(list(original.SubTable))
+    wanted = _kerned(source) | _kerned(subs)
+    fmt1 = fmt2 = 0
+    for st in subs:
+        fmt1, fmt2 = fmt1 | st.ValueFormat1, fmt2 | st.ValueFormat2
+    exceptions = {}
+    for pair in sorted(wanted):
+        t = truth.value(*pair)
+        if _pair_key(t) != _pair_key(got.value(*pair)):
+            exceptions[pair] = (own.value(*pair), t)
+    if not exceptions:
+        return
+
+    def record(v: Any, fmt: int) -> Any:
+        if not fmt:
+            return None
+        return buildValue({n: int(getattr(v, n, 0) or 0) for n, bit in _VALUE_FIELDS if fmt & bit})
+
+    for target, side in ((original, 0), (lookup, 1)):
+        pairs = {p: (record((v[side] or (None, None))[0], fmt1), record((v[side] or (None, None))[1], fmt2))
+                 for p, v in exceptions.items()}
+        st = buildPairPosGlyphsSubtable(pairs, glyph_map, fmt1, fmt2)
+        target.SubTable.insert(0, st)
+        target.SubTableCount = len(target.SubTable)
+    counts["exceptions"] += len(exceptions)
 
 
 # -- cursive and mark attachment -------------------------------------------------------------
@@ -328,8 +399,6 @@ def _mark_filler(kind: int) -> Any:
 _FILL = {
     (1, 1): _fill_single,
     (1, 2): _fill_single,
-    (2, 1): _fill_pairs1,
-    (2, 2): _fill_pairs2,
     (3, 1): _fill_cursive,
     (4, 1): _mark_filler(4),
     (5, 1): _mark_filler(5),
