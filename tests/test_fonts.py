@@ -263,7 +263,7 @@ def test_variable_font_instances_match_our_blend(built, t: float) -> None:
         assert 0.9 * lerp <= cg.sum() <= 1.1 * lerp, char
 
 
-def test_compatible_fonts_refuse_mixed_masters(tmp_path) -> None:
+def test_compatible_fonts_refuse_masters_at_one_place(tmp_path) -> None:
     fb = FontBuilder(1000, isTTF=False)
     fb.setupGlyphOrder([".notdef"])
     fb.setupCharacterMap({})
@@ -275,8 +275,6 @@ def test_compatible_fonts_refuse_mixed_masters(tmp_path) -> None:
     fb.setupPost()
     path = tmp_path / "t.otf"
     fb.font.save(path)
-    with pytest.raises(FontError, match="differ in kind"):
-        compatible_fonts(SANS, path, tmp_path / "out")
     with pytest.raises(FontError, match="both masters sit at"):
         compatible_fonts(path, path, tmp_path / "out")
     assert not (tmp_path / "out").exists()  # refused before anything is written

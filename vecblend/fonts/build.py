@@ -27,6 +27,7 @@ from typing import Any, Callable, Iterable, Sequence
 from ..errors import FontError
 from ..io import atomic_write
 from .glyphs import Flavour, GlyphResult, align_components, components, flavour, glyph_pair, outline_signature
+from .convert import truetype_to_cff
 from .pens import load_font, t2_charstrings
 
 __all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts"]
@@ -43,7 +44,7 @@ class BuildReport:
     ``glyphs``: every glyph considered, by name, as a :class:`~vecblend.fonts.glyphs.GlyphResult`
     (kept, composite, rebuilt or left out); ``only_a``/``only_b``: glyphs one master has
     and the other lacks (not in the variable font); ``layout``: what became of the layout
-    tables; ``interpolatable``: ``varLib.interpolatable``'s findings on the variable font,
+    tables (and of the outlines, when a master was converted); ``interpolatable``: ``varLib.interpolatable``'s findings on the variable font,
     per glyph; ``varlib``: varLib's warnings while building."""
 
     flavour: Flavour
@@ -173,7 +174,7 @@ def _metrics(font: Any) -> None:
     os2 = font["OS/2"] if "OS/2" in font else None
     if os2 is None or os2.version >= 2:
         return
-    cmap = font.getBestCmap()
+    cmap = font.getBestCmap() or {}  # none when no glyph kept has a character
 
     def top(ch: str) -> int:
         name = cmap.get(ord(ch))
@@ -239,7 +240,8 @@ def compatible_fonts(
     """Write two point-compatible master fonts, a designspace, a variable font and a
     per-glyph report (JSON lines) into ``out_dir``.
 
-    ``font_a`` is the default master; both are paths (TrueType or CFF, not mixed).
+    ``font_a`` is the default master; both are paths, TrueType or CFF (a TrueType master
+    meeting a CFF one is converted to CFF first: :mod:`.convert`).
     ``chars``/``glyphs``: build only these characters / glyph names (and the components
     they use); default, every glyph both masters have. ``values`` are the masters'
     positions on ``axis`` (default: their OS/2 weight classes). ``progress`` wraps the
@@ -247,21 +249,44 @@ def compatible_fonts(
     pool, or a Dask client's ``get_executor()``) the glyphs are made compatible on, each
     with :func:`~vecblend.fonts.glyphs.glyph_pair` (the font files must be readable there
     under the same paths); the fonts written are the same. ``params`` go to the morph."""
+    paths = (os.path.abspath(os.fspath(font_a)), os.path.abspath(os.fspath(font_b)))
+    fonts = [load_font(p) for p in paths]
+    kinds = [flavour(f) for f in fonts]
+    va, vb = values if values is not None else (_weight(fonts[0], 400.0), _weight(fonts[1], 700.0))
+    if va == vb:
+        raise FontError(f"both masters sit at {axis}={va}; give values=(a, b)", paths[1])
+    out = Path(out_dir)
+    stems = (Path(paths[0]).stem, Path(paths[1]).stem)
+    notes: list[str] = []
+    tmp = None
+    if kinds[0] != kinds[1]:
+        # TrueType to CFF loses nothing a curve can show (quadratics are cubics); the other
+        # way would approximate every curve
+        k = kinds.index("TrueType")
+        out.mkdir(parents=True, exist_ok=True)
+        tmp = out / f".{stems[k]}-as-cff.otf"  # beside the output, where workers can read it
+        atomic_write(tmp, _font_bytes(truetype_to_cff(fonts[k])))
+        fonts[k] = load_font(tmp)
+        notes.append(f"outlines: the {('first', 'second')[k]} master's TrueType outlines converted to CFF "
+                     "(quadratics as cubics, handles rounded to whole units)")
+        paths = (str(tmp), paths[1]) if k == 0 else (paths[0], str(tmp))
+    try:
+        return _build(fonts, paths, stems, out, notes, chars=chars, glyphs=glyphs, axis=axis, values=(va, vb),
+                      max_err=max_err, progress=progress, executor=executor, params=params)
+    finally:
+        if tmp is not None:
+            tmp.unlink(missing_ok=True)
+
+
+def _build(fonts: list[Any], paths: tuple[str, str], stems: tuple[str, str], out: Path, notes: list[str], *,
+           chars: str | None, glyphs: Sequence[str] | None, axis: str, values: tuple[float, float], max_err: float,
+           progress: Callable[[Sequence[str]], Any] | None, executor: Any, params: dict[str, Any]) -> BuildReport:
     from fontTools.ttLib.reorderGlyphs import reorderGlyphs
 
     from .check import interpolatable_findings
     from .otl import align_layout
 
-    paths = (os.path.abspath(os.fspath(font_a)), os.path.abspath(os.fspath(font_b)))
-    fonts = [load_font(p) for p in paths]
-    kinds = [flavour(f) for f in fonts]
-    if kinds[0] != kinds[1]:
-        raise FontError(f"the masters' outlines differ in kind ({kinds[0]} and {kinds[1]}); "
-                        "convert one first (e.g. fontTools' otf2ttf)", paths[1])
-    kind = kinds[0]
-    va, vb = values if values is not None else (_weight(fonts[0], 400.0), _weight(fonts[1], 700.0))
-    if va == vb:
-        raise FontError(f"both masters sit at {axis}={va}; give values=(a, b)", paths[1])
+    kind = flavour(fonts[0])
     names, only_a, only_b = _glyph_names(fonts[0], fonts[1], chars, glyphs, paths[0])
     known = set(names)
     composite = {n for n in names if align_components(fonts[0], fonts[1], n)}
@@ -288,18 +313,16 @@ def compatible_fonts(
         extra = sorted(sets[0] ^ sets[1])
         raise FontError(f"the masters' glyphs differ after subsetting ({', '.join(extra[:8])})", paths[0])
     reorderGlyphs(fonts[1], fonts[0].getGlyphOrder())
-    layout = align_layout(fonts[0], fonts[1]) + [f"{t}: left out (varLib does not vary it)" for t in dropped]
+    layout = notes + align_layout(fonts[0], fonts[1]) + [f"{t}: left out (varLib does not vary it)" for t in dropped]
     for ft in fonts:
         _metrics(ft)
-    out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    stems = [Path(p).stem for p in paths]
     ext = ".ttf" if kind == "TrueType" else ".otf"
     master_paths = (out / f"{stems[0]}-compatible{ext}", out / f"{stems[1]}-compatible{ext}")
     for ft, p in zip(fonts, master_paths):
         atomic_write(p, _font_bytes(ft))
     ds_path = out / f"{stems[0]}-{stems[1]}.designspace"
-    _designspace(ds_path, master_paths, axis, (va, vb))
+    _designspace(ds_path, master_paths, axis, values)
     vf_path = out / f"{stems[0]}-{stems[1]}-VF{ext}"
     warnings = _build_variable(ds_path, vf_path)
     found = interpolatable_findings(vf_path)

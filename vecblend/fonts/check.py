@@ -80,8 +80,13 @@ def instance_deviation(variable: Any, masters: Sequence[Any], locations: Sequenc
                        glyphs: Sequence[str] | None = None) -> tuple[float, str]:
     """The largest distance (font units, per coordinate) between a point of fontTools'
     instance at each master's location and the same point of that master, and the glyph
-    where it is (``""`` when none differs); a glyph whose points differ in number counts as
-    infinitely far. ``variable`` and ``masters`` are ``TTFont`` objects or paths."""
+    where it is (``""`` when none differs). Where the instance has fewer points (the
+    instancer joins a CFF2 glyph's collinear lines) the outlines are compared instead
+    (:func:`vecblend.testing.outline_distance`). ``variable`` and ``masters`` are
+    ``TTFont`` objects or paths."""
+    from ..testing import outline_distance
+    from .pens import glyph_drawing
+
     from fontTools.ttLib import TTFont
     from fontTools.varLib import instancer
 
@@ -91,12 +96,14 @@ def instance_deviation(variable: Any, masters: Sequence[Any], locations: Sequenc
     worst, where = 0.0, ""
     for master, loc in zip(masters, locations):
         inst = instancer.instantiateVariableFont(font(variable), dict(loc))
-        gi, gm = inst.getGlyphSet(), font(master).getGlyphSet()
-        for name in glyphs or font(master).getGlyphOrder():
+        mf = font(master)
+        gi, gm = inst.getGlyphSet(), mf.getGlyphSet()
+        for name in glyphs or mf.getGlyphOrder():
             pi, pm = _points(gi, name), _points(gm, name)
-            if len(pi) != len(pm):
-                return float("inf"), name
-            d = max((max(abs(a[0] - b[0]), abs(a[1] - b[1])) for a, b in zip(pi, pm)), default=0.0)
+            if len(pi) == len(pm):
+                d = max((max(abs(a[0] - b[0]), abs(a[1] - b[1])) for a, b in zip(pi, pm)), default=0.0)
+            else:
+                d = outline_distance(glyph_drawing(inst, name), glyph_drawing(mf, name))
             if gi[name].width != gm[name].width:
                 d = max(d, abs(gi[name].width - gm[name].width))
             if d > worst:

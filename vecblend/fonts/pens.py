@@ -305,14 +305,23 @@ def _joint_lines(per_master: Sequence[Sequence[Contour]]) -> list[list[bool]]:
     return [[all(_is_line(c.segments[i]) for c in cs) for i in range(len(cs[0]))] for cs in zip(*per_master)]
 
 
-def record_compatible(masters: Sequence[Drawing]) -> list[Any]:
+def record_compatible(masters: Sequence[Drawing], *, whole_units: bool = False) -> list[Any]:
     """Point-compatible masters drawn into fontTools ``RecordingPen`` s, y up, with the
     same pen operations in each: a segment is a ``lineTo`` in all of them only when it is
-    straight in all, else a ``curveTo`` in all."""
+    straight in all, else a ``curveTo`` in all. ``whole_units``: coordinates rounded, and
+    a segment that rounding makes a point in every master left out of all (a CFF2 merge
+    drops such a segment, and the variable font would no longer match its masters)."""
+    from fontTools.misc.roundTools import otRound
     from fontTools.pens.recordingPen import RecordingPen
 
     _require_compatible(masters, "record_compatible")
     per_master = [_contours(d) for d in masters]
+    if whole_units:
+        rounded = [[np.vectorize(otRound)(c.segments).astype(np.float64) for c in cs] for cs in per_master]
+        keep = [~np.all([np.all(r[k] == r[k][:, :1], axis=(1, 2)) for r in rounded], axis=0)
+                for k in range(len(per_master[0]))]
+        per_master = [[Contour(r[k][keep[k]] if keep[k].any() else r[k], c.closed) for k, c in enumerate(cs)]
+                      for cs, r in zip(per_master, rounded)]
     lines = _joint_lines(per_master)
     out = []
     for contours in per_master:
@@ -340,7 +349,7 @@ def t2_charstrings(masters: Sequence[Drawing], widths: Sequence[float | None], p
     from fontTools.pens.t2CharStringPen import T2CharStringPen
 
     out = []
-    for rec, width, private, subrs in zip(record_compatible(masters), widths, privates, global_subrs):
+    for rec, width, private, subrs in zip(record_compatible(masters, whole_units=True), widths, privates, global_subrs):
         pen = T2CharStringPen(width, None)
         rec.replay(pen)
         # not specialised: the specialiser turns a curve that rounding made degenerate into

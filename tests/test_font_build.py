@@ -1,0 +1,187 @@
+"""Whole fonts made compatible and built into variable fonts, checked by fontTools' own
+tools (interpolatable on the variable font, the instancer, a TTX round trip) and shaped by
+HarfBuzz against the original masters.
+
+The masters are subsets of DejaVu Sans and Sans Bold shipped in tests/data/fonts (layout
+tables kept: kerning classes, marks, ligatures), with glyphs that are not compatible,
+composites in both, composites whose components come in another order (uni01C1), a
+composite in one master that is drawn in the other (uni025C), and glyphs one master
+lacks. CFF masters are the same fonts converted (vecblend.fonts.convert).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from fontTools.ttLib import TTFont
+
+from vecblend import morph
+from vecblend.errors import FontError
+from vecblend.fonts import glyph_drawing
+from vecblend.fonts.build import compatible_fonts
+from vecblend.fonts.check import glyph_findings, instance_deviation, ttx_round_trip
+from vecblend.fonts.convert import truetype_to_cff
+from vecblend.fonts.masters import compatible_glyphs
+from vecblend.fonts.smooth import kinks
+from vecblend.testing import outline_distance
+
+hb = pytest.importorskip("uharfbuzz", reason="uharfbuzz (a test dependency) is not installed")
+
+DATA = Path(__file__).parent / "data" / "fonts"
+SANS, BOLD = DATA / "DejaVuSans-layout.ttf", DATA / "DejaVuSans-Bold-layout.ttf"
+TEXTS = ["AVATAR office", "T,.Y", "ÀÉéèàÅåñÑ", "a\u0301e\u0308C\u0327U\u0308", "ǁǗɜ fi"]
+
+
+def _shape(path: Path, text: str, wght: float | None = None) -> list[tuple[str, int, int, int]]:
+    font = hb.Font(hb.Face(hb.Blob.from_file_path(str(path))))
+    if wght is not None:
+        font.set_variations({"wght": wght})
+    buf = hb.Buffer()
+    buf.add_str(text)
+    buf.guess_segment_properties()
+    hb.shape(font, buf, {})
+    return [(font.glyph_to_string(i.codepoint), p.x_advance, p.x_offset, p.y_offset)
+            for i, p in zip(buf.glyph_infos, buf.glyph_positions)]
+
+
+def _same_shaping(got: list, want: list) -> bool:
+    return [g[0] for g in got] == [g[0] for g in want] and all(
+        abs(a - b) <= 1 for g, w in zip(got, want) for a, b in zip(g[1:], w[1:]))
+
+
+@pytest.fixture(scope="module")
+def truetype(tmp_path_factory):
+    return compatible_fonts(SANS, BOLD, tmp_path_factory.mktemp("tt"))
+
+
+@pytest.fixture(scope="module")
+def cff(tmp_path_factory):
+    src = tmp_path_factory.mktemp("cff-src")
+    paths = []
+    for p in (SANS, BOLD):
+        out = src / (p.stem + ".otf")
+        truetype_to_cff(TTFont(p)).save(out)
+        paths.append(out)
+    return paths, compatible_fonts(paths[0], paths[1], tmp_path_factory.mktemp("cff"))
+
+
+def test_whole_font_every_glyph_accounted_for(truetype) -> None:
+    r = truetype
+    names_a, names_b = TTFont(SANS).getGlyphOrder(), TTFont(BOLD).getGlyphOrder()
+    assert set(r.glyphs) == set(names_a) & set(names_b)
+    assert set(r.only_a) == set(names_a) - set(names_b) and "uniF000" in r.only_a
+    assert set(r.only_b) == set(names_b) - set(names_a)
+    vf = TTFont(r.variable)
+    assert set(vf.getGlyphOrder()) == {n for n, g in r.glyphs.items() if g.action != "left out"}
+    # composites stay composites, in the masters and in the variable font
+    assert r.glyphs["Agrave"].action == "composite" and vf["glyf"]["Agrave"].isComposite()
+    # DejaVu Bold builds uni01C1 (two bars) right bar first: kept, its components reordered
+    assert r.glyphs["uni01C1"].action == "composite"
+    bars = [[c.x for c in TTFont(m)["glyf"]["uni01C1"].components] for m in r.masters]
+    assert all(b[0] > b[1] for b in bars)
+    # components that differ (uni01D7), or a composite against outlines (uni025C): drawn out
+    for name in ("uni01D7", "uni025C"):
+        assert r.glyphs[name].action == "rebuilt" and r.glyphs[name].decomposed
+        assert not vf["glyf"][name].isComposite()
+    # the report file says the same, a line per glyph and per glyph only one master has
+    lines = [json.loads(line) for line in r.report.read_text().splitlines()]
+    by_glyph = {d["glyph"]: d for d in lines if "glyph" in d}
+    assert by_glyph["uni01C1"]["action"] == "composite" and by_glyph["uniF000"]["action"] == "left out"
+    assert {d["glyph"] for d in lines if "glyph" in d} == set(r.glyphs) | set(r.only_a) | set(r.only_b)
+    assert f"{r.count('composite')} composites kept" in r.summary()
+
+
+def test_variable_font_passes_fonttools_checks(truetype) -> None:
+    r = truetype
+    assert r.varlib == []
+    assert r.interpolatable == {}  # no finding of any kind, on the variable font itself
+    masters = [TTFont(p) for p in r.masters]
+    worst, where = instance_deviation(r.variable, masters, [{"wght": 400}, {"wght": 700}])
+    assert worst <= 1, where
+    back = ttx_round_trip(r.variable)
+    assert back.getGlyphOrder() == TTFont(r.variable).getGlyphOrder()
+    assert {"fvar", "gvar", "GSUB", "GPOS", "GDEF", "HVAR"} <= set(back.keys())
+    assert not {"fpgm", "prep", "cvt "} & set(back.keys())  # hinting is dropped
+
+
+@pytest.mark.parametrize("text", TEXTS)
+def test_variable_font_shapes_as_each_master(truetype, text: str) -> None:
+    """HarfBuzz on the variable font at each master's location: the glyphs (ligatures
+    included), advances (kerning included) and mark offsets of the original master; in
+    between, each advance between the masters'."""
+    for src, w in ((SANS, 400), (BOLD, 700)):
+        assert _same_shaping(_shape(truetype.variable, text, w), _shape(src, text)), (text, w)
+    lo, hi, mid = _shape(SANS, text), _shape(BOLD, text), _shape(truetype.variable, text, 550)
+    assert [g[0] for g in mid] == [g[0] for g in lo]
+    for a, b, m in zip(lo, hi, mid):
+        assert min(a[1], b[1]) - 1 <= m[1] <= max(a[1], b[1]) + 1
+
+
+def test_kerning_the_first_masters_classes_lack_is_carried(truetype) -> None:
+    """Bold kerns T-comma by -292; Sans's kerning classes have no such cell: the pair goes
+    into both masters as an exception, so each master location kerns as its master."""
+    want = _shape(BOLD, "T,")[0][1]
+    assert want < TTFont(BOLD)["hmtx"]["T"][0]  # Bold does kern it
+    assert _shape(truetype.variable, "T,", 700)[0][1] == want
+    assert _shape(truetype.variable, "T,", 400)[0][1] == _shape(SANS, "T,")[0][1]
+
+
+def test_cff_masters_make_a_cff2_variable_font(cff) -> None:
+    (src_a, src_b), r = cff
+    assert r.flavour == "CFF" and r.variable.suffix == ".otf"
+    vf = TTFont(r.variable)
+    assert "CFF2" in vf and "glyf" not in vf
+    assert r.varlib == [] and r.structural() == {}
+    worst, where = instance_deviation(r.variable, [TTFont(p) for p in r.masters], [{"wght": 400}, {"wght": 700}])
+    assert worst <= 1, where
+    for text in TEXTS:
+        for src, w in ((src_a, 400), (src_b, 700)):
+            assert _same_shaping(_shape(r.variable, text, w), _shape(src, text)), (text, w)
+    ttx_round_trip(r.variable)
+
+
+def test_mixed_masters_convert_truetype_to_cff(cff, tmp_path) -> None:
+    (_, bold_cff), _ = cff
+    r = compatible_fonts(SANS, bold_cff, tmp_path)
+    assert r.flavour == "CFF" and "CFF2" in TTFont(r.variable)
+    assert any("converted to CFF" in note for note in r.layout)
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # the converted copy is gone
+    assert r.structural() == {}
+
+
+def test_truetype_to_cff_keeps_the_outlines() -> None:
+    tt = TTFont(SANS)
+    cff = truetype_to_cff(tt)
+    assert "CFF " in cff and "glyf" not in cff and cff.getGlyphOrder() == tt.getGlyphOrder()
+    for name in ("A", "g", "Agrave", "at"):
+        a, b = glyph_drawing(tt, name), glyph_drawing(cff, name)
+        assert [len(c) for s in a.shapes for c in s.contours] == [len(c) for s in b.shapes for c in s.contours]
+        assert outline_distance(a, b) < 1.0  # handles rounded to whole units
+
+
+def test_subsets_by_characters_and_names(tmp_path) -> None:
+    r = compatible_fonts(SANS, BOLD, tmp_path / "chars", chars="Àf")
+    # the characters' glyphs, the components they use, and .notdef
+    parts = {c.glyphName for c in TTFont(SANS)["glyf"]["Agrave"].components}
+    assert set(r.glyphs) == {".notdef", "Agrave", "f"} | parts and "A" in parts
+    assert r.interpolatable == {} and r.varlib == []
+    r = compatible_fonts(SANS, BOLD, tmp_path / "names", glyphs=["fi"])
+    assert set(r.glyphs) == {".notdef", "fi"}
+    with pytest.raises(FontError, match="no glyphs named nonesuch"):
+        compatible_fonts(SANS, BOLD, tmp_path / "bad", glyphs=["nonesuch"])
+
+
+@pytest.mark.parametrize("name", ["R", "Ntilde", "uniFB00", "fi", "Tilde"])
+def test_cuts_keep_smooth_nodes_smooth(name: str) -> None:
+    """Where making the masters compatible cuts a segment, the cut falls where its handle
+    ratio is the other master's at that node: the node stays smooth in every blend
+    (no kink for interpolatable), and the outlines do not move."""
+    a, b = glyph_drawing(TTFont(SANS), name), glyph_drawing(TTFont(BOLD), name)
+    plain = morph(a, b, path="linear", alignment="none", method="merge").compatible_shapes()  # cuts as matched
+    assert kinks(a.replace(shapes=plain[0]), b.replace(shapes=plain[1]))
+    cg = compatible_glyphs(a, b, method="merge")
+    assert kinks(cg.a, cg.b) == []
+    assert "kink" not in glyph_findings([cg.a, cg.b], upem=2048)
+    assert outline_distance(cg.a, a) < 0.02 and outline_distance(cg.b, b) < 0.02  # the sampling's own error
