@@ -65,7 +65,7 @@ def main() -> None:
     rows.append([f"compatible_glyphs, {len(names)} glyphs ({changed} needed changes)", f"{t_cg * 1e3:.0f} ms",
                  "interpolatable checking the originals", f"{t_int * 1e3:.0f} ms", f"{t_cg / t_int:.1f}x"])
     with tempfile.TemporaryDirectory() as tmp:
-        t_build, report = timed(lambda: compatible_fonts(paths[0], paths[1], tmp))
+        t_build, report = timed(lambda: compatible_fonts(paths[0], paths[1], tmp, chars=CHARS))
         rows.append(["compatible_fonts (subset, rebuild, designspace, varLib, interpolatable)",
                      f"{t_build:.2f} s", "", "", ""])
         worst, where = 0.0, ""

@@ -3,7 +3,12 @@
 - :mod:`.pens` — :class:`DrawingPen`, glyph loading, drawing back into any pen, TrueType
   glyphs for compatible masters.
 - :mod:`.masters` — exact blends of compatible masters, compatibility for incompatible ones.
-- :mod:`.build` — point-compatible master fonts and a variable font built from them.
+- :mod:`.smooth` — cuts made for compatibility placed so that smooth nodes stay smooth.
+- :mod:`.glyphs` — one glyph of two masters: kept, kept as a composite, rebuilt, left out.
+- :mod:`.otl` — the second master's layout tables in the first master's structure.
+- :mod:`.convert` — TrueType outlines to CFF, for masters of both kinds.
+- :mod:`.build` — point-compatible master fonts from whole fonts, and a variable font.
+- :mod:`.check` — fontTools' own checks of a variable font (interpolatable, instancer, TTX).
 - :mod:`.layout` — a line of text from advance widths and kerning, for specimens.
 """
 

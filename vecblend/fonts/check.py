@@ -73,7 +73,7 @@ def _points(glyphset: Any, name: str) -> list[tuple[float, float]]:
 
     pen = DecomposingRecordingPen(glyphset)
     glyphset[name].draw(pen)
-    return [tuple(p) for _op, args in pen.value for p in args]
+    return [tuple(p) for _op, args in pen.value for p in args if p is not None]  # None: an all-off-curve contour
 
 
 def instance_deviation(variable: Any, masters: Sequence[Any], locations: Sequence[Mapping[str, float]],
