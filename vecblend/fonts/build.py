@@ -27,14 +27,13 @@ from typing import Any, Callable, Iterable, Sequence
 from ..errors import FontError
 from ..io import atomic_write
 from .glyphs import Flavour, GlyphResult, align_components, components, flavour, glyph_pair, outline_signature
+from .check import STRUCTURAL
 from .convert import truetype_to_cff
 from .pens import load_font, t2_charstrings
 
 __all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts"]
 
 ASCII = "".join(chr(c) for c in range(0x20, 0x7F))
-# interpolatable's findings that make masters unusable for a variable font
-STRUCTURAL = ("path_count", "node_count", "node_incompatibility", "contour_order", "wrong_start_point", "open_path", "missing")
 
 
 @dataclass

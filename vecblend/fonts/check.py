@@ -18,7 +18,7 @@ import logging
 import os
 from typing import Any, Mapping, Sequence
 
-__all__ = ["glyph_findings", "instance_deviation", "interpolatable_findings", "ttx_round_trip"]
+__all__ = ["STRUCTURAL", "glyph_findings", "instance_deviation", "interpolatable_findings", "ttx_round_trip"]
 
 
 def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) -> dict[str, list[str]]:
@@ -38,6 +38,10 @@ def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) 
     text = out.getvalue().strip()
     found = json.loads(text) if text else {}
     return {g: sorted({p["type"] for p in ps}) for g, ps in found.items() if ps}
+
+# interpolatable's findings that make masters unusable for a variable font
+STRUCTURAL = ("path_count", "node_count", "node_incompatibility", "contour_order", "wrong_start_point", "open_path",
+              "missing")
 
 
 class _Recorded:
@@ -63,7 +67,8 @@ def glyph_findings(masters: Sequence[Any], *, upem: int = 1000) -> list[str]:
 
     from .pens import record_compatible
 
-    sets = [{"g": _Recorded(r, 0.0)} for r in record_compatible(masters)]
+    # rounded to whole units, as the fonts will store them
+    sets = [{"g": _Recorded(r, 0.0)} for r in record_compatible(masters, whole_units=True)]
     found = interpolatable.test(sets, glyphs=["g"], upem=upem)
     return sorted({p["type"] for p in found.get("g", [])})
 

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from ..errors import FontError, VecblendError
+from .check import STRUCTURAL, glyph_findings
 from .masters import compatible_glyphs
 from .pens import glyph_drawing, load_font, tt_glyphs
 
@@ -143,14 +144,17 @@ def _font_at(path: str, _mtime: int, _size: int) -> Any:
     return load_font(path)
 
 
+def _score(findings: list[str]) -> tuple[int, int]:
+    """Structural findings first (a variable font cannot carry them), then the others."""
+    return sum(f in STRUCTURAL for f in findings), len(findings)
+
+
 def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max_err: float,
                params: dict[str, Any]) -> GlyphResult:
     """One glyph of two masters made compatible: kept when it already is (``same``: its
     outline signatures agree) and the morph changes nothing; else rebuilt, its two new
     glyphs (TrueType ``Glyph`` objects, or compatible drawings for CFF) in ``glyphs``; or
     left out, with the reason. Runs anywhere the font files are."""
-    from .check import glyph_findings
-
     fa, fb = _font(paths[0]), _font(paths[1])
     decomposed = components(fa, name) is not None or components(fb, name) is not None
     params = dict(params)
@@ -164,11 +168,11 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
             return GlyphResult(name, "kept")
         # interpolatable is the referee: where it finds kinks, underweight contours or a
         # better start point, the other correspondence is tried and the better one kept
-        found = glyph_findings([cg.a, cg.b], upem=upem)
-        for other in [m for m in METHODS if m != first] if found else []:
+        found = _score(glyph_findings([cg.a, cg.b], upem=upem))
+        for other in [m for m in METHODS if m != first] if found > (0, 0) else []:
             alt = compatible_glyphs(da, db, method=other, **params)
-            alt_found = glyph_findings([alt.a, alt.b], upem=upem)
-            if len(alt_found) < len(found):
+            alt_found = _score(glyph_findings([alt.a, alt.b], upem=upem))
+            if alt_found < found:
                 cg, found, first = alt, alt_found, other
         problems = tuple(dict.fromkeys(p["type"] for p in cg.problems))
         if decomposed:
