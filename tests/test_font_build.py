@@ -185,3 +185,20 @@ def test_cuts_keep_smooth_nodes_smooth(name: str) -> None:
     assert kinks(cg.a, cg.b) == []
     assert "kink" not in glyph_findings([cg.a, cg.b], upem=2048)
     assert outline_distance(cg.a, a) < 0.02 and outline_distance(cg.b, b) < 0.02  # the sampling's own error
+
+
+@pytest.mark.parametrize("name, method", [("a", "merge"), ("aring", "work"), ("g", "work")])
+def test_unpaired_nodes_keep_smooth_nodes_smooth(name: str, method: str) -> None:
+    """Nodes both masters drew, paired as drawn with handle ratios that differ, kink in
+    every blend whatever the cuts do; met each by a cut beside its partner instead, with
+    all cuts placed together, none kinks — the outlines still where they were, a node more
+    in each master per such node."""
+    a, b = glyph_drawing(TTFont(SANS), name), glyph_drawing(TTFont(BOLD), name)
+    plain, unpaired = compatible_glyphs(a, b, method=method), compatible_glyphs(a, b, method=method, unpair=True)
+    assert kinks(plain.a, plain.b)
+    assert kinks(unpaired.a, unpaired.b) == []
+    assert not {"kink", "underweight"} & set(glyph_findings([unpaired.a, unpaired.b], upem=2048))
+    for got, want in ((unpaired.a, a), (unpaired.b, b)):
+        assert outline_distance(got, want) < 0.02
+    count = lambda d: sum(len(c) for s in d.shapes for c in s.contours)  # noqa: E731
+    assert count(plain.a) < count(unpaired.a) == count(unpaired.b)

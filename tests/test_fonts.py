@@ -249,7 +249,7 @@ def test_variable_font_instances_match_our_blend(built, t: float) -> None:
         # along the outlines where that keeps smooth nodes smooth
         name = fa.getBestCmap()[ord(char)]
         cg = compatible_glyphs(glyph_drawing(fa, char), glyph_drawing(fb, char),
-                               method=built.glyphs[name].method or "work")
+                               method=built.glyphs[name].method or "work", unpair=built.glyphs[name].unpaired)
         want = blend_masters([cg.a, cg.b], [{}, {"wght": 1}], {"wght": t})
         got = glyph_drawing(inst, char)
         # quadratic conversion within 1 unit, coordinates rounded to whole units

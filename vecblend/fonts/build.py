@@ -370,7 +370,7 @@ def _write_report(report: BuildReport) -> None:
     lines = []
     for name, r in report.glyphs.items():
         lines.append(json.dumps({"glyph": name, "action": r.action, "problems": list(r.problems),
-                                 "decomposed": r.decomposed, "method": r.method,
+                                 "decomposed": r.decomposed, "method": r.method, "unpaired": r.unpaired,
                                  "interpolatable": report.interpolatable.get(name, [])}))
     lines += [json.dumps({"glyph": g, "action": "left out", "problems": [f"only in {which} master"]})
               for which, gs in (("the first", report.only_a), ("the second", report.only_b)) for g in gs]

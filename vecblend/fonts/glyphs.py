@@ -50,7 +50,9 @@ class GlyphResult:
     """What became of one glyph: ``action``, the problems fixed in ``varLib.interpolatable``'s
     words (``path_count``, ``node_count``, ``contour_order``, ...; ``components`` when a
     composite was decomposed) or, when left out, why; ``decomposed``: a composite in either
-    master now drawn as outlines; ``method``: the correspondence that rebuilt it."""
+    master now drawn as outlines; ``method``: the correspondence that rebuilt it;
+    ``unpaired``: whether smooth nodes both masters drew were re-paired with cuts
+    (:func:`~vecblend.fonts.smooth.keep_smooth`'s ``unpair``)."""
 
     name: str
     action: Action
@@ -58,6 +60,7 @@ class GlyphResult:
     decomposed: bool = False
     glyphs: tuple[Any, Any] | None = None  # the two new glyphs (TrueType) or drawings (CFF), when rebuilt
     method: str = ""  # the correspondence that rebuilt it
+    unpaired: bool = False  # nodes both masters drew re-paired with cuts, for smoothness
 
 
 def flavour(font: Any) -> Flavour:
@@ -174,6 +177,14 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
             alt_found = _score(glyph_findings([alt.a, alt.b], upem=upem))
             if alt_found < found:
                 cg, found, first = alt, alt_found, other
+        unpaired = False
+        if found > (0, 0):
+            # still kinked or thin: nodes both masters drew, re-paired each with a cut
+            # beside its partner (a node more per master, the ratios then free to agree)
+            alt = compatible_glyphs(da, db, method=first, unpair=True, **params)
+            alt_found = _score(glyph_findings([alt.a, alt.b], upem=upem))
+            if alt_found < found:
+                cg, found, unpaired = alt, alt_found, True
         problems = tuple(dict.fromkeys(p["type"] for p in cg.problems))
         if decomposed:
             problems += ("components",)
@@ -185,4 +196,4 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
     except VecblendError as e:
         return GlyphResult(name, "left out", (str(e).splitlines()[0],), decomposed)
     # a glyph whose flags differ (a curve straight in one master) needs no other change
-    return GlyphResult(name, "rebuilt", problems or ("node_incompatibility",), decomposed, pair, first)
+    return GlyphResult(name, "rebuilt", problems or ("node_incompatibility",), decomposed, pair, first, unpaired)

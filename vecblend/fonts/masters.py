@@ -106,15 +106,16 @@ def _problems(a: Drawing, b: Drawing, morph: Any) -> list[dict[str, Any]]:
     return out
 
 
-def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs:
+def compatible_glyphs(a: Drawing, b: Drawing, *, unpair: bool = False, **params: Any) -> CompatibleGlyphs:
     """Rebuild two glyph masters so that they are point-compatible.
 
     Contours pair, turn and start as :func:`vecblend.morph` decides (already compatible
     contour pairs are kept point for point); a contour without a partner becomes a
     contour collapsed to a point in the other master (where it grows from or shrinks to).
     Where segments are cut, the cuts fall so that nodes smooth in both masters stay
-    smooth in between (:func:`~vecblend.fonts.smooth.keep_smooth`). ``params`` go to
-    :func:`vecblend.morph`."""
+    smooth in between (:func:`~vecblend.fonts.smooth.keep_smooth`; ``unpair``: also nodes
+    both masters drew whose handle ratios differ, each then met by a cut beside it).
+    ``params`` go to :func:`vecblend.morph`."""
     from ..morph.sample import morph
 
     from .smooth import keep_smooth
@@ -125,7 +126,7 @@ def compatible_glyphs(a: Drawing, b: Drawing, **params: Any) -> CompatibleGlyphs
     params.setdefault("alignment", "none")
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
-    ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b)
+    ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b, unpair=unpair)
     return CompatibleGlyphs(ca, cb, _problems(a, b, m))
 
 

@@ -30,6 +30,8 @@ __all__ = ["SMOOTH_SINE", "keep_smooth", "kinks"]
 # a node is smooth when the sine of the angle between its handles is at most this
 # (varLib.interpolatable considers nodes up to 0.1 and reports the visible ones)
 SMOOTH_SINE = 0.1
+# how strongly the least-squares cuts stay where they were (against the ratios agreeing)
+_STAY = 1e-3
 
 
 @dataclass
@@ -126,18 +128,134 @@ def _recut(c: Contour, runs: list[_Run], other: NDArray[np.float64]) -> Contour:
             target = _log_ratio(other, j) if _smooth(other, j) else float(np.log(run.gaps[i - 1] / run.gaps[i]))
             logs[i] = logs[i - 1] - target
         g = np.exp(logs - logs.max())
-        g /= g.sum()
-        if np.array_equal(g, run.gaps):
-            continue
-        edges = np.concatenate([[0.0], np.cumsum(g)])
-        edges[-1] = 1.0
-        pieces = subcurves(np.repeat(run.original[None], m, axis=0), edges[:-1], edges[1:])
-        # the pieces meet exactly, and end where the original segment does
-        pieces[1:, 0] = pieces[:-1, 3]
-        pieces[0, 0], pieces[-1, 3] = run.original[0], run.original[3]
-        for i in range(m):
-            seg[(run.start + i) % n] = pieces[i]
+        _cut(seg, run, g / g.sum())
     return Contour(seg, c.closed)
+
+
+def _cut(seg: NDArray[np.float64], run: _Run, gaps: NDArray[np.float64]) -> None:
+    """Cut ``run``'s original segment anew into pieces of parameter lengths ``gaps`` (in place)."""
+    m, n = len(gaps), len(seg)
+    if m == 1 or np.array_equal(gaps, run.gaps):
+        return
+    edges = np.concatenate([[0.0], np.cumsum(gaps)])
+    edges[-1] = 1.0
+    pieces = subcurves(np.repeat(run.original[None], m, axis=0), edges[:-1], edges[1:])
+    # the pieces meet exactly, and end where the original segment does
+    pieces[1:, 0] = pieces[:-1, 3]
+    pieces[0, 0], pieces[-1, 3] = run.original[0], run.original[3]
+    for i in range(m):
+        seg[(run.start + i) % n] = pieces[i]
+
+
+def _ratio_gap(sa: NDArray[np.float64], sb: NDArray[np.float64], j: int) -> float:
+    """How far apart the handle ratios (in over in plus out) of node ``j`` are."""
+    ra = 1 / (1 + np.exp(-_log_ratio(sa, j)))
+    rb = 1 / (1 + np.exp(-_log_ratio(sb, j)))
+    return float(abs(ra - rb))
+
+
+def _unpair(ca: Contour, cb: Contour, oa: dict, ob: dict, tolerance: float) -> tuple[Contour, Contour]:
+    """Nodes both masters drew, smooth in both, whose handle ratios differ by more than
+    ``tolerance``: re-paired each with a cut beside its partner (one more node in each
+    master). With ``c`` a node's in/out handle ratio: where ``c_A < c_B`` A's next segment
+    and B's previous one are cut, so that A's node meets B's cut and A's cut meets B's node
+    (the other way round otherwise); :func:`_solve` then places the cuts."""
+    from ..geometry.bezier import split
+
+    sa, sb = ca.segments, cb.segments
+    for _ in range(len(sa)):
+        n = len(sa)
+        todo = next((j for j in range(n) if _smooth(sa, j) and _smooth(sb, j)
+                     and (float(sa[j, 0, 0]), float(sa[j, 0, 1])) in oa
+                     and (float(sb[j, 0, 0]), float(sb[j, 0, 1])) in ob
+                     and _ratio_gap(sa, sb, j) > tolerance), None)
+        if todo is None:
+            break
+        j = todo
+        ahead = _log_ratio(sa, j) < _log_ratio(sb, j)
+        ka, kb = (j, (j - 1) % n) if ahead else ((j - 1) % n, j)
+        if np.all(sa[ka] == sa[ka, 0]) or np.all(sb[kb] == sb[kb, 0]):
+            break  # a point segment beside it: nothing to cut
+        halves_a, halves_b = split(sa[ka], 0.5), split(sb[kb], 0.5)
+        sa = np.concatenate([sa[:ka], halves_a[0][None], halves_a[1][None], sa[ka + 1:]])
+        sb = np.concatenate([sb[:kb], halves_b[0][None], halves_b[1][None], sb[kb + 1:]])
+        # the closing segment cut: its second half now ends the list; the lists must
+        # still start at paired nodes, so the side that cut its last segment turns by one
+        if ka == n - 1 and kb != n - 1:
+            sa = np.roll(sa, 1, axis=0)
+        if kb == n - 1 and ka != n - 1:
+            sb = np.roll(sb, 1, axis=0)
+    return Contour(sa, ca.closed), Contour(sb, cb.closed)
+
+
+def _solve(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Contour]:
+    """Every run's cuts, both masters at once, placed by least squares so that the log
+    handle ratios of the two masters agree at every node smooth in both (linear in the
+    log parameter lengths; each run's lengths a softmax, so they stay positive and sum to
+    one), near where they are."""
+    from scipy.optimize import least_squares
+
+    runs_a, runs_b = _runs(ca, oa), _runs(cb, ob)
+    if runs_a is None or runs_b is None:
+        return ca, cb
+    segs = [ca.segments, cb.segments]
+    n = len(segs[0])
+    nodes = np.array([j for j in range(n) if _smooth(segs[0], j) and _smooth(segs[1], j)], dtype=np.int64)
+    free = [[r for r in rs if len(r.gaps) > 1] for rs in (runs_a, runs_b)]
+    if not len(nodes) or not (free[0] or free[1]):
+        return ca, cb
+    base = np.array([_log_ratio(segs[0], j) - _log_ratio(segs[1], j) for j in nodes])
+    slots = []  # (side, run, slice of x, segment indices)
+    k = 0
+    for side in (0, 1):
+        for run in free[side]:
+            m = len(run.gaps)
+            slots.append((side, run, slice(k, k + m), (run.start + np.arange(m)) % n))
+            k += m
+    x0 = np.concatenate([np.log(run.gaps) for _s, run, _sl, _i in slots])
+
+    def log_gaps(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        du = np.zeros((2, n))
+        for side, _run, sl, idx in slots:
+            z, z0 = x[sl], x0[sl]
+            du[side, idx] = (z - z.max() - np.log(np.exp(z - z.max()).sum())) - (
+                z0 - z0.max() - np.log(np.exp(z0 - z0.max()).sum()))
+        return du
+
+    # the residuals are linear in the log gaps: d residual / d du, one row per node
+    lin = np.zeros((len(nodes), 2 * n))
+    rows = np.arange(len(nodes))
+    np.add.at(lin, (rows, (nodes - 1) % n), 1.0)
+    np.add.at(lin, (rows, nodes), -1.0)
+    np.add.at(lin, (rows, n + (nodes - 1) % n), -1.0)
+    np.add.at(lin, (rows, n + nodes), 1.0)
+
+    def residuals(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        du = log_gaps(x)
+        change = (du[:, (nodes - 1) % n] - du[:, nodes])
+        return np.concatenate([base + change[0] - change[1], _STAY * (x - x0)])
+
+    def jacobian(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        # d log softmax(z)_i / d z_k = [i = k] - softmax(z)_k, per run
+        d = np.zeros((2 * n, len(x)))
+        for side, _run, sl, idx in slots:
+            z = x[sl]
+            p = np.exp(z - z.max())
+            p /= p.sum()
+            d[side * n + idx, sl] = np.eye(len(z)) - p[None, :]
+        return np.vstack([lin @ d, _STAY * np.eye(len(x))])
+
+    fit = least_squares(residuals, x0, jac=jacobian, method="lm")
+    out = []
+    for side, c in enumerate((ca, cb)):
+        seg = c.segments.copy()
+        for s, run, sl, _idx in slots:
+            if s == side:
+                z = fit.x[sl]
+                g = np.exp(z - z.max())
+                _cut(seg, run, g / g.sum())
+        out.append(Contour(seg, c.closed))
+    return out[0], out[1]
 
 
 def _pair(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Contour]:
@@ -154,14 +272,27 @@ def _pair(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Contou
     return ca, cb
 
 
-def keep_smooth(a: Drawing, b: Drawing, original_a: Drawing, original_b: Drawing) -> tuple[Drawing, Drawing]:
+def keep_smooth(a: Drawing, b: Drawing, original_a: Drawing, original_b: Drawing, *,
+                unpair: bool = False, tolerance: float = 0.05) -> tuple[Drawing, Drawing]:
     """Compatible masters ``a`` and ``b`` (from ``original_a`` and ``original_b``) with
     their cuts moved along the outlines so that nodes smooth in both masters have the same
-    handle ratio in both wherever a cut can make it so. The outlines are unchanged."""
+    handle ratio in both wherever a cut can make it so. The outlines are unchanged.
+
+    ``unpair``: also nodes both masters drew (paired as drawn, their ratios fixed by the
+    designers): each whose ratios differ by more than ``tolerance`` is met by a cut beside
+    its partner instead (one more node in each master, :func:`_unpair`), and all cuts are
+    placed together (:func:`_solve`)."""
     oa, ob = _original_segments(original_a), _original_segments(original_b)
+
+    def pair(x: Contour, y: Contour) -> tuple[Contour, Contour]:
+        if not unpair or not (x.closed and y.closed) or len(x) != len(y) or len(x) < 2:
+            return _pair(x, y, oa, ob)
+        ux, uy = _unpair(x, y, oa, ob, tolerance)
+        return _solve(*_pair(ux, uy, oa, ob), oa, ob)
+
     shapes_a, shapes_b = [], []
     for sa, sb in zip(a.shapes, b.shapes):
-        pairs = [_pair(x, y, oa, ob) for x, y in zip(sa.contours, sb.contours)]
+        pairs = [pair(x, y) for x, y in zip(sa.contours, sb.contours)]
         shapes_a.append(Shape(tuple(p[0] for p in pairs), sa.paint, sa.transform, sa.groups, sa.id))
         shapes_b.append(Shape(tuple(p[1] for p in pairs), sb.paint, sb.transform, sb.groups, sb.id))
     return a.replace(shapes=tuple(shapes_a)), b.replace(shapes=tuple(shapes_b))
