@@ -155,9 +155,10 @@ def _score(findings: list[str]) -> tuple[int, int]:
 def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max_err: float,
                params: dict[str, Any]) -> GlyphResult:
     """One glyph of two masters made compatible: kept when it already is (``same``: its
-    outline signatures agree) and the morph changes nothing; else rebuilt, its two new
-    glyphs (TrueType ``Glyph`` objects, or compatible drawings for CFF) in ``glyphs``; or
-    left out, with the reason. Runs anywhere the font files are."""
+    outline signatures agree), the morph changes nothing and interpolatable finds nothing
+    (a compatible glyph whose own smooth nodes kink is rebuilt when that cures it); else
+    rebuilt, its two new glyphs (TrueType ``Glyph`` objects, or compatible drawings for
+    CFF) in ``glyphs``; or left out, with the reason. Runs anywhere the font files are."""
     fa, fb = _font(paths[0]), _font(paths[1])
     decomposed = components(fa, name) is not None or components(fb, name) is not None
     params = dict(params)
@@ -165,27 +166,34 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
     upem = int(fa["head"].unitsPerEm)
     try:
         da, db = glyph_drawing(fa, name), glyph_drawing(fb, name)
+        # interpolatable is the referee: each correspondence in turn (the first first),
+        # then each again with the nodes both masters drew re-paired with cuts beside
+        # their partners (a node more per master: their handle ratios are then free to
+        # agree), until one leaves nothing for interpolatable to find
+        order = [first] + [m for m in METHODS if m != first]
+        tries = [(m, False) for m in order] + [(m, True) for m in order]
         cg = compatible_glyphs(da, db, method=first, **params)
-        problems = tuple(dict.fromkeys(p["type"] for p in cg.problems))
-        if not problems and same:
-            return GlyphResult(name, "kept")
-        # interpolatable is the referee: where it finds kinks, underweight contours or a
-        # better start point, the other correspondence is tried and the better one kept
         found = _score(glyph_findings([cg.a, cg.b], upem=upem))
-        for other in [m for m in METHODS if m != first] if found > (0, 0) else []:
-            alt = compatible_glyphs(da, db, method=other, **params)
-            alt_found = _score(glyph_findings([alt.a, alt.b], upem=upem))
-            if alt_found < found:
-                cg, found, first = alt, alt_found, other
         unpaired = False
-        if found > (0, 0):
-            # still kinked or thin: nodes both masters drew, re-paired each with a cut
-            # beside its partner (a node more per master, the ratios then free to agree)
-            alt = compatible_glyphs(da, db, method=first, unpair=True, **params)
+        if not cg.problems and same:
+            # compatible as drawn: kept, unless the designers' own nodes kink or thin
+            own_kinds = glyph_findings([da, db], upem=upem)
+            if not own_kinds:
+                return GlyphResult(name, "kept")
+            found, kept_as_is = _score(own_kinds), True
+        else:
+            own_kinds, kept_as_is = [], False
+        for method, unpair in tries[1:] if not kept_as_is else tries[len(order):]:
+            if found == (0, 0):
+                break
+            alt = compatible_glyphs(da, db, method=method, unpair=unpair, **params)
             alt_found = _score(glyph_findings([alt.a, alt.b], upem=upem))
             if alt_found < found:
-                cg, found, unpaired = alt, alt_found, True
-        problems = tuple(dict.fromkeys(p["type"] for p in cg.problems))
+                cg, found, first, unpaired, kept_as_is = alt, alt_found, method, unpair, False
+        if kept_as_is:
+            return GlyphResult(name, "kept")
+        # what was fixed: the correspondence's changes, or the compatible glyph's own kinks
+        problems = tuple(dict.fromkeys([p["type"] for p in cg.problems] + own_kinds))
         if decomposed:
             problems += ("components",)
         if kind == "TrueType":
