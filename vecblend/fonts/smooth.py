@@ -135,8 +135,8 @@ def _recut(c: Contour, runs: list[_Run], other: NDArray[np.float64]) -> Contour:
 def _cut(seg: NDArray[np.float64], run: _Run, gaps: NDArray[np.float64]) -> None:
     """Cut ``run``'s original segment anew into pieces of parameter lengths ``gaps`` (in place)."""
     m, n = len(gaps), len(seg)
-    if m == 1 or np.array_equal(gaps, run.gaps):
-        return
+    if m == 1 or np.allclose(gaps, run.gaps, rtol=1e-12, atol=0.0):
+        return  # where they are (to rounding): the pieces stay exactly as they were
     edges = np.concatenate([[0.0], np.cumsum(gaps)])
     edges[-1] = 1.0
     pieces = subcurves(np.repeat(run.original[None], m, axis=0), edges[:-1], edges[1:])
