@@ -18,7 +18,7 @@ import logging
 import os
 from typing import Any, Mapping, Sequence
 
-__all__ = ["STRUCTURAL", "glyph_findings", "instance_deviation", "interpolatable_findings", "ttx_round_trip"]
+__all__ = ["STRUCTURAL", "glyph_findings", "glyph_problems", "instance_deviation", "interpolatable_findings", "ttx_round_trip"]
 
 
 def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) -> dict[str, list[str]]:
@@ -63,14 +63,19 @@ def glyph_findings(masters: Sequence[Any], *, upem: int = 1000) -> list[str]:
     """``varLib.interpolatable``'s findings (kinds, sorted) on point-compatible glyph
     masters (drawings, e.g. :class:`~vecblend.fonts.masters.CompatibleGlyphs`' ``a`` and
     ``b``), drawn with the same pen operations in each as the fonts will have them."""
+    return sorted({p["type"] for p in glyph_problems(masters, upem=upem)})
+
+
+def glyph_problems(masters: Sequence[Any], *, upem: int = 1000) -> list[dict[str, Any]]:
+    """:func:`glyph_findings` in full: interpolatable's problem records (``type``,
+    ``contour``, ...)."""
     from fontTools.varLib import interpolatable
 
     from .pens import record_compatible
 
     # rounded to whole units, as the fonts will store them
     sets = [{"g": _Recorded(r, 0.0)} for r in record_compatible(masters, whole_units=True)]
-    found = interpolatable.test(sets, glyphs=["g"], upem=upem)
-    return sorted({p["type"] for p in found.get("g", [])})
+    return list(interpolatable.test(sets, glyphs=["g"], upem=upem).get("g", []))
 
 
 def _points(glyphset: Any, name: str) -> list[tuple[float, float]]:

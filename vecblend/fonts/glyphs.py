@@ -26,9 +26,12 @@ import os
 from dataclasses import dataclass
 from typing import Any, Literal
 
+import numpy as np
+
 from ..errors import FontError, VecblendError
-from .check import STRUCTURAL, glyph_findings
-from .masters import compatible_glyphs
+from ..model import Contour, Drawing, Shape
+from .check import STRUCTURAL, glyph_findings, glyph_problems
+from .masters import CompatibleGlyphs, compatible_glyphs
 from .pens import glyph_drawing, load_font, tt_glyphs
 
 __all__ = ["METHODS", "Action", "Flavour", "GlyphResult", "align_components", "components", "flavour", "glyph_pair",
@@ -152,6 +155,60 @@ def _score(findings: list[str]) -> tuple[int, int]:
     return sum(f in STRUCTURAL for f in findings), len(findings)
 
 
+def _reorder(cg: CompatibleGlyphs, found: tuple[int, int], upem: int, da: Drawing, db: Drawing,
+             params: dict[str, Any]) -> tuple[CompatibleGlyphs, tuple[int, int]]:
+    """Where interpolatable would pair the contours otherwise (a ligature with one contour
+    in one master and two in the other, say), the morph is run again with its pairing and
+    kept if interpolatable finds less."""
+    if len(da.shapes) != 1 or len(db.shapes) != 1 or not cg.contours:
+        return cg, found
+    for p in glyph_problems([cg.a, cg.b], upem=upem):
+        if p["type"] != "contour_order" or len(p.get("value_2", ())) != len(cg.contours):
+            continue
+        order = list(p["value_2"])
+        pairs = [(cg.contours[k][0], cg.contours[order[k]][1]) for k in range(len(order))]
+        pairs = [(x, y) for x, y in pairs if x is not None or y is not None]
+        try:
+            alt = compatible_glyphs(da, db, contour_pairing={(0, 0): pairs}, **params)
+        except (VecblendError, ValueError):
+            break
+        score = _score(glyph_findings([alt.a, alt.b], upem=upem))
+        if score < found:
+            return alt, score
+        break
+    return cg, found
+
+
+def _restart(cg: CompatibleGlyphs, found: tuple[int, int], upem: int) -> tuple[CompatibleGlyphs, tuple[int, int]]:
+    """Where interpolatable still says a contour of the second master would start better
+    elsewhere, every other start (its segments turned by whole nodes) is tried and the best
+    kept, by interpolatable's verdict on the whole glyph."""
+    flagged = sorted({p["contour"] for p in glyph_problems([cg.a, cg.b], upem=upem)
+                      if p["type"] == "wrong_start_point" and "contour" in p})
+    for ix in flagged:
+        where = [(i, j) for i, s in enumerate(cg.b.shapes) for j in range(len(s.contours))]
+        if ix >= len(where):
+            continue
+        i, j = where[ix]
+        c = cg.b.shapes[i].contours[j]
+        if not c.closed:
+            continue
+        best = None
+        for k in range(1, len(c)):
+            s = cg.b.shapes[i]
+            cs = list(s.contours)
+            cs[j] = Contour(np.roll(c.segments, -k, axis=0), True)
+            shapes = list(cg.b.shapes)
+            shapes[i] = Shape(tuple(cs), s.paint, s.transform, s.groups, s.id)
+            alt = CompatibleGlyphs(cg.a, cg.b.replace(shapes=tuple(shapes)), cg.problems)
+            score = _score(glyph_findings([alt.a, alt.b], upem=upem))
+            if score < found:
+                best, found = alt, score
+        if best is not None:
+            cg = best
+    return cg, found
+
+
 def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max_err: float,
                params: dict[str, Any]) -> GlyphResult:
     """One glyph of two masters made compatible: kept when it already is (``same``: its
@@ -192,6 +249,10 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
                 cg, found, first, unpaired, kept_as_is = alt, alt_found, method, unpair, False
         if kept_as_is:
             return GlyphResult(name, "kept")
+        if found > (0, 0):
+            cg, found = _reorder(cg, found, upem, da, db, dict(params, method=first, unpair=unpaired))
+        if found > (0, 0):
+            cg, found = _restart(cg, found, upem)
         # what was fixed: the correspondence's changes, or the compatible glyph's own kinks
         problems = tuple(dict.fromkeys([p["type"] for p in cg.problems] + own_kinds))
         if decomposed:

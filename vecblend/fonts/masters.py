@@ -77,6 +77,9 @@ class CompatibleGlyphs:
     a: Drawing
     b: Drawing
     problems: list[dict[str, Any]] = field(default_factory=list)
+    # per contour of a and b, in order: the original contours it comes from (None: grown
+    # from or shrunk to a point), as morph(contour_pairing=...) takes them
+    contours: tuple[tuple[int | None, int | None], ...] = ()
 
 
 def _problems(a: Drawing, b: Drawing, morph: Any) -> list[dict[str, Any]]:
@@ -127,7 +130,8 @@ def compatible_glyphs(a: Drawing, b: Drawing, *, unpair: bool = False, **params:
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
     ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b, unpair=unpair)
-    return CompatibleGlyphs(ca, cb, _problems(a, b, m))
+    pairs = tuple(c.pair for s in m.plan.shapes for c in s.contours)
+    return CompatibleGlyphs(ca, cb, _problems(a, b, m), pairs)
 
 
 def _already_compatible(a: Drawing, b: Drawing) -> bool:
