@@ -63,6 +63,8 @@ def align_layout(default: Any, other: Any) -> list[str]:
                      + ("" if theirs is not None else " (the second master has no GPOS)"))
     if "kern" in default:
         notes.append("kern (legacy table): the first master's, not varied (GPOS kerning is)")
+    if not any(t in f for f in (default, other) for t in ("GDEF", "GSUB", "GPOS", "kern")):
+        notes.append("no layout tables in either master")
     return notes
 
 
