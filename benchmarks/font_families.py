@@ -46,36 +46,17 @@ MARKS = "\u0301\u0300\u0308\u0302\u0323\u0327"
 BASES = "aeoAEOiuIUnNsS"
 
 
-def _hb_font(path: str, wght: float | None = None):
-    import uharfbuzz as hb
-
-    font = hb.Font(hb.Face(hb.Blob.from_file_path(path)))
-    if wght is not None:
-        font.set_variations({"wght": wght})
-    return font
-
-
-def _shape(font, text: str):
-    import uharfbuzz as hb
-
-    buf = hb.Buffer()
-    buf.add_str(text)
-    buf.guess_segment_properties()
-    hb.shape(font, buf, {})
-    return [(font.glyph_to_string(i.codepoint), p.x_advance, p.x_offset, p.y_offset)
-            for i, p in zip(buf.glyph_infos, buf.glyph_positions)]
-
-
 def shaping(variable: str, originals: tuple[str, str], values: tuple[float, float]) -> tuple[int, int, list[str]]:
     """(tests, mismatches, examples) of HarfBuzz on the variable font at each master's
     location against the original master."""
+    from vecblend.fonts.check import shape
+
     texts = [x + y for x in LETTERS for y in LETTERS] + [b + m for b in BASES for m in MARKS]
     bad, examples, n = 0, [], 0
     for src, w in zip(originals, values):
-        fo, fv = _hb_font(src), _hb_font(variable, w)
         for t in texts:
             n += 1
-            o, v = _shape(fo, t), _shape(fv, t)
+            o, v = shape(src, t), shape(variable, t, {"wght": w})
             same = [g[0] for g in o] == [g[0] for g in v] and all(
                 abs(a - b) <= 1 for g, h in zip(o, v) for a, b in zip(g[1:], h[1:]))
             if not same:

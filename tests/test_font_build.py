@@ -21,13 +21,13 @@ from vecblend import morph
 from vecblend.errors import FontError
 from vecblend.fonts import glyph_drawing
 from vecblend.fonts.build import compatible_fonts
-from vecblend.fonts.check import glyph_findings, instance_deviation, ttx_round_trip
+from vecblend.fonts.check import glyph_findings, instance_deviation, shape, ttx_round_trip
 from vecblend.fonts.convert import truetype_to_cff
 from vecblend.fonts.masters import compatible_glyphs
 from vecblend.fonts.smooth import kinks
 from vecblend.testing import outline_distance
 
-hb = pytest.importorskip("uharfbuzz", reason="uharfbuzz (a test dependency) is not installed")
+pytest.importorskip("uharfbuzz", reason="uharfbuzz (a test dependency) is not installed")
 
 DATA = Path(__file__).parent / "data" / "fonts"
 SANS, BOLD = DATA / "DejaVuSans-layout.ttf", DATA / "DejaVuSans-Bold-layout.ttf"
@@ -35,15 +35,7 @@ TEXTS = ["AVATAR office", "T,.Y", "ÀÉéèàÅåñÑ", "a\u0301e\u0308C\u0327U\
 
 
 def _shape(path: Path, text: str, wght: float | None = None) -> list[tuple[str, int, int, int]]:
-    font = hb.Font(hb.Face(hb.Blob.from_file_path(str(path))))
-    if wght is not None:
-        font.set_variations({"wght": wght})
-    buf = hb.Buffer()
-    buf.add_str(text)
-    buf.guess_segment_properties()
-    hb.shape(font, buf, {})
-    return [(font.glyph_to_string(i.codepoint), p.x_advance, p.x_offset, p.y_offset)
-            for i, p in zip(buf.glyph_infos, buf.glyph_positions)]
+    return shape(path, text, {"wght": wght} if wght is not None else None)
 
 
 def _same_shaping(got: list, want: list) -> bool:

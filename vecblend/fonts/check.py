@@ -6,7 +6,9 @@
   font is written (the build uses it to choose between correspondences);
 - :func:`instance_deviation`: fontTools' instancer at each master's location against that
   master, point for point, in font units;
-- :func:`ttx_round_trip`: the font written as TTX (XML), read back and compiled again.
+- :func:`ttx_round_trip`: the font written as TTX (XML), read back and compiled again;
+- :func:`shape`: a line of text shaped by HarfBuzz (``uharfbuzz``, installed with the
+  tests), to hold a variable font's layout against its masters'.
 """
 
 from __future__ import annotations
@@ -18,7 +20,8 @@ import logging
 import os
 from typing import Any, Mapping, Sequence
 
-__all__ = ["STRUCTURAL", "glyph_findings", "glyph_problems", "instance_deviation", "interpolatable_findings", "ttx_round_trip"]
+__all__ = ["STRUCTURAL", "glyph_findings", "glyph_problems", "instance_deviation", "interpolatable_findings", "shape",
+           "ttx_round_trip"]
 
 
 def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) -> dict[str, list[str]]:
@@ -135,3 +138,21 @@ def ttx_round_trip(font: Any) -> Any:
     back.save(buf)
     buf.seek(0)
     return TTFont(buf)
+
+
+def shape(font: str | os.PathLike[str], text: str,
+          location: Mapping[str, float] | None = None) -> list[tuple[str, int, int, int]]:
+    """HarfBuzz's shaping of ``text`` with the font file at ``location`` (a variable font's
+    axes, e.g. ``{"wght": 700}``): per glyph, its name, advance and x and y offsets, in
+    font units. Needs ``uharfbuzz``."""
+    import uharfbuzz as hb
+
+    f = hb.Font(hb.Face(hb.Blob.from_file_path(os.fspath(font))))
+    if location:
+        f.set_variations(dict(location))
+    buf = hb.Buffer()
+    buf.add_str(text)
+    buf.guess_segment_properties()
+    hb.shape(f, buf, {})
+    return [(f.glyph_to_string(i.codepoint), p.x_advance, p.x_offset, p.y_offset)
+            for i, p in zip(buf.glyph_infos, buf.glyph_positions)]
