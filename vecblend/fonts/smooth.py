@@ -91,13 +91,14 @@ def _runs(c: Contour, original: dict[tuple[float, float], list[NDArray[np.float6
                 return None  # a cut that is not smooth is not a cut of one curve
             logs[i] = logs[i - 1] - _log_ratio(seg, idx[i])
         g = np.exp(logs - logs.max())
-        g /= g.sum()
-        edges = np.concatenate([[0.0], np.cumsum(g)])
-        pieces = subcurves(np.repeat(cands[0][None], m, axis=0), edges[:-1], np.minimum(edges[1:], 1.0))
-        scale = max(float(np.ptp(cands[0], axis=0).max()), 1.0)
-        if np.abs(pieces - seg[idx]).max() > 1e-6 * scale:
-            return None  # not cuts of this segment (e.g. a contour grown from a point)
-        runs.append(_Run(j0, cands[0], g))
+        runs.append(_Run(j0, cands[0], g / g.sum()))
+    # the pieces must be cuts of their segments where the ratios say (not, say, a contour
+    # grown from a point that happens to start at a node)
+    cut = [(r, r.gaps) for r in runs if len(r.gaps) > 1]
+    for (r, _g), pieces in zip(cut, _pieces(cut)):
+        scale = max(float(np.ptp(r.original, axis=0).max()), 1.0)
+        if np.abs(pieces - seg[(r.start + np.arange(len(pieces))) % n]).max() > 1e-6 * scale:
+            return None
     return runs
 
 
@@ -118,6 +119,7 @@ def _recut(c: Contour, runs: list[_Run], other: NDArray[np.float64]) -> Contour:
     at the cut between pieces ``i`` and ``i+1`` the ratio is ``g[i] / g[i+1]``."""
     seg = c.segments.copy()
     n = len(seg)
+    todo = []
     for run in runs:
         m = len(run.gaps)
         if m == 1:
@@ -128,23 +130,42 @@ def _recut(c: Contour, runs: list[_Run], other: NDArray[np.float64]) -> Contour:
             target = _log_ratio(other, j) if _smooth(other, j) else float(np.log(run.gaps[i - 1] / run.gaps[i]))
             logs[i] = logs[i - 1] - target
         g = np.exp(logs - logs.max())
-        _cut(seg, run, g / g.sum())
+        todo.append((run, g / g.sum()))
+    _cut_all(seg, todo)
     return Contour(seg, c.closed)
 
 
-def _cut(seg: NDArray[np.float64], run: _Run, gaps: NDArray[np.float64]) -> None:
-    """Cut ``run``'s original segment anew into pieces of parameter lengths ``gaps`` (in place)."""
-    m, n = len(gaps), len(seg)
-    if m == 1 or np.allclose(gaps, run.gaps, rtol=1e-12, atol=0.0):
-        return  # where they are (to rounding): the pieces stay exactly as they were
-    edges = np.concatenate([[0.0], np.cumsum(gaps)])
-    edges[-1] = 1.0
-    pieces = subcurves(np.repeat(run.original[None], m, axis=0), edges[:-1], edges[1:])
-    # the pieces meet exactly, and end where the original segment does
-    pieces[1:, 0] = pieces[:-1, 3]
-    pieces[0, 0], pieces[-1, 3] = run.original[0], run.original[3]
-    for i in range(m):
-        seg[(run.start + i) % n] = pieces[i]
+def _pieces(runs: list[tuple[_Run, NDArray[np.float64]]]) -> list[NDArray[np.float64]]:
+    """Each run's original segment cut into pieces of the given parameter lengths, all in
+    one call; the pieces meet exactly and end where the original segment does."""
+    if not runs:
+        return []
+    originals = np.concatenate([np.repeat(run.original[None], len(g), axis=0) for run, g in runs])
+    t0, t1 = [], []
+    for _run, g in runs:
+        edges = np.concatenate([[0.0], np.cumsum(g)])
+        edges[-1] = 1.0
+        t0.append(edges[:-1])
+        t1.append(edges[1:])
+    cut = subcurves(originals, np.concatenate(t0), np.concatenate(t1))
+    out, k = [], 0
+    for run, g in runs:
+        pieces = cut[k:k + len(g)]
+        k += len(g)
+        pieces[1:, 0] = pieces[:-1, 3]
+        pieces[0, 0], pieces[-1, 3] = run.original[0], run.original[3]
+        out.append(pieces)
+    return out
+
+
+def _cut_all(seg: NDArray[np.float64], runs: list[tuple[_Run, NDArray[np.float64]]]) -> None:
+    """Cut each run's original segment anew into pieces of the given parameter lengths
+    (in place); a run whose lengths are where they were (to rounding) stays exactly as it
+    was."""
+    n = len(seg)
+    moved = [(run, g) for run, g in runs if len(g) > 1 and not np.allclose(g, run.gaps, rtol=1e-12, atol=0.0)]
+    for (run, _g), pieces in zip(moved, _pieces(moved)):
+        seg[(run.start + np.arange(len(pieces))) % n] = pieces
 
 
 def _ratio_gap(sa: NDArray[np.float64], sb: NDArray[np.float64], j: int) -> float:
@@ -249,18 +270,39 @@ def _solve(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Conto
     out = []
     for side, c in enumerate((ca, cb)):
         seg = c.segments.copy()
+        todo = []
         for s, run, sl, _idx in slots:
             if s == side:
                 z = fit.x[sl]
                 g = np.exp(z - z.max())
-                _cut(seg, run, g / g.sum())
+                todo.append((run, g / g.sum()))
+        _cut_all(seg, todo)
         out.append(Contour(seg, c.closed))
     return out[0], out[1]
+
+
+def _disagree(sa: NDArray[np.float64], sb: NDArray[np.float64]) -> bool:
+    """Whether any node is smooth in both and its log handle ratios differ (all nodes at
+    once: most contours of compatible glyphs have none, and need no more work)."""
+    out = []
+    for seg in (sa, sb):
+        a = seg[:, 0] - np.roll(seg[:, 2], 1, axis=0)
+        b = seg[:, 1] - seg[:, 0]
+        la, lb = np.hypot(a[:, 0], a[:, 1]), np.hypot(b[:, 0], b[:, 1])
+        ok = (la > 0) & (lb > 0)
+        cross = np.abs(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
+        smooth = ok & (cross <= SMOOTH_SINE * la * lb) & (np.einsum("ij,ij->i", a, b) > 0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out.append((smooth, np.log(la) - np.log(lb)))
+    both = out[0][0] & out[1][0]
+    return bool(np.any(np.abs(out[0][1][both] - out[1][1][both]) > 1e-9))
 
 
 def _pair(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Contour]:
     n = len(ca.segments)
     if not (ca.closed and cb.closed) or n < 2 or len(cb.segments) != n:
+        return ca, cb
+    if not _disagree(ca.segments, cb.segments):
         return ca, cb
     runs_a, runs_b = _runs(ca, oa), _runs(cb, ob)
     # a cut is on one side only (the other side's node is its own there), so each side's
