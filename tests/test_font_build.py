@@ -194,3 +194,9 @@ def test_unpaired_nodes_keep_smooth_nodes_smooth(name: str, method: str) -> None
         assert outline_distance(got, want) < 0.02
     count = lambda d: sum(len(c) for s in d.shapes for c in s.contours)  # noqa: E731
     assert count(plain.a) < count(unpaired.a) == count(unpaired.b)
+
+
+def test_refuses_a_variable_font_as_a_master(tmp_path) -> None:
+    with pytest.raises(FontError, match="variable font"):
+        compatible_fonts(DATA / "Inter-roman-subset.var.ttf", BOLD, tmp_path / "out")
+    assert not (tmp_path / "out").exists()

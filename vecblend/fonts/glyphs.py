@@ -67,8 +67,11 @@ class GlyphResult:
 
 
 def flavour(font: Any) -> Flavour:
-    """``"TrueType"`` (a ``glyf`` table) or ``"CFF"`` (a ``CFF`` table); a CFF2 or
-    bitmap-only font is refused."""
+    """``"TrueType"`` (a ``glyf`` table) or ``"CFF"`` (a ``CFF`` table); a variable font,
+    a CFF2 or a bitmap-only font is refused."""
+    if "fvar" in font:
+        raise FontError("cannot use a variable font as a master; take an instance of it first "
+                        "(fontTools' varLib.instancer)", str(getattr(font, "vecblend_source", "<font>")))
     if "glyf" in font:
         return "TrueType"
     if "CFF " in font:
