@@ -15,9 +15,11 @@ For each pair of masters (every glyph both have by name):
   master: every pair of a set of letters and punctuation, and bases with combining marks —
   glyphs, advances and offsets within 1 unit.
 
-Families (Debian packages): DejaVu Sans + Bold (fonts-dejavu-core, TrueType), C059 Roman
-+ Bold (fonts-urw-base35, CFF), Nimbus Mono PS Regular + Bold (fonts-urw-base35, CFF,
-monospace), Liberation Serif Regular + Bold (fonts-liberation2, TrueType).
+Families (Debian packages): DejaVu Sans + Bold (fonts-dejavu-core, TrueType); from
+fonts-urw-base35 (CFF): C059 Roman + Bold, Nimbus Mono PS Regular + Bold (monospace), P052
+Roman + Bold, URW Bookman Light + Demi; from fonts-liberation2 (TrueType): Liberation Serif
+and Liberation Mono Regular + Bold; and Liberation Sans Regular (TrueType) against Nimbus
+Sans Bold (CFF): two designs, mixed outlines.
 Writes benchmarks/results/font_families.md.
 """
 
@@ -40,6 +42,15 @@ FAMILIES = {
                        "/usr/share/fonts/opentype/urw-base35/NimbusMonoPS-Bold.otf"),
     "Liberation Serif": ("/usr/share/fonts/truetype/liberation/LiberationSerif-Regular.ttf",
                          "/usr/share/fonts/truetype/liberation/LiberationSerif-Bold.ttf"),
+    "Liberation Mono": ("/usr/share/fonts/truetype/liberation/LiberationMono-Regular.ttf",
+                        "/usr/share/fonts/truetype/liberation/LiberationMono-Bold.ttf"),
+    "P052": ("/usr/share/fonts/opentype/urw-base35/P052-Roman.otf",
+             "/usr/share/fonts/opentype/urw-base35/P052-Bold.otf"),
+    "URW Bookman": ("/usr/share/fonts/opentype/urw-base35/URWBookman-Light.otf",
+                    "/usr/share/fonts/opentype/urw-base35/URWBookman-Demi.otf"),
+    # two designs and two kinds of outline: Liberation Sans (TrueType) to Nimbus Sans Bold (CFF)
+    "Liberation Sans → Nimbus Sans Bold": ("/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+                                           "/usr/share/fonts/opentype/urw-base35/NimbusSans-Bold.otf"),
 }
 LETTERS = "AVTWYLPFKRXOCGQDEHIJMNSUZavtwyrfkoecdgqsxz.,:;-'\"()ÀÉÖçñ"
 MARKS = "\u0301\u0300\u0308\u0302\u0323\u0327"

@@ -65,19 +65,33 @@ class _Recorded:
 def glyph_findings(masters: Sequence[Any], *, upem: int = 1000) -> list[str]:
     """``varLib.interpolatable``'s findings (kinds, sorted) on point-compatible glyph
     masters (drawings, e.g. :class:`~vecblend.fonts.masters.CompatibleGlyphs`' ``a`` and
-    ``b``), drawn with the same pen operations in each as the fonts will have them."""
+    ``b``, drawn with the same pen operations in each as the fonts will have them; or
+    TrueType glyphs)."""
     return sorted({p["type"] for p in glyph_problems(masters, upem=upem)})
 
 
 def glyph_problems(masters: Sequence[Any], *, upem: int = 1000) -> list[dict[str, Any]]:
     """:func:`glyph_findings` in full: interpolatable's problem records (``type``,
-    ``contour``, ...)."""
+    ``contour``, ...). ``masters`` are drawings, or TrueType ``Glyph`` objects (simple
+    glyphs, e.g. from :func:`~vecblend.fonts.pens.tt_glyphs`: their quadratic points are
+    what a TrueType variable font interpolates)."""
+    from fontTools.pens.recordingPen import RecordingPen
     from fontTools.varLib import interpolatable
 
     from .pens import record_compatible
 
-    # rounded to whole units, as the fonts will store them
-    sets = [{"g": _Recorded(r, 0.0)} for r in record_compatible(masters, whole_units=True)]
+    from fontTools.ttLib.tables._g_l_y_f import Glyph
+
+    if masters and isinstance(masters[0], Glyph):
+        recs = []
+        for g in masters:
+            rec = RecordingPen()
+            g.draw(rec, None)
+            recs.append(rec)
+    else:
+        # rounded to whole units, as the fonts will store them
+        recs = record_compatible(masters, whole_units=True)
+    sets = [{"g": _Recorded(r, 0.0)} for r in recs]
     return list(interpolatable.test(sets, glyphs=["g"], upem=upem).get("g", []))
 
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 import functools
 import os
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Callable, Literal
 
 import numpy as np
 
@@ -34,7 +34,7 @@ from .check import STRUCTURAL, glyph_findings, glyph_problems
 from .masters import CompatibleGlyphs, compatible_glyphs
 from .pens import glyph_drawing, load_font, tt_glyphs
 
-__all__ = ["METHODS", "Action", "Flavour", "GlyphResult", "align_components", "components", "flavour", "glyph_pair",
+__all__ = ["METHODS", "UNPAIR", "Action", "Flavour", "GlyphResult", "align_components", "components", "flavour", "glyph_pair",
            "outline_signature"]
 
 Action = Literal["kept", "composite", "rebuilt", "left out"]
@@ -42,6 +42,8 @@ Action = Literal["kept", "composite", "rebuilt", "left out"]
 # (merge) pairs a weight's nodes as a designer would far more often than least work
 # (DejaVu Sans + Bold: interpolatable finds problems in 13 rebuilt glyphs against 66)
 METHODS = ("merge", "work")
+# handle ratio differences above which nodes both masters drew are unpaired, in the order tried
+UNPAIR = (0.15, 0.05)
 Flavour = Literal["TrueType", "CFF"]
 
 # component flags that change where a component lands (the rest: metrics, overlap hints)
@@ -54,8 +56,9 @@ class GlyphResult:
     words (``path_count``, ``node_count``, ``contour_order``, ...; ``components`` when a
     composite was decomposed) or, when left out, why; ``decomposed``: a composite in either
     master now drawn as outlines; ``method``: the correspondence that rebuilt it;
-    ``unpaired``: whether smooth nodes both masters drew were re-paired with cuts
-    (:func:`~vecblend.fonts.smooth.keep_smooth`'s ``unpair``)."""
+    ``unpaired``: when smooth nodes both masters drew were re-paired with cuts, the handle
+    ratio difference above which they were (``compatible_glyphs``' ``unpair``), else
+    ``None``."""
 
     name: str
     action: Action
@@ -63,7 +66,7 @@ class GlyphResult:
     decomposed: bool = False
     glyphs: tuple[Any, Any] | None = None  # the two new glyphs (TrueType) or drawings (CFF), when rebuilt
     method: str = ""  # the correspondence that rebuilt it
-    unpaired: bool = False  # nodes both masters drew re-paired with cuts, for smoothness
+    unpaired: float | None = None  # nodes both masters drew re-paired with cuts, for smoothness
 
 
 def flavour(font: Any) -> Flavour:
@@ -153,19 +156,31 @@ def _font_at(path: str, _mtime: int, _size: int) -> Any:
     return load_font(path)
 
 
+def _problems_of(cg: CompatibleGlyphs, kind: Flavour, max_err: float, upem: int) -> list[dict[str, Any]]:
+    """interpolatable's problems with a candidate as the font will store it: TrueType
+    glyphs (their quadratic points, after conversion) or the rounded cubics of CFF."""
+    if kind == "TrueType":
+        return glyph_problems(tt_glyphs([cg.a, cg.b], max_err=max_err), upem=upem)
+    return glyph_problems([cg.a, cg.b], upem=upem)
+
+
+def _judge(cg: CompatibleGlyphs, kind: Flavour, max_err: float, upem: int) -> tuple[int, int]:
+    return _score(sorted({p["type"] for p in _problems_of(cg, kind, max_err, upem)}))
+
+
 def _score(findings: list[str]) -> tuple[int, int]:
     """Structural findings first (a variable font cannot carry them), then the others."""
     return sum(f in STRUCTURAL for f in findings), len(findings)
 
 
-def _reorder(cg: CompatibleGlyphs, found: tuple[int, int], upem: int, da: Drawing, db: Drawing,
-             params: dict[str, Any]) -> tuple[CompatibleGlyphs, tuple[int, int]]:
+def _reorder(cg: CompatibleGlyphs, found: tuple[int, int], judge: Callable[[CompatibleGlyphs], tuple[int, int]],
+             da: Drawing, db: Drawing, params: dict[str, Any]) -> tuple[CompatibleGlyphs, tuple[int, int]]:
     """Where interpolatable would pair the contours otherwise (a ligature with one contour
     in one master and two in the other, say), the morph is run again with its pairing and
     kept if interpolatable finds less."""
     if len(da.shapes) != 1 or len(db.shapes) != 1 or not cg.contours:
         return cg, found
-    for p in glyph_problems([cg.a, cg.b], upem=upem):
+    for p in glyph_problems([cg.a, cg.b]):
         if p["type"] != "contour_order" or len(p.get("value_2", ())) != len(cg.contours):
             continue
         order = list(p["value_2"])
@@ -175,18 +190,19 @@ def _reorder(cg: CompatibleGlyphs, found: tuple[int, int], upem: int, da: Drawin
             alt = compatible_glyphs(da, db, contour_pairing={(0, 0): pairs}, **params)
         except (VecblendError, ValueError):
             break
-        score = _score(glyph_findings([alt.a, alt.b], upem=upem))
+        score = judge(alt)
         if score < found:
             return alt, score
         break
     return cg, found
 
 
-def _restart(cg: CompatibleGlyphs, found: tuple[int, int], upem: int) -> tuple[CompatibleGlyphs, tuple[int, int]]:
+def _restart(cg: CompatibleGlyphs, found: tuple[int, int],
+             judge: Callable[[CompatibleGlyphs], tuple[int, int]]) -> tuple[CompatibleGlyphs, tuple[int, int]]:
     """Where interpolatable still says a contour of the second master would start better
     elsewhere, every other start (its segments turned by whole nodes) is tried and the best
     kept, by interpolatable's verdict on the whole glyph."""
-    flagged = sorted({p["contour"] for p in glyph_problems([cg.a, cg.b], upem=upem)
+    flagged = sorted({p["contour"] for p in glyph_problems([cg.a, cg.b])
                       if p["type"] == "wrong_start_point" and "contour" in p})
     for ix in flagged:
         where = [(i, j) for i, s in enumerate(cg.b.shapes) for j in range(len(s.contours))]
@@ -203,8 +219,8 @@ def _restart(cg: CompatibleGlyphs, found: tuple[int, int], upem: int) -> tuple[C
             cs[j] = Contour(np.roll(c.segments, -k, axis=0), True)
             shapes = list(cg.b.shapes)
             shapes[i] = Shape(tuple(cs), s.paint, s.transform, s.groups, s.id)
-            alt = CompatibleGlyphs(cg.a, cg.b.replace(shapes=tuple(shapes)), cg.problems)
-            score = _score(glyph_findings([alt.a, alt.b], upem=upem))
+            alt = CompatibleGlyphs(cg.a, cg.b.replace(shapes=tuple(shapes)), cg.problems, cg.contours)
+            score = judge(alt)
             if score < found:
                 best, found = alt, score
         if best is not None:
@@ -231,13 +247,16 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
         # their partners (a node more per master: their handle ratios are then free to
         # agree), until one leaves nothing for interpolatable to find
         order = [first] + [m for m in METHODS if m != first]
-        tries = [(m, False) for m in order] + [(m, True) for m in order]
+        # unpaired nodes: first only those whose ratios differ much, then all that differ
+        tries: list[tuple[str, float | None]] = [(m, u) for u in (None, *UNPAIR) for m in order]
+        judge = functools.partial(_judge, kind=kind, max_err=max_err, upem=upem)
         cg = compatible_glyphs(da, db, method=first, **params)
-        found = _score(glyph_findings([cg.a, cg.b], upem=upem))
-        unpaired = False
+        found = judge(cg)
+        unpaired: float | None = None
         if not cg.problems and same:
             # compatible as drawn: kept, unless the designers' own nodes kink or thin
-            own_kinds = glyph_findings([da, db], upem=upem)
+            own = [f["glyf"][name] for f in (fa, fb)] if kind == "TrueType" else [da, db]
+            own_kinds = glyph_findings(own, upem=upem)
             if not own_kinds:
                 return GlyphResult(name, "kept")
             found, kept_as_is = _score(own_kinds), True
@@ -247,15 +266,15 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
             if found == (0, 0):
                 break
             alt = compatible_glyphs(da, db, method=method, unpair=unpair, **params)
-            alt_found = _score(glyph_findings([alt.a, alt.b], upem=upem))
+            alt_found = judge(alt)
             if alt_found < found:
                 cg, found, first, unpaired, kept_as_is = alt, alt_found, method, unpair, False
         if kept_as_is:
             return GlyphResult(name, "kept")
         if found > (0, 0):
-            cg, found = _reorder(cg, found, upem, da, db, dict(params, method=first, unpair=unpaired))
+            cg, found = _reorder(cg, found, judge, da, db, dict(params, method=first, unpair=unpaired))
         if found > (0, 0):
-            cg, found = _restart(cg, found, upem)
+            cg, found = _restart(cg, found, judge)
         # what was fixed: the correspondence's changes, or the compatible glyph's own kinks
         problems = tuple(dict.fromkeys([p["type"] for p in cg.problems] + own_kinds))
         if decomposed:

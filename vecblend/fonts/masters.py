@@ -109,7 +109,7 @@ def _problems(a: Drawing, b: Drawing, morph: Any) -> list[dict[str, Any]]:
     return out
 
 
-def compatible_glyphs(a: Drawing, b: Drawing, *, unpair: bool = False, **params: Any) -> CompatibleGlyphs:
+def compatible_glyphs(a: Drawing, b: Drawing, *, unpair: bool | float | None = None, **params: Any) -> CompatibleGlyphs:
     """Rebuild two glyph masters so that they are point-compatible.
 
     Contours pair, turn and start as :func:`vecblend.morph` decides (already compatible
@@ -117,7 +117,8 @@ def compatible_glyphs(a: Drawing, b: Drawing, *, unpair: bool = False, **params:
     contour collapsed to a point in the other master (where it grows from or shrinks to).
     Where segments are cut, the cuts fall so that nodes smooth in both masters stay
     smooth in between (:func:`~vecblend.fonts.smooth.keep_smooth`; ``unpair``: also nodes
-    both masters drew whose handle ratios differ, each then met by a cut beside it).
+    both masters drew whose handle ratios — in over in plus out — differ by more than this,
+    each then met by a cut beside it; ``True`` is 0.05).
     ``params`` go to :func:`vecblend.morph`."""
     from ..morph.sample import morph
 
@@ -129,7 +130,9 @@ def compatible_glyphs(a: Drawing, b: Drawing, *, unpair: bool = False, **params:
     params.setdefault("alignment", "none")
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
-    ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b, unpair=unpair)
+    tolerance = 0.05 if unpair is True else (float(unpair) if unpair else None)
+    ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b, unpair=tolerance is not None,
+                         tolerance=tolerance if tolerance is not None else 0.05)
     pairs = tuple(c.pair for s in m.plan.shapes for c in s.contours)
     return CompatibleGlyphs(ca, cb, _problems(a, b, m), pairs)
 
