@@ -3,15 +3,21 @@
 A glyph is
 
 - **kept** when its outlines are compatible already (TrueType: the same contour ends and
-  on/off-curve flags; CFF: the same moves, lines and curves) and the morph finds nothing
-  to change (no contour turned, reordered or started elsewhere);
+  on/off-curve flags; CFF: the same moves, lines and curves), the morph finds nothing to
+  change (no contour turned, reordered or started elsewhere) and ``varLib.interpolatable``
+  finds nothing in it either;
 - kept as a **composite** when both masters build it from the same components with the
-  same transforms (TrueType): only the components' offsets vary, and the components are
-  made compatible once, as glyphs of their own;
+  same transforms, in any order (:func:`align_components`; TrueType): only the
+  components' offsets vary, and the components are made compatible once, as glyphs of
+  their own;
 - **rebuilt** otherwise: drawn (composites decomposed), made compatible by the morph
   (:func:`~vecblend.fonts.masters.compatible_glyphs`) and written back as TrueType glyphs
   (:func:`~vecblend.fonts.pens.tt_glyphs`) or CFF charstrings
-  (:func:`~vecblend.fonts.pens.t2_charstrings`);
+  (:func:`~vecblend.fonts.pens.t2_charstrings`). interpolatable is the referee between
+  candidates: each correspondence (:data:`METHODS`), then each with unpaired nodes
+  (:data:`UNPAIR`), then interpolatable's own contour pairing, then other start points —
+  the first that leaves it nothing to find, or the one that leaves it least, judged as
+  the font will store the glyph;
 - **left out** when one master lacks it, or the morph cannot make it compatible.
 
 :func:`glyph_pair` does one glyph's work where the font files are (a pool's or a Dask
