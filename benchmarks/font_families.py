@@ -60,14 +60,20 @@ BASES = "aeoAEOiuIUnNsS"
 def shaping(variable: str, originals: tuple[str, str], values: tuple[float, float]) -> tuple[int, int, list[str]]:
     """(tests, mismatches, examples) of HarfBuzz on the variable font at each master's
     location against the original master."""
-    from vecblend.fonts.check import shape
+    from fontTools.ttLib import TTFont
 
+    from vecblend.fonts.check import shape
+    from vecblend.fonts.rename import pair_by_character
+
+    # the second master's glyphs the build named as the first names them (two families)
+    names = [{}, pair_by_character(TTFont(originals[0]), TTFont(originals[1]))]
     texts = [x + y for x in LETTERS for y in LETTERS] + [b + m for b in BASES for m in MARKS]
     bad, examples, n = 0, [], 0
-    for src, w in zip(originals, values):
+    for src, w, rename in zip(originals, values, names):
         for t in texts:
             n += 1
             o, v = shape(src, t), shape(variable, t, {"wght": w})
+            o = [(rename.get(g[0], g[0]), *g[1:]) for g in o]
             same = [g[0] for g in o] == [g[0] for g in v] and all(
                 abs(a - b) <= 1 for g, h in zip(o, v) for a, b in zip(g[1:], h[1:]))
             if not same:

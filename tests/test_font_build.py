@@ -11,6 +11,7 @@ lacks. CFF masters are the same fonts converted (vecblend.fonts.convert).
 
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 
@@ -200,3 +201,24 @@ def test_refuses_a_variable_font_as_a_master(tmp_path) -> None:
     with pytest.raises(FontError, match="variable font"):
         compatible_fonts(DATA / "Inter-roman-subset.var.ttf", BOLD, tmp_path / "out")
     assert not (tmp_path / "out").exists()
+
+
+def test_glyphs_named_differently_pair_by_character(tmp_path) -> None:
+    """A second master naming its glyphs otherwise (here: DejaVu Bold with its 'A' renamed)
+    still pairs them by character: renamed as the first names them, outlines unchanged."""
+    from vecblend.fonts.rename import pair_by_character, renamed
+
+    bold = TTFont(BOLD)
+    odd = TTFont(io.BytesIO(renamed(BOLD.read_bytes(), {"A": "capitalA"})))
+    assert "capitalA" in odd.getGlyphOrder() and "A" not in odd.getGlyphOrder()
+    assert odd.getBestCmap()[ord("A")] == "capitalA"
+    assert outline_distance(glyph_drawing(odd, "capitalA"), glyph_drawing(bold, "A")) == 0
+    assert pair_by_character(TTFont(SANS), odd) == {"capitalA": "A"}
+    path = tmp_path / "DejaVuSans-Bold-odd.ttf"
+    odd.save(path)
+    r = compatible_fonts(SANS, path, tmp_path / "out")
+    assert "A" in r.glyphs and "capitalA" not in r.only_b and any(n.startswith("names:") for n in r.layout)
+    assert r.structural() == {} and not [p for p in (tmp_path / "out").iterdir() if p.name.startswith(".")]
+    for text in ("AVATAR office", "ÀÅ"):
+        want = [("A" if g == "capitalA" else g, *rest) for g, *rest in _shape(path, text)]
+        assert _same_shaping(_shape(r.variable, text, 700), want)

@@ -1,7 +1,8 @@
 """Point-compatible master fonts from two that are not, and a variable font from them.
 
 Whole fonts by default: every glyph both masters have by name (``chars`` or ``glyphs``
-take a subset, with the components it uses). Glyph by glyph (:mod:`.glyphs`) a glyph is
+take a subset, with the components it uses); glyphs the two name differently for the same
+character are paired by it (:mod:`.rename`). Glyph by glyph (:mod:`.glyphs`) a glyph is
 kept, kept as a composite, rebuilt through the morph, or left out; one glyph's trouble
 never stops the build, and :class:`BuildReport` (with a per-glyph report file) says what
 became of each.
@@ -30,6 +31,7 @@ from .glyphs import Flavour, GlyphResult, align_components, components, flavour,
 from .check import STRUCTURAL
 from .convert import truetype_to_cff
 from .pens import load_font, t2_charstrings
+from .rename import pair_by_character, renamed
 
 __all__ = ["ASCII", "STRUCTURAL", "BuildReport", "compatible_fonts"]
 
@@ -257,23 +259,35 @@ def compatible_fonts(
     out = Path(out_dir)
     stems = (Path(paths[0]).stem, Path(paths[1]).stem)
     notes: list[str] = []
-    tmp = None
-    if kinds[0] != kinds[1]:
-        # TrueType to CFF loses nothing a curve can show (quadratics are cubics); the other
-        # way would approximate every curve
-        k = kinds.index("TrueType")
-        out.mkdir(parents=True, exist_ok=True)
-        tmp = out / f".{stems[k]}-as-cff.otf"  # beside the output, where workers can read it
-        atomic_write(tmp, _font_bytes(truetype_to_cff(fonts[k])))
-        fonts[k] = load_font(tmp)
-        notes.append(f"outlines: the {('first', 'second')[k]} master's TrueType outlines converted to CFF "
-                     "(quadratics as cubics, handles rounded to whole units)")
-        paths = (str(tmp), paths[1]) if k == 0 else (paths[0], str(tmp))
+    temporary: list[Path] = []  # beside the output, where workers can read them
     try:
+        if kinds[0] != kinds[1]:
+            # TrueType to CFF loses nothing a curve can show (quadratics are cubics); the
+            # other way would approximate every curve
+            k = kinds.index("TrueType")
+            out.mkdir(parents=True, exist_ok=True)
+            tmp = out / f".{stems[k]}-as-cff.otf"
+            temporary.append(tmp)
+            atomic_write(tmp, _font_bytes(truetype_to_cff(fonts[k])))
+            fonts[k] = load_font(tmp)
+            notes.append(f"outlines: the {('first', 'second')[k]} master's TrueType outlines converted to CFF "
+                         "(quadratics as cubics, handles rounded to whole units)")
+            paths = (str(tmp), paths[1]) if k == 0 else (paths[0], str(tmp))
+        mapping = pair_by_character(fonts[0], fonts[1])
+        if mapping:
+            out.mkdir(parents=True, exist_ok=True)
+            tmp = out / f".{stems[1]}-renamed{Path(paths[1]).suffix}"
+            temporary.append(tmp)
+            atomic_write(tmp, renamed(_font_bytes(fonts[1]), mapping))
+            fonts[1] = load_font(tmp)
+            paths = (paths[0], str(tmp))
+            shown = ", ".join(f"{b} as {a}" for b, a in list(mapping.items())[:4])
+            notes.append(f"names: {len(mapping)} glyphs of the second master paired by character and named as "
+                         f"the first names them ({shown}{', ...' if len(mapping) > 4 else ''})")
         return _build(fonts, paths, stems, out, notes, chars=chars, glyphs=glyphs, axis=axis, values=(va, vb),
                       max_err=max_err, progress=progress, executor=executor, params=params)
     finally:
-        if tmp is not None:
+        for tmp in temporary:
             tmp.unlink(missing_ok=True)
 
 
