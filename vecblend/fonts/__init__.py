@@ -7,6 +7,7 @@
 - :mod:`.glyphs` — one glyph of two masters: kept, kept as a composite, rebuilt, left out.
 - :mod:`.otl` — the second master's layout tables in the first master's structure.
 - :mod:`.convert` — TrueType outlines to CFF, for masters of both kinds.
+- :mod:`.rename` — glyphs two fonts name differently, paired by character.
 - :mod:`.build` — point-compatible master fonts from whole fonts, and a variable font.
 - :mod:`.check` — fontTools' own checks of a variable font (interpolatable, instancer, TTX).
 - :mod:`.layout` — a line of text from advance widths and kerning, for specimens.
