@@ -118,7 +118,8 @@ def main() -> None:
             n, bad, examples = shaping(str(r.variable), paths, values)
             kinds = Counter(k for ks in r.interpolatable.values() for k in ks)
             in_vf = len(TTFont(r.variable).getGlyphOrder())
-        rows.append([name, r.flavour, f"{len(shared)}", f"{in_vf} ({in_vf / len(shared):.1%})",
+        paired = len(r.glyphs)  # by name, and by character where the names differ
+        rows.append([name, r.flavour, f"{paired}", f"{in_vf} ({in_vf / paired:.1%})",
                      f"{t_build:.1f} s", f"{orig} ({t_base:.1f} s)",
                      f"{len(r.interpolatable)}" + (f" ({', '.join(f'{k} {v}' for k, v in kinds.most_common())})"
                                                    if kinds else ""),
@@ -126,7 +127,7 @@ def main() -> None:
         notes.append(f"{name}: {r.summary()}. Layout: {' '.join(r.layout)}"
                      + (f" Shaping differs at {', '.join(examples)}." if examples else ""))
     write_table("font_families", "Whole font families: compatible masters and a variable font",
-                ["family", "outlines", "shared glyphs", "glyphs in the VF", "build", "interpolatable on the originals "
+                ["family", "outlines", "glyphs both have", "glyphs in the VF", "build", "interpolatable on the originals "
                  "(glyphs; its time)", "interpolatable on the VF (glyphs)", "varLib warnings",
                  "instancer vs masters (units)", "ttx round trip", "HarfBuzz mismatches"], rows, notes)
 
