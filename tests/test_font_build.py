@@ -222,3 +222,24 @@ def test_glyphs_named_differently_pair_by_character(tmp_path) -> None:
     for text in ("AVATAR office", "ÀÅ"):
         want = [("A" if g == "capitalA" else g, *rest) for g, *rest in _shape(path, text)]
         assert _same_shaping(_shape(r.variable, text, 700), want)
+
+
+NIMBUS_MONO = Path("/usr/share/fonts/opentype/urw-base35")
+
+
+@pytest.mark.skipif(not (NIMBUS_MONO / "NimbusMonoPS-Bold.otf").exists(),
+                    reason="Nimbus Mono PS (Debian's fonts-urw-base35, which .ci/run installs) is not installed")
+def test_referee_mends_ligatures_whose_contours_join(tmp_path) -> None:
+    """Nimbus Mono PS draws `fl` and `ffl` with the f and l apart in Regular and joined in
+    Bold. Every correspondence on its own leaves interpolatable a structural finding
+    (contours paired or started otherwise than it would); the referee's last steps — its
+    own contour pairing, other start points — leave none in the variable font."""
+    from vecblend.fonts.check import STRUCTURAL
+
+    a_path, b_path = NIMBUS_MONO / "NimbusMonoPS-Regular.otf", NIMBUS_MONO / "NimbusMonoPS-Bold.otf"
+    for name in ("fl", "ffl"):
+        a, b = glyph_drawing(TTFont(a_path), name), glyph_drawing(TTFont(b_path), name)
+        plain = [compatible_glyphs(a, b, method=m) for m in ("merge", "work")]
+        assert all(set(glyph_findings([cg.a, cg.b])) & set(STRUCTURAL) for cg in plain), name
+    r = compatible_fonts(a_path, b_path, tmp_path, glyphs=["fl", "ffl"])
+    assert r.interpolatable == {} and r.varlib == []
