@@ -11,8 +11,13 @@ that trace it exactly, whatever the parameters, and at the cut between pieces ``
 ``i+1`` the handle ratio is their parameter lengths' ratio ``g[i] / g[i+1]``. A cut falls
 on one master's segment while the other master has a node of its own there, so each run
 of pieces takes the other master's ratios at its cuts, and its parameter lengths follow in
-closed form. The outlines do not move; only where along them the cuts fall. (Nodes that
-are the masters' own on both sides keep what the designers gave them.)
+closed form. The outlines do not move; only where along them the cuts fall.
+
+A node both masters drew, paired as drawn, keeps the ratios the designers gave it, and no
+cut can change them. With ``unpair``, such a node whose ratios differ is met by a cut
+beside its partner instead (:func:`_unpair`: one node more in each master), and then all
+cuts of both masters are placed together by least squares (:func:`_solve`; the log ratios
+are linear in the pieces' log parameter lengths).
 """
 
 from __future__ import annotations
