@@ -160,6 +160,8 @@ def test_subsets_by_characters_and_names(tmp_path) -> None:
     parts = {c.glyphName for c in TTFont(SANS)["glyf"]["Agrave"].components}
     assert set(r.glyphs) == {".notdef", "Agrave", "f"} | parts and "A" in parts
     assert r.interpolatable == {} and r.varlib == []
+    r = compatible_fonts(SANS, BOLD, tmp_path / "unmapped", chars="A\u4e00")  # no CJK in DejaVu
+    assert set(r.glyphs) == {".notdef", "A"} and any("U+4E00" in n for n in r.layout)
     r = compatible_fonts(SANS, BOLD, tmp_path / "names", glyphs=["fi"])
     assert set(r.glyphs) == {".notdef", "fi"}
     with pytest.raises(FontError, match="no glyphs named nonesuch"):

@@ -105,7 +105,7 @@ def _glyph_names(fa: Any, fb: Any, chars: str | None, glyphs: Sequence[str] | No
         in_a = set(order_a)
         return ([g for g in order_a if g in in_b], [g for g in order_a if g not in in_b],
                 [g for g in fb.getGlyphOrder() if g not in in_a])
-    cmap = fa.getBestCmap()
+    cmap = fa.getBestCmap() or {}
     wanted = {".notdef"} | {cmap[ord(c)] for c in chars or "" if ord(c) in cmap}
     unknown = [g for g in glyphs or () if g not in fa.getGlyphOrder()]
     if unknown:
@@ -301,6 +301,12 @@ def _build(fonts: list[Any], paths: tuple[str, str], stems: tuple[str, str], out
 
     kind = flavour(fonts[0])
     names, only_a, only_b = _glyph_names(fonts[0], fonts[1], chars, glyphs, paths[0])
+    cmap = fonts[0].getBestCmap() or {}
+    unmapped = [c for c in dict.fromkeys(chars or "") if ord(c) not in cmap]
+    if unmapped:
+        shown = " ".join(f"U+{ord(c):04X}" for c in unmapped[:8])
+        notes = notes + [f"characters: {len(unmapped)} the first master does not map, left out "
+                         f"({shown}{' ...' if len(unmapped) > 8 else ''})"]
     known = set(names)
     composite = {n for n in names if align_components(fonts[0], fonts[1], n)}
     comps = {n: components(fonts[0], n) for n in names}
