@@ -325,14 +325,20 @@ def _build(fonts: list[Any], paths: tuple[str, str], stems: tuple[str, str], out
             _put(fonts, kind, r)
     final = [n for n in names if results[n].action != "left out"]
     dropped = [t for t in ("MATH",) if any(t in ft for ft in fonts)]
-    for ft in fonts:
-        _subset(ft, final)
+    for ft, path in zip(fonts, paths):
+        try:
+            _subset(ft, final)
+        except Exception as e:  # the subsetter raises many kinds on fonts it cannot cut
+            raise FontError(f"fontTools' subsetter could not keep the glyphs both masters have ({e})", path) from None
     sets = [set(ft.getGlyphOrder()) for ft in fonts]
     if sets[0] != sets[1]:  # the subsetter's closure reached a glyph one master lacks
         extra = sorted(sets[0] ^ sets[1])
         raise FontError(f"the masters' glyphs differ after subsetting ({', '.join(extra[:8])})", paths[0])
-    reorderGlyphs(fonts[1], fonts[0].getGlyphOrder())
-    layout = notes + align_layout(fonts[0], fonts[1]) + [f"{t}: left out (varLib does not vary it)" for t in dropped]
+    try:
+        reorderGlyphs(fonts[1], fonts[0].getGlyphOrder())
+        layout = notes + align_layout(fonts[0], fonts[1]) + [f"{t}: left out (varLib does not vary it)" for t in dropped]
+    except Exception as e:  # a layout table fontTools cannot read or write back
+        raise FontError(f"could not carry the layout tables ({type(e).__name__}: {e})", paths[1]) from None
     for ft in fonts:
         _metrics(ft)
     out.mkdir(parents=True, exist_ok=True)
