@@ -49,22 +49,31 @@ class _Run:
     gaps: NDArray[np.float64]
 
 
-def _handles(seg: NDArray[np.float64], j: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    p = seg[j, 0]
-    return p - seg[j - 1, 2], seg[j, 1] - p
+def _nodes(seg: NDArray[np.float64]) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
+    """Per node of a closed contour's segments: whether it is smooth (its handles collinear
+    within :data:`SMOOTH_SINE` and pointing away from each other), and the log of its
+    in-handle's length over its out-handle's."""
+    a = seg[:, 0] - np.roll(seg[:, 2], 1, axis=0)
+    b = seg[:, 1] - seg[:, 0]
+    la, lb = np.hypot(a[:, 0], a[:, 1]), np.hypot(b[:, 0], b[:, 1])
+    cross = np.abs(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
+    smooth = (la > 0) & (lb > 0) & (cross <= SMOOTH_SINE * la * lb) & (np.einsum("ij,ij->i", a, b) > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return smooth, np.log(la) - np.log(lb)
 
 
-def _smooth(seg: NDArray[np.float64], j: int) -> bool:
-    a, b = _handles(seg, j)
-    la, lb = float(np.hypot(*a)), float(np.hypot(*b))
-    if la == 0.0 or lb == 0.0:
-        return False
-    return abs(float(a[0] * b[1] - a[1] * b[0])) <= SMOOTH_SINE * la * lb and float(a @ b) > 0.0
+def _share(log_ratio: NDArray[np.float64] | float) -> NDArray[np.float64]:
+    """A node's in-handle length over both handles' (from the log of in over out)."""
+    with np.errstate(over="ignore"):  # a handle of next to no length: a share of 0 or 1
+        return 1 / (1 + np.exp(-np.asarray(log_ratio)))
 
 
-def _log_ratio(seg: NDArray[np.float64], j: int) -> float:
-    a, b = _handles(seg, j)
-    return float(np.log(np.hypot(*a)) - np.log(np.hypot(*b)))
+def _gaps(log_ratios: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A run's parameter lengths (summing to one) from the log handle ratios at its
+    cuts: at the cut between pieces ``i`` and ``i+1`` the ratio is ``g[i] / g[i+1]``."""
+    logs = -np.concatenate([[0.0], np.cumsum(log_ratios)])
+    g = np.exp(logs - logs.max())
+    return g / g.sum()
 
 
 def _runs(c: Contour, original: dict[tuple[float, float], list[NDArray[np.float64]]]) -> list[_Run] | None:
@@ -72,6 +81,7 @@ def _runs(c: Contour, original: dict[tuple[float, float], list[NDArray[np.float6
     nodes cannot all be traced to the original segments they cut."""
     seg = c.segments
     n = len(seg)
+    smooth, log_ratio = _nodes(seg)
     starts = [j for j in range(n) if (float(seg[j, 0, 0]), float(seg[j, 0, 1])) in original]
     if not starts:
         return None
@@ -89,14 +99,10 @@ def _runs(c: Contour, original: dict[tuple[float, float], list[NDArray[np.float6
             runs.append(_Run(j0, cands[0], np.ones(1)))
             continue
         # the pieces' parameter lengths from the ratios at the cuts (exact for exact cuts)
-        idx = [(j0 + i) % n for i in range(m)]
-        logs = np.zeros(m)
-        for i in range(1, m):
-            if not _smooth(seg, idx[i]):
-                return None  # a cut that is not smooth is not a cut of one curve
-            logs[i] = logs[i - 1] - _log_ratio(seg, idx[i])
-        g = np.exp(logs - logs.max())
-        runs.append(_Run(j0, cands[0], g / g.sum()))
+        cuts = (j0 + np.arange(1, m)) % n
+        if not smooth[cuts].all():
+            return None  # a cut that is not smooth is not a cut of one curve
+        runs.append(_Run(j0, cands[0], _gaps(log_ratio[cuts])))
     # the pieces must be cuts of their segments where the ratios say (not, say, a contour
     # grown from a point that happens to start at a node)
     cut = [(r, r.gaps) for r in runs if len(r.gaps) > 1]
@@ -124,18 +130,15 @@ def _recut(c: Contour, runs: list[_Run], other: NDArray[np.float64]) -> Contour:
     at the cut between pieces ``i`` and ``i+1`` the ratio is ``g[i] / g[i+1]``."""
     seg = c.segments.copy()
     n = len(seg)
+    smooth, log_ratio = _nodes(other)
     todo = []
     for run in runs:
         m = len(run.gaps)
         if m == 1:
             continue
-        logs = np.zeros(m)
-        for i in range(1, m):
-            j = (run.start + i) % n
-            target = _log_ratio(other, j) if _smooth(other, j) else float(np.log(run.gaps[i - 1] / run.gaps[i]))
-            logs[i] = logs[i - 1] - target
-        g = np.exp(logs - logs.max())
-        todo.append((run, g / g.sum()))
+        cuts = (run.start + np.arange(1, m)) % n
+        own = np.log(run.gaps[:-1] / run.gaps[1:])
+        todo.append((run, _gaps(np.where(smooth[cuts], log_ratio[cuts], own))))
     _cut_all(seg, todo)
     return Contour(seg, c.closed)
 
@@ -173,13 +176,6 @@ def _cut_all(seg: NDArray[np.float64], runs: list[tuple[_Run, NDArray[np.float64
         seg[(run.start + np.arange(len(pieces))) % n] = pieces
 
 
-def _ratio_gap(sa: NDArray[np.float64], sb: NDArray[np.float64], j: int) -> float:
-    """How far apart the handle ratios (in over in plus out) of node ``j`` are."""
-    ra = 1 / (1 + np.exp(-_log_ratio(sa, j)))
-    rb = 1 / (1 + np.exp(-_log_ratio(sb, j)))
-    return float(abs(ra - rb))
-
-
 def _unpair(ca: Contour, cb: Contour, oa: dict, ob: dict, tolerance: float) -> tuple[Contour, Contour]:
     """Nodes both masters drew, smooth in both, whose handle ratios differ by more than
     ``tolerance``: re-paired each with a cut beside its partner (one more node in each
@@ -191,14 +187,15 @@ def _unpair(ca: Contour, cb: Contour, oa: dict, ob: dict, tolerance: float) -> t
     sa, sb = ca.segments, cb.segments
     for _ in range(len(sa)):
         n = len(sa)
-        todo = next((j for j in range(n) if _smooth(sa, j) and _smooth(sb, j)
-                     and (float(sa[j, 0, 0]), float(sa[j, 0, 1])) in oa
-                     and (float(sb[j, 0, 0]), float(sb[j, 0, 1])) in ob
-                     and _ratio_gap(sa, sb, j) > tolerance), None)
+        (sm_a, lr_a), (sm_b, lr_b) = _nodes(sa), _nodes(sb)
+        apart = sm_a & sm_b & (np.abs(_share(lr_a) - _share(lr_b)) > tolerance)
+        todo = next((j for j in np.flatnonzero(apart)
+                     if (float(sa[j, 0, 0]), float(sa[j, 0, 1])) in oa
+                     and (float(sb[j, 0, 0]), float(sb[j, 0, 1])) in ob), None)
         if todo is None:
             break
-        j = todo
-        ahead = _log_ratio(sa, j) < _log_ratio(sb, j)
+        j = int(todo)
+        ahead = lr_a[j] < lr_b[j]
         ka, kb = (j, (j - 1) % n) if ahead else ((j - 1) % n, j)
         if np.all(sa[ka] == sa[ka, 0]) or np.all(sb[kb] == sb[kb, 0]):
             break  # a point segment beside it: nothing to cut
@@ -224,13 +221,13 @@ def _solve(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Conto
     runs_a, runs_b = _runs(ca, oa), _runs(cb, ob)
     if runs_a is None or runs_b is None:
         return ca, cb
-    segs = [ca.segments, cb.segments]
-    n = len(segs[0])
-    nodes = np.array([j for j in range(n) if _smooth(segs[0], j) and _smooth(segs[1], j)], dtype=np.int64)
+    n = len(ca.segments)
+    (sm_a, lr_a), (sm_b, lr_b) = _nodes(ca.segments), _nodes(cb.segments)
+    nodes = np.flatnonzero(sm_a & sm_b)
     free = [[r for r in rs if len(r.gaps) > 1] for rs in (runs_a, runs_b)]
     if not len(nodes) or not (free[0] or free[1]):
         return ca, cb
-    base = np.array([_log_ratio(segs[0], j) - _log_ratio(segs[1], j) for j in nodes])
+    base = lr_a[nodes] - lr_b[nodes]
     slots = []  # (side, run, slice of x, segment indices)
     k = 0
     for side in (0, 1):
@@ -287,20 +284,11 @@ def _solve(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Conto
 
 
 def _disagree(sa: NDArray[np.float64], sb: NDArray[np.float64]) -> bool:
-    """Whether any node is smooth in both and its log handle ratios differ (all nodes at
-    once: most contours of compatible glyphs have none, and need no more work)."""
-    out = []
-    for seg in (sa, sb):
-        a = seg[:, 0] - np.roll(seg[:, 2], 1, axis=0)
-        b = seg[:, 1] - seg[:, 0]
-        la, lb = np.hypot(a[:, 0], a[:, 1]), np.hypot(b[:, 0], b[:, 1])
-        ok = (la > 0) & (lb > 0)
-        cross = np.abs(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
-        smooth = ok & (cross <= SMOOTH_SINE * la * lb) & (np.einsum("ij,ij->i", a, b) > 0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            out.append((smooth, np.log(la) - np.log(lb)))
-    both = out[0][0] & out[1][0]
-    return bool(np.any(np.abs(out[0][1][both] - out[1][1][both]) > 1e-9))
+    """Whether any node is smooth in both and its log handle ratios differ (most contours
+    of compatible glyphs have none, and need no more work)."""
+    (sm_a, lr_a), (sm_b, lr_b) = _nodes(sa), _nodes(sb)
+    both = sm_a & sm_b
+    return bool(np.any(np.abs(lr_a[both] - lr_b[both]) > 1e-9))
 
 
 def _pair(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Contour]:
@@ -349,15 +337,13 @@ def kinks(a: Drawing, b: Drawing, tolerance: float = 0.05) -> list[tuple[int, in
     """(contour, node) of compatible masters where a node smooth in both has handle
     ratios (in over in plus out) differing by more than ``tolerance``: a corner in the
     blend unless both masters' handles point the same way."""
-    out = []
+    out: list[tuple[int, int]] = []
     k = 0
     for sa, sb in zip(a.shapes, b.shapes):
         for ca, cb in zip(sa.contours, sb.contours):
-            for j in range(len(ca.segments)):
-                if ca.closed and _smooth(ca.segments, j) and _smooth(cb.segments, j):
-                    ra = 1 / (1 + np.exp(-_log_ratio(ca.segments, j)))
-                    rb = 1 / (1 + np.exp(-_log_ratio(cb.segments, j)))
-                    if abs(ra - rb) > tolerance:
-                        out.append((k, j))
+            if ca.closed:
+                (sm_a, lr_a), (sm_b, lr_b) = _nodes(ca.segments), _nodes(cb.segments)
+                apart = sm_a & sm_b & (np.abs(_share(lr_a) - _share(lr_b)) > tolerance)
+                out.extend((k, int(j)) for j in np.flatnonzero(apart))
             k += 1
     return out
