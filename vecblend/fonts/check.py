@@ -23,6 +23,10 @@ from typing import Any, Mapping, Sequence
 __all__ = ["STRUCTURAL", "glyph_findings", "glyph_problems", "instance_deviation", "interpolatable_findings", "shape",
            "ttx_round_trip"]
 
+# interpolatable's findings that make masters unusable for a variable font
+STRUCTURAL = ("path_count", "node_count", "node_incompatibility", "contour_order", "wrong_start_point", "open_path",
+              "missing")
+
 
 def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) -> dict[str, list[str]]:
     """``varLib.interpolatable`` on the variable font, as its command line runs it: per
@@ -41,10 +45,6 @@ def interpolatable_findings(variable: str | os.PathLike[str], *, jobs: int = 1) 
     text = out.getvalue().strip()
     found = json.loads(text) if text else {}
     return {g: sorted({p["type"] for p in ps}) for g, ps in found.items() if ps}
-
-# interpolatable's findings that make masters unusable for a variable font
-STRUCTURAL = ("path_count", "node_count", "node_incompatibility", "contour_order", "wrong_start_point", "open_path",
-              "missing")
 
 
 class _Recorded:
@@ -76,11 +76,10 @@ def glyph_problems(masters: Sequence[Any], *, upem: int = 1000) -> list[dict[str
     glyphs, e.g. from :func:`~vecblend.fonts.pens.tt_glyphs`: their quadratic points are
     what a TrueType variable font interpolates)."""
     from fontTools.pens.recordingPen import RecordingPen
+    from fontTools.ttLib.tables._g_l_y_f import Glyph
     from fontTools.varLib import interpolatable
 
     from .pens import record_compatible
-
-    from fontTools.ttLib.tables._g_l_y_f import Glyph
 
     if masters and isinstance(masters[0], Glyph):
         recs = []
@@ -111,11 +110,11 @@ def instance_deviation(variable: Any, masters: Sequence[Any], locations: Sequenc
     instancer joins a CFF2 glyph's collinear lines) the outlines are compared instead
     (:func:`vecblend.testing.outline_distance`). ``variable`` and ``masters`` are
     ``TTFont`` objects or paths."""
-    from ..testing import outline_distance
-    from .pens import glyph_drawing
-
     from fontTools.ttLib import TTFont
     from fontTools.varLib import instancer
+
+    from ..testing import outline_distance
+    from .pens import glyph_drawing
 
     def font(f: Any) -> Any:
         return f if isinstance(f, TTFont) else TTFont(os.fspath(f))

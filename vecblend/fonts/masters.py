@@ -131,8 +131,7 @@ def compatible_glyphs(a: Drawing, b: Drawing, *, unpair: bool | float | None = N
     m = morph(a, b, **params)
     sa, sb = m.compatible_shapes()
     tolerance = 0.05 if unpair is True else (float(unpair) if unpair else None)
-    ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b, unpair=tolerance is not None,
-                         tolerance=tolerance if tolerance is not None else 0.05)
+    ca, cb = keep_smooth(a.replace(shapes=sa), b.replace(shapes=sb), a, b, unpair=tolerance)
     pairs = tuple(c.pair for s in m.plan.shapes for c in s.contours)
     return CompatibleGlyphs(ca, cb, _problems(a, b, m), pairs)
 

@@ -308,21 +308,21 @@ def _pair(ca: Contour, cb: Contour, oa: dict, ob: dict) -> tuple[Contour, Contou
 
 
 def keep_smooth(a: Drawing, b: Drawing, original_a: Drawing, original_b: Drawing, *,
-                unpair: bool = False, tolerance: float = 0.05) -> tuple[Drawing, Drawing]:
+                unpair: float | None = None) -> tuple[Drawing, Drawing]:
     """Compatible masters ``a`` and ``b`` (from ``original_a`` and ``original_b``) with
     their cuts moved along the outlines so that nodes smooth in both masters have the same
     handle ratio in both wherever a cut can make it so. The outlines are unchanged.
 
     ``unpair``: also nodes both masters drew (paired as drawn, their ratios fixed by the
-    designers): each whose ratios differ by more than ``tolerance`` is met by a cut beside
-    its partner instead (one more node in each master, :func:`_unpair`), and all cuts are
-    placed together (:func:`_solve`)."""
+    designers): each whose ratios (in over in plus out) differ by more than this is met
+    by a cut beside its partner instead (one more node in each master, :func:`_unpair`),
+    and all cuts are placed together (:func:`_solve`)."""
     oa, ob = _original_segments(original_a), _original_segments(original_b)
 
     def pair(x: Contour, y: Contour) -> tuple[Contour, Contour]:
-        if not unpair or not (x.closed and y.closed) or len(x) != len(y) or len(x) < 2:
+        if unpair is None or not (x.closed and y.closed) or len(x) != len(y) or len(x) < 2:
             return _pair(x, y, oa, ob)
-        ux, uy = _unpair(x, y, oa, ob, tolerance)
+        ux, uy = _unpair(x, y, oa, ob, unpair)
         return _solve(*_pair(ux, uy, oa, ob), oa, ob)
 
     shapes_a, shapes_b = [], []
