@@ -265,6 +265,49 @@ def test_embedded_heart_to_star_is_knot_free_on_a_finer_flattening() -> None:
         assert knots(m.at(float(t)), per_segment=24) == [], t
 
 
+@pytest.mark.parametrize("names", [("spigotmc.svg", "nfc.svg"), ("curseforge.svg", "onestream.svg"),
+                                   ("dictionarydotcom.svg", "vscodium.svg")])
+def test_embedded_curves_stay_apart_at_hairpins(names) -> None:
+    """Icons whose mesh polygon has thin hairpins and sharp spikes: the Béziers written
+    (flattened finer than the mesh) cross nothing either, at any of 40 times."""
+    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in names)
+    m = vecblend.morph(a, b, path="embedded")
+    assert {p.path for p in m.paths} == {"embedded"}
+    for t in np.linspace(0, 1, 42)[1:-1]:
+        assert knots(m.at(float(t)), per_segment=16) == [], t
+
+
+def _curved(ring: np.ndarray) -> str:
+    """A closed path through ``ring``'s vertices, smooth (Catmull-Rom turned into cubics)."""
+    n = len(ring)
+    d = [f"M{ring[0, 0]:.6f} {ring[0, 1]:.6f}"]
+    for i in range(n):
+        p0, p1, p2, p3 = ring[i - 1], ring[i], ring[(i + 1) % n], ring[(i + 2) % n]
+        c1, c2 = p1 + (p2 - p0) / 6.0, p2 - (p3 - p1) / 6.0
+        d.append(f"C{c1[0]:.6f} {c1[1]:.6f} {c2[0]:.6f} {c2[1]:.6f} {p2[0]:.6f} {p2[1]:.6f}")
+    return " ".join(d) + "Z"
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.floats(1.0, 10.0), min_size=5, max_size=40), st.integers(0, 2**31))
+def test_embedded_bezier_frames_never_knot(r, seed) -> None:
+    """Curved star-shaped outlines with deep, narrow spikes, blended to others: wherever
+    the drawings themselves are simple, no frame's curves cross (flattened finer than the
+    mesh), at 30 times."""
+    rng = np.random.default_rng(seed)
+    a = star(r)
+    b = star(rng.uniform(1.0, 10.0, len(r)), turn=-1.0)[::-1] * [1.0, rng.uniform(0.4, 1.4)] + rng.uniform(-5, 5, 2)
+    svg = '<svg {} width="40" height="40" viewBox="-20 -20 40 40"><path d="{}"/></svg>'
+    da, db = (vecblend.parse_svg(svg.format(NS, _curved(x))) for x in (a, b))
+    if knots(da, per_segment=16) or knots(db, per_segment=16):
+        return
+    m = vecblend.morph(da, db, path="embedded")
+    if {p.path for p in m.paths} != {"embedded"}:
+        return
+    for t in np.linspace(0, 1, 32)[1:-1]:
+        assert knots(m.at(float(t)), per_segment=16) == [], t
+
+
 def test_auto_proves_easy_pairs_and_meshes_knotted_ones() -> None:
     a, b = _pair("heart.svg", "star.svg")  # both symmetric: the straight path keeps the mirror
     assert [(p.path, p.reason) for p in vecblend.morph(a, b).paths] == [("linear", "straight lines keep the mirror, a mesh would not")]

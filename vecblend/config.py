@@ -122,5 +122,9 @@ WARP_MAX_DEPTH = 12
 MESH_TOLERANCE = 0.002
 #: most flattened vertices per shape (the tolerance is coarsened past it)
 MESH_MAX_VERTICES = 3000
+#: how far a meshed frame's curve piece may stray from its mesh edge: this part of the way
+#: to the centroid of the mesh triangle beside it (below 1, so that two pieces meet only at
+#: their common ends)
+MESH_CURVE_ROOM = 0.9
 #: times (evenly inside (0, 1)) at which ``auto`` checks the rigid path's frames
 RIGID_CHECKS = 15

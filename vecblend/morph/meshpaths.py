@@ -15,15 +15,12 @@ flattening's vertices (the same curves, more nodes: :func:`~vecblend.morph.plan.
 so that every mesh vertex on a contour is a node. In a frame each piece is the straight
 blend of its two ends' pieces, moved so that its ends sit on the mesh's vertices at t: the
 similarity (turn and scale) taking its blended chord to the mesh's edge carries its
-handles. So the written curve passes through every vertex of the valid polygon, and
-between two of them stays within the hull of its control points, which lie within the
-same fraction of the edge's length from the edge as the blended piece's do from its chord:
-at most ``BULGE_STRAIGHT`` (pieces bulging more on either side, tight hooks the flattening
-left in one piece, are written straight), for most pieces far less. That is how the
-guarantee of the embedding — no contour crosses itself or another contour of its group,
-at any t — carries to the curves: exactly for the polygon, and for the curves wherever no
-other edge comes closer to an edge than that bulge (rare: razor-thin spikes of the polygon,
-where collapsed segments were spread apart).
+handles. Each piece is then kept within its own part of the mesh at t (its control points
+in the small triangle between its edge and the centroid of the mesh triangle on either
+side, :meth:`MeshPath.place`): those parts of different edges share no inside and a curve
+lies in the hull of its control points, so the guarantee of the embedding — no contour
+crosses itself or another contour of its group, at any t — carries from the polygon to the
+curves written, and to any flattening of them.
 
 ``auto``, per group, cheapest first: the straight-line path when
 :func:`vecblend.knots.linear_contacts` proves it meets no knot; else the rigid path when
@@ -58,8 +55,6 @@ __all__ = ["ShapePath", "MeshPath", "Meshed", "choose_paths", "contour_groups", 
 
 #: the path models that need a mesh
 MESH_PATHS = ("rigid", "embedded", "auto")
-#: pieces bulging more than this part of their chord on either side are written straight
-BULGE_STRAIGHT = 0.25
 
 
 @dataclass(frozen=True)
@@ -79,28 +74,46 @@ class MeshPath:
     plan, one per flattened vertex (the piece that starts there), in the mesh's order;
     ``offsets``: where each contour's vertices start among them; ``mover``: the mesh's path."""
 
-    def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding,
-                 sides: tuple[NDArray[np.float64], NDArray[np.float64]]):
+    def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding):
         self.rows = rows
         self.offsets = offsets
         self.mover = mover
-        # pieces whose handles stray from their chord by more than BULGE_STRAIGHT of its length on
-        # either side (tight hooks the flattening left in one piece) are written straight:
-        # the control points' hull bounds the curve, so the others stay near the mesh's edges
-        self._straight = (bulge(sides[0][rows]) > BULGE_STRAIGHT) | (bulge(sides[1][rows]) > BULGE_STRAIGHT)
         nv = len(rows)
         nxt = np.arange(nv) + 1
         nxt[offsets[1:] - 1] = offsets[:-1]
         self._next = nxt
+        # each contour edge k -> nxt[k] is a mesh edge: the third vertex of the triangle on
+        # its left and of the one on its right
+        tris = mover.mesh.triangles
+        size = len(mover.mesh.a)
+        keys = np.concatenate([tris[:, k] * size + tris[:, (k + 1) % 3] for k in range(3)])
+        third = np.concatenate([tris[:, (k + 2) % 3] for k in range(3)])
+        order = np.argsort(keys)
+        keys, third = keys[order], third[order]
+        edge = np.arange(nv)
+        self._left = third[np.searchsorted(keys, edge * size + nxt)]
+        self._right = third[np.searchsorted(keys, nxt * size + edge)]
 
     def place(self, t: float, out: NDArray[np.float64]) -> None:
         """Move the group's rows of ``out`` (the frame at t, holding their straight-line
         blend) onto the mesh: each piece's ends to the mesh's vertices, and the piece carried
         by the similarity that takes its blended chord to the new one (a piece whose blended
-        chord is a point becomes a straight segment)."""
+        chord is a point becomes a straight segment).
+
+        Each piece is then kept in its own part of the mesh at t, so that the curves are as
+        free of crossings as the mesh's polygon: its handles put in order along its chord
+        (``0 <= f1 <= f2 <= 1``, their distances off it kept), so that it runs monotonically
+        along the chord and cannot loop; and its handles' distances off the chord scaled
+        down, where needed, until its control points lie within ``config.MESH_CURVE_ROOM``
+        of the triangle between its edge and the centroid of the mesh triangle beside it,
+        on each side. Those small triangles of different edges share no inside, and the
+        curve lies in the hull of its control points: no two pieces meet but at their
+        common ends."""
         base = out[self.rows]
-        pos = self.mover.at(t)[:len(self.rows)]
-        p0, p3 = pos, pos[self._next]
+        every = self.mover.at(t)
+        nxt = self._next
+        p0 = every[:len(self.rows)]
+        p3 = p0[nxt]
         b0 = base[:, 0].copy()
         cb = base[:, 3] - b0
         cn = p3 - p0
@@ -109,32 +122,39 @@ class MeshPath:
         scale = float(np.abs(zn).max()) if len(zn) else 0.0
         tiny = np.abs(zb) <= 1e-9 * max(scale, 1e-300)
         z = np.where(tiny, 0.0, zn / np.where(tiny, 1.0, zb))
-        for h, straight in ((1, 1.0 / 3.0), (2, 2.0 / 3.0)):
-            rel = base[:, h] - b0
+        # the handles in chord units: along the blended chord (f) and off it to the left (o)
+        ll = np.where(tiny, 1.0, (cb * cb).sum(axis=1))
+        rels = [base[:, h] - b0 for h in (1, 2)]
+        f1 = np.clip((rels[0] * cb).sum(axis=1) / ll, 0.0, 1.0)
+        f2 = np.clip((rels[1] * cb).sum(axis=1) / ll, f1, 1.0)
+        o1, o2 = [(cb[:, 0] * r[:, 1] - cb[:, 1] * r[:, 0]) / ll for r in rels]
+        # the room on each side: the triangle edge-centroid, in the mesh edge's chord units
+        nn = np.where(tiny, 1.0, (cn * cn).sum(axis=1))
+        room = []
+        for third in (self._left, self._right):
+            c = (p0 + p3 + every[third]) / 3.0 - p0
+            fc = (c * cn).sum(axis=1) / nn
+            oc = np.abs(cn[:, 0] * c[:, 1] - cn[:, 1] * c[:, 0]) / nn
+            room.append((fc, oc))
+        shrink = np.ones(len(base))
+        for f, o in ((f1, o1), (f2, o2)):
+            fc, oc = (np.where(o >= 0, room[0][k], room[1][k]) for k in (0, 1))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rise = np.where(fc > 0, f / fc, np.inf)
+                fall = np.where(fc < 1, (1.0 - f) / (1.0 - fc), np.inf)
+                height = config.MESH_CURVE_ROOM * oc * np.minimum(rise, fall)
+                need = np.where(np.abs(o) > height, height / np.abs(o), 1.0)
+            shrink = np.minimum(shrink, need)
+        shrink = np.where(tiny | ~np.isfinite(shrink), 0.0, shrink)
+        left = np.column_stack([-cb[:, 1], cb[:, 0]])
+        for h, f, o in ((1, f1, o1), (2, f2, o2)):
+            rel = f[:, None] * cb + (shrink * o)[:, None] * left
             w = z * (rel[:, 0] + 1j * rel[:, 1])
             moved = np.column_stack([w.real, w.imag])
-            base[:, h] = p0 + np.where((tiny | self._straight)[:, None], straight * cn, moved)
+            base[:, h] = p0 + np.where(tiny[:, None], (h / 3.0) * cn, moved)
         base[:, 0] = p0
         base[:, 3] = p3
         out[self.rows] = base
-
-
-def bulge(seg: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Per cubic ``(k, 4, 2)``: how far its handles lie from its chord (the segment between its
-    ends), a fraction of the chord's length (infinite for a chord of length zero with handles
-    off it, 0 for a point)."""
-    p0, p3 = seg[:, 0], seg[:, 3]
-    d = p3 - p0
-    ll = (d * d).sum(axis=1)
-    out = np.zeros(len(seg))
-    for h in (1, 2):
-        rel = seg[:, h] - p0
-        f = np.clip((rel * d).sum(axis=1) / np.where(ll > 0, ll, 1.0), 0.0, 1.0)
-        gap = np.hypot(*(rel - f[:, None] * d).T)
-        out = np.maximum(out, gap)
-    length = np.sqrt(ll)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(length > 0, out / np.where(length > 0, length, 1.0), np.where(out > 0, np.inf, 0.0))
 
 
 @dataclass(frozen=True, eq=False)

@@ -213,8 +213,7 @@ class Morph:
                     contours = plan.contours
                     for ms in meshed_shapes:
                         first = int(off[shapes[ms.shape].start])
-                        self._meshes.append(MeshPath(first + ms.vertices, ms.offsets, ms.mover,
-                                                     (plan.segments_a, self._segments_b)))
+                        self._meshes.append(MeshPath(first + ms.vertices, ms.offsets, ms.mover))
                         self._meshed_shapes.add(ms.shape)
             meshed = np.zeros(len(contours), dtype=bool)
             for k in self._meshed_shapes:  # a meshed shape moves as one: no early contours
