@@ -16,6 +16,7 @@ from vecblend.geometry.predicates import orient, segments_cross
 from vecblend.knots import knots, linear_contacts, ring_knots
 from vecblend.mesh import MeshError, compatible_mesh
 from vecblend.mesh.embed import Embedding
+from vecblend.mesh.flatten import untie
 from vecblend.mesh.rigid import Rigid
 from vecblend.mesh.simplify import simplify
 
@@ -275,6 +276,30 @@ def test_embedded_curves_stay_apart_at_hairpins(names) -> None:
     assert {p.path for p in m.paths} == {"embedded"}
     for t in np.linspace(0, 1, 42)[1:-1]:
         assert knots(m.at(float(t)), per_segment=16) == [], t
+
+
+def test_a_tiny_loop_where_a_contour_closes_is_untied_for_the_mesh() -> None:
+    """The last node a hair past the first (a loop 0.05 across in a 10-unit square, as drawn
+    outlines often have): the contour still gets its mesh, and no in-between draws the loop."""
+    a = vecblend.parse_svg(f'<svg {NS} width="20" height="20"><path d="M0 0H10V10H0.05V-0.05Z"/></svg>')
+    b = vecblend.parse_svg(f'<svg {NS} width="20" height="20"><path d="M2 6C2 1 14 1 14 6S2 11 2 6Z"/></svg>')
+    assert knots(a)  # the drawing as given crosses itself
+    m = vecblend.morph(a, b, path="embedded")
+    assert [p.path for p in m.paths] == ["embedded"]
+    for t in np.linspace(0, 1, 22)[1:-1]:
+        assert knots(m.at(float(t)), per_segment=16) == [], t
+
+
+def test_untie_collapses_small_loops_only() -> None:
+    ring = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.05, 10.0], [0.05, -0.05]])
+    out = untie(ring, 0.1)
+    assert out.shape == ring.shape and np.all(out[[1, 2, 3]] == ring[[1, 2, 3]])
+    assert np.abs(out - ring).max() <= 0.1 and not np.array_equal(out, ring)
+    np.testing.assert_array_equal(untie(ring, 0.01), ring)  # a loop larger than the limit stays
+    square = ring[:4].copy()
+    assert untie(square, 0.1) is square  # simple: as it is
+    bow = np.array([[0.0, 0.0], [10.0, 10.0], [10.0, 0.0], [0.0, 10.0]])
+    np.testing.assert_array_equal(untie(bow, 1.0), bow)  # a figure eight is no tiny loop
 
 
 def _curved(ring: np.ndarray) -> str:

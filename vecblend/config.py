@@ -122,6 +122,9 @@ WARP_MAX_DEPTH = 12
 MESH_TOLERANCE = 0.002
 #: most flattened vertices per shape (the tolerance is coarsened past it)
 MESH_MAX_VERTICES = 3000
+#: loops a contour makes by crossing itself (where it closes, at a cusp) up to this part of
+#: the shape's diagonal across are collapsed before it is meshed
+MESH_UNTIE = 0.01
 #: how far a meshed frame's curve piece may stray from its mesh edge: this part of the way
 #: to the centroid of the mesh triangle beside it (below 1, so that two pieces meet only at
 #: their common ends)

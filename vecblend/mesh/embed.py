@@ -51,9 +51,11 @@ def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tup
         lu, lv = np.hypot(u[:, 0], u[:, 1]), np.hypot(v[:, 0], v[:, 1])
         cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
         dot = u[:, 0] * v[:, 0] + u[:, 1] * v[:, 1]
-        # tan(θ/2) = sin θ / (1 + cos θ) for the signed angle θ at i: positive when valid
+        # tan(θ/2) = sin θ / (1 + cos θ) = (1 - cos θ) / sin θ for the signed angle θ at i
+        # (positive when valid): the first form for acute angles, the second for obtuse
+        # ones, where the first is 0/0 as θ nears 180° (a sliver triangle)
         with np.errstate(divide="ignore", invalid="ignore"):
-            half = cross / (lu * lv + dot)
+            half = np.where(dot >= 0, cross / (lu * lv + dot), (lu * lv - dot) / cross)
         rows += [i, i]
         cols += [j, o]
         vals += [half / lu, half / lv]

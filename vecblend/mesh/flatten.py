@@ -6,14 +6,20 @@ A segment is sampled at ``u = i/m`` (``i = 0 … m-1``; its end is the next segm
 of a cubic into m pieces strays at most ``0.75·d / m²`` from it, d the largest second
 difference of its control points). Lines get ``m = 1``. (Cutting curves further, until
 each piece bulged at most 5% of its length, made the meshes larger and the embedded
-blends worse on icon pairs: 72.5% of 80 pairs clean against 80%; the few tight pieces
-are written straight instead, :mod:`vecblend.morph.meshpaths`.)
+blends worse on icon pairs: 72.5% of 80 pairs clean against 80%; a frame keeps each
+piece's curve within its own part of the mesh instead, :mod:`vecblend.morph.meshpaths`.)
 
 Compatible outlines hold segments collapsed to a point on one side (a node of A that B
 matched to a stretch of its outline); their samples coincide there. A polygon with
 repeated points has no triangulation, so a run of coincident vertices is spread across a
 small chamfer of the corner it sits in (:func:`chamfer`): the points move by at most
 ``CHAMFER`` of the shape's diagonal, along the two edges that meet there.
+
+Drawn outlines often cross themselves in a tiny loop where they close (the last node a
+hair past the first) or at a cusp: no mesh holds a polygon that is not simple, so such a
+loop, up to ``config.MESH_UNTIE`` of the shape's diagonal across, is collapsed onto the
+point where it closes before the chamfer (:func:`untie`). The frames then draw no loop
+there; the key drawings themselves are written as given.
 """
 
 from __future__ import annotations
@@ -21,9 +27,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 from numpy.typing import NDArray
 
-__all__ = ["Flattening", "flatten_pair", "chamfer", "bezier_points", "CHAMFER"]
+__all__ = ["Flattening", "flatten_pair", "chamfer", "untie", "bezier_points", "CHAMFER"]
 
 #: how far (a fraction of the shape's diagonal) coincident vertices are spread at most
 CHAMFER = 2e-4
@@ -122,4 +129,49 @@ def chamfer(ring: NDArray[np.float64], size: float) -> NDArray[np.float64]:
             w = (np.arange(r) + 1.0) / (r + 1.0)
             out[run] = pa + w[:, None] * (pb - pa)
         i = j + 1
+    return out
+
+
+def _self_meets(ring: NDArray[np.float64]) -> list[tuple[int, int, NDArray[np.float64]]]:
+    """Where edges of a closed polygon that are not neighbours meet: ``(i, j, point)``
+    with ``i < j`` (edge ``i`` runs from vertex ``i`` to ``i + 1``)."""
+    n = len(ring)
+    nxt = np.roll(ring, -1, axis=0)
+    edges = shapely.linestrings(np.stack([ring, nxt], axis=1))
+    tree = shapely.STRtree(edges)
+    i, j = tree.query(edges, predicate="intersects")
+    keep = (i < j) & (j - i != 1) & ~((i == 0) & (j == n - 1))
+    out = []
+    for a, b in zip(i[keep].tolist(), j[keep].tolist()):
+        where = shapely.get_coordinates(shapely.intersection(edges[a], edges[b]))
+        if len(where):  # (edges of no length may intersect and meet nowhere)
+            out.append((a, b, np.asarray(where).mean(axis=0)))
+    return out
+
+
+def untie(ring: NDArray[np.float64], limit: float) -> NDArray[np.float64]:
+    """``ring`` (a closed polygon) with each loop it makes by crossing or touching itself
+    that spans at most ``limit`` (its vertices' box, the larger side) collapsed onto the
+    point where it closes, smallest first; a ring that is simple, or whose loops are all
+    larger, is returned as it is (larger loops stay: a mesh refuses the ring)."""
+    if len(ring) < 4 or shapely.LinearRing(ring).is_simple:
+        return ring
+    out = ring.copy()
+    n = len(ring)
+    for _ in range(n):
+        best = None
+        for i, j, meet in _self_meets(out):
+            inner = np.arange(i + 1, j + 1)
+            outer = np.concatenate([np.arange(j + 1, n), np.arange(0, i + 1)])
+            loop = inner if len(inner) <= len(outer) else outer
+            if np.all(out[loop] == meet):  # collapsed already
+                continue
+            span = float(np.ptp(np.vstack([out[loop], meet[None]]), axis=0).max())
+            if span <= limit and (best is None or span < best[0]):
+                best = (span, loop, meet)
+        if best is None:
+            return out
+        out[best[1]] = best[2]
+        if shapely.LinearRing(out).is_simple:
+            return out
     return out

@@ -43,7 +43,7 @@ from .. import config
 from ..geometry.polygon import signed_area
 from ..knots import linear_contacts, relevant_pairs, ring_knots
 from ..mesh.compatible import FRAME_MARGIN, MeshError, compatible_mesh, is_point
-from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair
+from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, untie
 from ..mesh.simplify import simplify
 from .plan import MorphPlan
 
@@ -249,7 +249,8 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         flat = flatten_pair(sa, sb, offsets, config.MESH_TOLERANCE * diag, config.MESH_MAX_VERTICES)
         rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
         size = CHAMFER * diag  # coincident vertices (collapsed segments) spread apart, on both sides
-        ra, rb = [chamfer(r, size) for r in _rings(flat, 0)], [chamfer(r, size) for r in _rings(flat, 1)]
+        limit = config.MESH_UNTIE * diag  # tiny loops (where a contour closes, at cusps): collapsed
+        ra, rb = ([chamfer(untie(chamfer(r, size), limit), size) for r in _rings(flat, side)] for side in (0, 1))
         queue = contour_groups(ra, rb, rule)
         while queue:
             group = queue.pop(0)
