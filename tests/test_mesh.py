@@ -290,6 +290,22 @@ def test_a_tiny_loop_where_a_contour_closes_is_untied_for_the_mesh() -> None:
         assert knots(m.at(float(t)), per_segment=16) == [], t
 
 
+def test_an_island_in_a_closing_hole_shrinks_with_it_instead_of_crossing_it() -> None:
+    """A: a frame with a hole and an island in the hole; B: two squares side by side. The
+    island lies inside the hole on one side only, so no morph keeps it whole without the hole
+    crossing it: embedded lets it shrink (inside the hole's closing copy) while its partner
+    grows, all in one mesh, and no frame knots."""
+    a = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M10 10H90V90H10Z M30 30V70H70V30Z '
+                           f'M40 40H60V60H40Z"/></svg>')
+    b = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M5 20H45V60H5Z M55 20H95V60H55Z"/></svg>')
+    assert knots(a) == [] and knots(b) == []
+    m = vecblend.morph(a, b, path="embedded")
+    assert [p.path for p in m.paths] == ["embedded"]
+    assert sorted(c.kind for c in m.report().shapes[0].contours).count("grows") >= 1
+    for t in np.linspace(0, 1, 32)[1:-1]:
+        assert knots(m.at(float(t)), per_segment=16) == [], t
+
+
 def test_untie_collapses_small_loops_only() -> None:
     ring = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.05, 10.0], [0.05, -0.05]])
     out = untie(ring, 0.1)

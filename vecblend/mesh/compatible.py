@@ -30,8 +30,9 @@ Wenger 1997):
 4. Every triangle is checked counterclockwise on both sides with exact predicates.
 
 Contours that grow or shrink are a point on one side; there they are replaced by a small
-copy of their other side (same turning, a fifth of the clearance around the point), so
-both endpoints stay valid embeddings.
+copy of their other side (same turning, a fifth of the clearance around the point), in the
+face their other side lies in (inside the copy of a contour that grows or shrinks too, when
+that is where the other side lies), so both endpoints stay valid embeddings.
 """
 
 from __future__ import annotations
@@ -45,7 +46,7 @@ from numpy.typing import NDArray
 from ..geometry.polygon import nearest_on_edges, signed_area
 from ..geometry.predicates import crosses_any, orient, point_on_segment
 
-__all__ = ["CompatibleMesh", "MeshError", "compatible_mesh", "is_point", "FRAME_MARGIN"]
+__all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN"]
 
 #: the frame's margin around both endpoints, a fraction of their joint box's larger side
 FRAME_MARGIN = 0.2
@@ -63,6 +64,11 @@ class MeshError(Exception):
     def __init__(self, message: str, contours: tuple[int, ...] = ()):
         super().__init__(message)
         self.contours = contours
+
+
+class NestingError(MeshError):
+    """The contours nest differently on the two sides (``contours``: those whose innermost
+    surrounding contour differs): no morph keeps them whole without crossings."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -441,18 +447,24 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     # same face as the other side's contour (inside the same contour, outside its siblings)
     point_a = [is_point(r) for r in ra]
     point_b = [is_point(r) for r in rb]
+    # (outermost first, so that a contour inside one that also grows or shrinks — an island
+    # in a hole that closes — is put inside that one's copy)
     for side, other, here, there in ((ra, rb, point_a, point_b), (rb, ra, point_b, point_a)):
-        solid = [k for k in range(len(side)) if not here[k]]
-        for k in range(len(side)):
-            if not here[k]:
-                continue
+        placed = [k for k in range(len(side)) if not here[k]]
+        todo = [k for k in range(len(side)) if here[k]]
+        for k in todo:
             if there[k]:
                 raise MeshError(f"contour {k} is a point on both sides")
-            peers = [j for j in solid if not there[j]]
+        around = [j for j in range(len(side)) if not there[j]]
+        depth = [sum(int(_even_odd(other[k][:1], other[j], np.roll(other[j], -1, axis=0))[0]) for j in around if j != k)
+                 for k in todo]
+        for _, k in sorted(zip(depth, todo)):
+            peers = [j for j in placed if not there[j]]
             parent = _innermost(other[k][0], [other[j] for j in peers])
             parent = peers[parent] if parent >= 0 else -1
-            at = _in_face(side[k][0], parent, [side[j] for j in solid], solid)
-            side[k] = _tiny_copy(other[k], at, [side[j] for j in solid])
+            at = _in_face(side[k][0], parent, [side[j] for j in placed], placed)
+            side[k] = _tiny_copy(other[k], at, [side[j] for j in placed])
+            placed.append(k)
     _check_side(ra, "A")
     _check_side(rb, "B")
     turn_a = [signed_area(r) for r in ra]
@@ -464,7 +476,7 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     parents_b = _parents(rb)
     if parents != parents_b:
         moved = tuple(k for k, (x, y) in enumerate(zip(parents, parents_b)) if x != y)
-        raise MeshError("the contours nest differently on the two sides", moved)
+        raise NestingError("the contours nest differently on the two sides", moved)
     offsets = np.cumsum([0] + [len(r) for r in ra])
     nv = int(offsets[-1])
     pa = np.vstack(ra)

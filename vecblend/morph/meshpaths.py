@@ -42,7 +42,7 @@ from numpy.typing import NDArray
 from .. import config
 from ..geometry.polygon import signed_area
 from ..knots import linear_contacts, relevant_pairs, ring_knots
-from ..mesh.compatible import FRAME_MARGIN, MeshError, compatible_mesh, is_point
+from ..mesh.compatible import FRAME_MARGIN, MeshError, NestingError, compatible_mesh, is_point
 from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, untie
 from ..mesh.simplify import simplify
 from .plan import MorphPlan
@@ -218,13 +218,16 @@ def contour_groups(ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]],
 
 
 def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64],
-                 path: str) -> tuple[list[ShapePath], list[Meshed]]:
+                 path: str) -> tuple[list[ShapePath], list[Meshed], list[int]]:
     """Per shape of ``plan`` (sides ``sa``, ``sb`` as the frames blend them), per group of
     its contours (:func:`contour_groups`), the path it gets under ``path`` (``"rigid"``,
-    ``"embedded"`` or ``"auto"``) and, for the groups on a mesh, their :class:`Meshed`
-    record."""
+    ``"embedded"`` or ``"auto"``); for the groups on a mesh, their :class:`Meshed` record;
+    and the matched contours (indices in ``plan.contours``) that no mesh took because they
+    nest differently on the two sides (:func:`~vecblend.morph.plan.unpaired` makes each a
+    contour that shrinks and one that grows, which a mesh can hold)."""
     choices: list[ShapePath] = []
     meshes: list[Meshed] = []
+    unpair: list[int] = []
     coff = plan.contour_offsets
     for k, s in enumerate(plan.shapes):
         cs = range(s.start, s.stop)
@@ -255,45 +258,58 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         while queue:
             group = queue.pop(0)
             got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule)
-            if got[3] and len(got[3]) < len(group):  # the others may mesh without the contours to blame
-                blamed = [group[i] for i in got[3]]
+            if got.nesting:
+                unpair.extend(s.start + group[i] for i in got.blamed if s.contours[group[i]].kind == "matched")
+            if got.blamed and len(got.blamed) < len(group):  # the others may mesh without the contours to blame
+                blamed = [group[i] for i in got.blamed]
                 queue.append([c for c in group if c not in blamed])
                 queue.extend([c] for c in blamed)
                 continue
-            choices.append(ShapePath(k, got[0], got[1], tuple(group)))
-            if got[2] is not None:
+            choices.append(ShapePath(k, got.path, got.reason, tuple(group)))
+            if got.mover is not None:
                 verts = np.concatenate([np.arange(flat.offsets[c], flat.offsets[c + 1]) for c in group])
                 goff = np.concatenate([[0], np.cumsum([flat.offsets[c + 1] - flat.offsets[c] for c in group])])
-                meshes.append(Meshed(k, verts.astype(np.int64), goff.astype(np.int64), flat, got[2]))
-    return choices, meshes
+                meshes.append(Meshed(k, verts.astype(np.int64), goff.astype(np.int64), flat, got.mover))
+    return choices, meshes, sorted(set(unpair))
 
 
-def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]],
-            rule: str) -> tuple[str, str, Rigid | Embedding | None, tuple[int, ...]]:
+@dataclass(frozen=True)
+class _Choice:
     """One group's path, the reason, its mesh path (None: straight lines) and, when no mesh
-    holds it, the contours to blame (indices in the group; empty when it is not theirs)."""
+    holds it, the contours to blame (indices in the group; empty when it is not theirs)
+    and whether they nest differently on the two sides."""
+
+    path: str
+    reason: str
+    mover: Rigid | Embedding | None = None
+    blamed: tuple[int, ...] = ()
+    nesting: bool = False
+
+
+def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str) -> _Choice:
+    """The path of one group of contours (polygons ``ra``, ``rb``) under ``path``."""
     if path == "auto":
         if ring_knots([r for r in ra if not is_point(r)], rule) or ring_knots([r for r in rb if not is_point(r)], rule):
-            return "linear", "the drawings themselves knot", None, ()
+            return _Choice("linear", "the drawings themselves knot")
         if not linear_contacts(ra, rb, rule):
-            return "linear", "proved knot-free", None, ()
+            return _Choice("linear", "proved knot-free")
     try:
         mesh = simplify(compatible_mesh(ra, rb))
     except MeshError as e:
-        return "linear", f"no mesh: {e}", None, e.contours
+        return _Choice("linear", f"no mesh: {e}", None, e.contours, isinstance(e, NestingError))
     from ..mesh.embed import Embedding
     from ..mesh.rigid import Rigid
 
     if path == "embedded":
-        return "embedded", "asked for", Embedding(mesh), ()
+        return _Choice("embedded", "asked for", Embedding(mesh))
     rigid = Rigid(mesh)
     if path == "rigid":
-        return "rigid", "asked for", rigid, ()
+        return _Choice("rigid", "asked for", rigid)
     if path == "auto":
         ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
         off = mesh.offsets
         if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
                    for x in (rigid.at(float(t)) for t in ts)):
-            return ("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times",
-                    rigid, ())
-    return "embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh), ()
+            return _Choice("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times",
+                           rigid)
+    return _Choice("embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh))

@@ -32,7 +32,7 @@ other masters by its recipes; renderers, font tools and reports read it.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any, Callable, Literal, Mapping, Sequence, Union
+from typing import Any, Callable, Iterable, Literal, Mapping, Sequence, Union
 
 import numpy as np
 from numpy.typing import NDArray
@@ -246,6 +246,50 @@ def subdivided(plan: MorphPlan, counts: NDArray[np.int64]) -> MorphPlan:
         shapes.append(replace(s, contours=cs))
     return replace(plan, shapes=tuple(shapes), segments_a=split(plan.segments_a), segments_b=split(plan.segments_b),
                    contour_offsets=_frozen(new_row[plan.contour_offsets]))
+
+
+def unpaired(plan: MorphPlan, contours: Iterable[int]) -> MorphPlan:
+    """``plan`` with each of the matched ``contours`` (indices in ``plan.contours``) made
+    two: A's side shrinking to the centre of B's, and B's side growing from the centre of
+    A's (for a contour that lies inside other contours on one side and not on the other:
+    nothing keeps it whole without crossing them)."""
+    split = {int(c) for c in contours}
+    seg_a, seg_b = plan.segments_a, plan.segments_b
+    rows_a: list[NDArray[np.float64]] = []
+    rows_b: list[NDArray[np.float64]] = []
+    shapes = []
+    row = ncont = 0
+    index = 0
+    for s in plan.shapes:
+        records = []
+        for c in s.contours:
+            xa, xb = seg_a[c.start:c.stop], seg_b[c.start:c.stop]
+            if index in split and c.kind == "matched":
+                ca, cb = xa.reshape(-1, 2).mean(axis=0), xb.reshape(-1, 2).mean(axis=0)
+                halves = [(xa, np.broadcast_to(cb, xb.shape), replace(c, kind="shrinks", pair=(c.pair[0], None),
+                                                                       recipe_b=AtPoint(_point(cb)), cost=0.0)),
+                          (np.broadcast_to(ca, xa.shape), xb, replace(c, kind="grows", pair=(None, c.pair[1]),
+                                                                       recipe_a=AtPoint(_point(ca)), cost=0.0))]
+            else:
+                halves = [(xa, xb, c)]
+            for ya, yb, rec in halves:
+                rows_a.append(ya)
+                rows_b.append(yb)
+                records.append(replace(rec, start=row, stop=row + len(ya)))
+                row += len(ya)
+            index += 1
+        shapes.append(replace(s, contours=tuple(records), start=ncont, stop=ncont + len(records)))
+        ncont += len(records)
+    cs = [c for s in shapes for c in s.contours]
+    empty = np.zeros((0, 4, 2))
+    return replace(
+        plan, shapes=tuple(shapes),
+        segments_a=_frozen(np.concatenate(rows_a) if rows_a else empty),
+        segments_b=_frozen(np.concatenate(rows_b) if rows_b else empty),
+        contour_offsets=_frozen(np.array([0] + [c.stop for c in cs], dtype=np.int64)),
+        shape_offsets=_frozen(np.array([0] + [s.stop for s in shapes], dtype=np.int64)),
+        closed=_frozen(np.array([c.closed for c in cs], dtype=bool)),
+        early=_frozen(np.array([c.early for c in cs], dtype=bool)))
 
 
 def flat_opacity(d: Drawing, s: Shape) -> Paint:

@@ -33,7 +33,7 @@ from ..options import choice
 from .meshpaths import MESH_PATHS, MeshPath, ShapePath, choose_paths
 from .pins import Pin, as_pins
 from .report import MorphReport, report_of
-from .plan import MorphPlan, plan_morph, subdivided
+from .plan import MorphPlan, plan_morph, subdivided, unpaired
 
 __all__ = ["Frame", "Morph", "morph", "PATH_MODELS", "ALL_PATHS"]
 
@@ -173,6 +173,7 @@ class Morph:
         self.b = b
         self.plan = plan
         self._recipes = plan  # the plan as made: what transfer() rebuilds other masters by
+        self._reported = plan  # ... and as the report tells it (contours made to shrink and grow)
         self.path = path
         self.schedule = schedule or Schedule()
         self.features = features
@@ -186,8 +187,6 @@ class Morph:
         self._transforms = (np.array([s.transform_a for s in shapes], dtype=np.float64).reshape(-1, 6),
                             np.array([s.transform_b for s in shapes], dtype=np.float64).reshape(-1, 6))
         self._still = [s.transform_a == s.transform_b for s in shapes]
-        contours = plan.contours
-        shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool)
         off = plan.contour_offsets
         self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
         self._meshes: list[MeshPath] = []
@@ -198,7 +197,11 @@ class Morph:
                 self.paths = tuple(ShapePath(k, "linear", "a feature-driven morph has no mesh")
                                    for k in range(len(shapes)))
             else:
-                chosen, meshed_shapes = choose_paths(plan, plan.segments_a, self._segments_b, path)
+                chosen, meshed_shapes, unpair = choose_paths(plan, plan.segments_a, self._segments_b, path)
+                if unpair:  # contours nested differently on the two sides: each shrinks and grows
+                    plan = self.plan = self._reported = unpaired(plan, unpair)
+                    self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
+                    chosen, meshed_shapes, _ = choose_paths(plan, plan.segments_a, self._segments_b, path)
                 self.paths = tuple(chosen)
                 if meshed_shapes:  # their shapes' segments split at the flattening's vertices
                     counts = np.ones(len(plan.segments_a), dtype=np.int64)
@@ -209,12 +212,12 @@ class Morph:
                     plan = self.plan = subdivided(plan, counts)
                     self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
                     off = plan.contour_offsets
-                    shapes = plan.shapes
-                    contours = plan.contours
                     for ms in meshed_shapes:
                         first = int(off[shapes[ms.shape].start])
                         self._meshes.append(MeshPath(first + ms.vertices, ms.offsets, ms.mover))
                         self._meshed_shapes.add(ms.shape)
+            shapes, contours, off = plan.shapes, plan.contours, plan.contour_offsets
+            shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool)
             meshed = np.zeros(len(contours), dtype=bool)
             for k in self._meshed_shapes:  # a meshed shape moves as one: no early contours
                 meshed[shapes[k].start:shapes[k].stop] = True
@@ -223,6 +226,8 @@ class Morph:
             self._groups = {"linear": np.arange(len(contours), dtype=np.int64)}
         else:
             self.paths = tuple(ShapePath(k, path, "asked for") for k in range(len(shapes)))
+            contours = plan.contours
+            shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool)
             early = plan.early
             self._groups = {path: np.arange(len(contours), dtype=np.int64)}
         self._shrink_early = early & shrinks
@@ -442,7 +447,7 @@ class Morph:
     def report(self) -> MorphReport:
         """What was paired with what, how, at what cost, and what grew or vanished where
         (:class:`~vecblend.morph.report.MorphReport`; ``str()`` of it is a table)."""
-        return report_of(self._recipes, self.path, frozenset(k for k, *_ in self._turns), self.paths)
+        return report_of(self._reported, self.path, frozenset(k for k, *_ in self._turns), self.paths)
 
 
 def morph(
