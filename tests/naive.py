@@ -281,3 +281,42 @@ def winding_naive(point, poly) -> int:
     turn = np.diff(np.append(ang, ang[0]))
     turn = (turn + np.pi) % (2 * np.pi) - np.pi
     return int(round(turn.sum() / (2 * np.pi)))
+
+
+def relax_toward_naive(x, goal, tris, classes, rounds: int, keep: float, floor: float):
+    """The guarded steps of an embedded frame, from the definition: for each class (a list
+    of vertices), for each of its vertices, the largest step in [0, 1] along its way to the
+    goal at which every triangle around it keeps ``keep`` of its area and at least
+    ``floor``, found by bisection on the triangles' areas themselves."""
+    x = [tuple(map(float, p)) for p in x]
+
+    def area(p, q, r):
+        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+
+    star = {}
+    for t in tris:
+        for k in range(3):
+            star.setdefault(int(t[k]), []).append(tuple(int(v) for v in t))
+    for _ in range(rounds):
+        for verts in classes:
+            for v in verts:
+                d = (goal[v][0] - x[v][0], goal[v][1] - x[v][1])
+
+                def ok(s, v=v, d=d):
+                    moved = list(x)
+                    moved[v] = (x[v][0] + s * d[0], x[v][1] + s * d[1])
+                    for t in star.get(v, []):
+                        before, after = area(*(x[i] for i in t)), area(*(moved[i] for i in t))
+                        if after < before and after < max(keep * before, floor) - 1e-12:
+                            return False
+                    return True
+
+                lo, hi = 0.0, 1.0
+                if ok(1.0):
+                    lo = 1.0
+                else:
+                    for _ in range(60):
+                        mid = 0.5 * (lo + hi)
+                        lo, hi = (mid, hi) if ok(mid) else (lo, mid)
+                x[v] = (x[v][0] + lo * d[0], x[v][1] + lo * d[1])
+    return np.array(x)

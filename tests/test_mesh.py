@@ -226,6 +226,39 @@ def test_embedded_frames_never_knot(r, seed, hole) -> None:
         assert crossings(rings) == 0, f"a knot at t={t}"
 
 
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31))
+def test_steps_towards_the_reference_match_the_oracle_and_keep_the_mesh_valid(r, seed) -> None:
+    """The kernel's guarded steps against the bisection oracle (tests/naive.py); every
+    triangle stays counterclockwise, and no vertex ends farther from its goal."""
+    from vecblend.mesh.embed import _colour_classes
+
+    from .naive import relax_toward_naive
+
+    rng = np.random.default_rng(seed)
+    a = star(r)
+    b = star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)]
+    try:
+        mesh = simplify(compatible_mesh([a], [b]))
+    except MeshError:
+        return
+    emb = Embedding(mesh)
+    t = float(rng.uniform(0.2, 0.8))
+    start = emb.solve(emb.interpolated(t))
+    goal = (1 - t) * mesh.a + t * mesh.b  # the straight-line frame, tangled or not
+    goal[mesh.frame] = mesh.a[mesh.frame]
+    fast = emb.toward(start, goal, rounds=3)
+    tri = mesh.triangles
+    assert np.all(orient(fast[tri[:, 0]], fast[tri[:, 1]], fast[tri[:, 2]]) > 0)
+    assert np.all(np.hypot(*(fast - goal).T) <= np.hypot(*(start - goal).T) + 1e-9)
+    class_ptr, verts, *_ = _colour_classes(tri, len(mesh.a), np.isin(np.arange(len(mesh.a)), mesh.frame))
+    classes = [verts[class_ptr[c]:class_ptr[c + 1]].tolist() for c in range(len(class_ptr) - 1)]
+    floor = 1e-9 * float(np.ptp(mesh.a[mesh.frame], axis=0).prod())
+    slow = relax_toward_naive(start, goal, tri, classes, 3, vecblend.config.EMBED_KEEP, floor)
+    scale = float(np.ptp(mesh.a, axis=0).max())
+    np.testing.assert_allclose(fast, slow, atol=1e-6 * scale)
+
+
 def test_rigid_path_turns_a_turned_shape() -> None:
     """A bar turned a quarter: the rigid frame halfway is the bar turned an eighth."""
     bar = np.array([[-10.0, -2.0], [0.0, -2.0], [10.0, -2.0], [10.0, 2.0], [0.0, 2.0], [-10.0, 2.0]])

@@ -125,6 +125,10 @@ MESH_MAX_VERTICES = 3000
 #: loops a contour makes by crossing itself (where it closes, at a cusp) up to this part of
 #: the shape's diagonal across are collapsed before it is meshed
 MESH_UNTIE = 0.01
+#: sweeps that move an embedded frame towards its straight-line reference (0: the plain
+#: convex-combination embedding), and the part of its area a triangle keeps at least in a step
+EMBED_ROUNDS = 50
+EMBED_KEEP = 0.5
 #: how far a meshed frame's curve piece may stray from its mesh edge: this part of the way
 #: to the centroid of the mesh triangle beside it (below 1, so that two pieces meet only at
 #: their common ends)

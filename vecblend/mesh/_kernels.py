@@ -1,4 +1,5 @@
-"""numba kernel of the compatible mesh: ear clipping of a weakly simple polygon.
+"""numba kernels of the compatible meshes: ear clipping of a weakly simple polygon, edge
+collapses, and the guarded steps of an embedded frame towards its reference.
 
 Private: arrays in, a status code out; :mod:`.compatible` validates what it gets back
 (every triangle counterclockwise under exact predicates, areas summing to the polygon's)
@@ -11,7 +12,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["ear_clip"]
+__all__ = ["ear_clip", "collapse_round", "relax_toward"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -208,3 +209,40 @@ def collapse_round(tris: np.ndarray, alive: np.ndarray, ax: np.ndarray, ay: np.n
             done += 1
             break
     return done
+
+
+@numba.njit(cache=True, nogil=True)
+def relax_toward(x: np.ndarray, goal: np.ndarray, tris: np.ndarray, class_ptr: np.ndarray, class_verts: np.ndarray,
+                 star_ptr: np.ndarray, star_tri: np.ndarray, star_corner: np.ndarray, rounds: int, keep: float,
+                 floor: float) -> int:  # pragma: no cover - numba
+    """Move the vertices of ``x`` (``(V, 2)``, in place) towards ``goal``: ``rounds``
+    sweeps over the colour classes (class ``c`` is ``class_verts[class_ptr[c]:class_ptr[c +
+    1]]``; no two vertices of a class share a triangle), each vertex stepping along its way
+    as far as every triangle around it (``star_tri[star_ptr[v]:star_ptr[v + 1]]``, the
+    vertex at corner ``star_corner``) keeps ``keep`` of its area and at least ``floor``.
+    Returns 0."""
+    for _ in range(rounds):
+        for c in range(class_ptr.shape[0] - 1):
+            for q in range(class_ptr[c], class_ptr[c + 1]):
+                v = class_verts[q]
+                dx = goal[v, 0] - x[v, 0]
+                dy = goal[v, 1] - x[v, 1]
+                if dx == 0.0 and dy == 0.0:
+                    continue
+                step = 1.0
+                for e in range(star_ptr[v], star_ptr[v + 1]):
+                    t = star_tri[e]
+                    k = star_corner[e]
+                    a = tris[t, (k + 1) % 3]
+                    b = tris[t, (k + 2) % 3]
+                    o0 = (x[a, 0] - x[v, 0]) * (x[b, 1] - x[v, 1]) - (x[a, 1] - x[v, 1]) * (x[b, 0] - x[v, 0])
+                    kk = dx * (x[b, 1] - x[a, 1]) - dy * (x[b, 0] - x[a, 0])
+                    if kk > 0.0:
+                        least = max(keep * o0, floor)
+                        room = (o0 - least) / kk if o0 > least else 0.0
+                        if room < step:
+                            step = room
+                if step > 0.0:
+                    x[v, 0] += step * dx
+                    x[v, 1] += step * dy
+    return 0

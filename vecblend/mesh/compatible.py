@@ -228,9 +228,14 @@ def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.
     for pos in sides:
         d = pos[h][:, None, :] - pos[o][None, :, :]
         cost += np.hypot(d[..., 0], d[..., 1])
+    # the nearest pairs first, then for every vertex of the walk its nearest hole vertex (a
+    # hole shrunk to a small copy on one side has all its vertices about as near to each
+    # walk vertex: the nearest pairs alone may try only a few walk vertices)
     order = np.argsort(cost, axis=None, kind="stable")[:BRIDGE_CANDIDATES]
     hi, oi = np.unravel_index(order, cost.shape)
-    ch, co = h[hi], o[oi]
+    best = np.argmin(cost, axis=0)
+    spread = np.argsort(cost[best, np.arange(len(o))], kind="stable")[:BRIDGE_CANDIDATES]
+    ch, co = np.concatenate([h[hi], h[best[spread]]]), np.concatenate([o[oi], o[spread]])
     verts = np.unique(edges)
     batch = 64
     for k0 in range(0, len(ch), batch):

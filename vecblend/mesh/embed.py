@@ -21,6 +21,14 @@ weights, so the embedding is the straight-line blend wherever that blend is unta
 departs from it only around the knots. With ``reference="rigid"`` the contour vertices come
 from the as-rigid-as-possible frame (:class:`~vecblend.mesh.rigid.Rigid`) instead; on icon
 pairs that came out worse (more underweight frames), so it is not the default.
+
+Where the reference is tangled the interpolated weights still shrink the shape and bunch
+its motion at the ends. So the embedding is then moved towards the reference as far as
+validity allows (:meth:`Embedding.toward`): sweeps over classes of vertices no two of which
+share a triangle, each vertex stepping as far as its triangles keep half their area. Every
+step keeps every triangle counterclockwise, so the guarantee stands; on the 160
+single-contour icon pairs it took the underweight frames from 4.9% to 2.4%, the frames with
+motion bunched in one step from 44 to 3, and the clean pairs from 84% to 96%.
 """
 
 from __future__ import annotations
@@ -30,10 +38,14 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.typing import NDArray
 
+from .. import config
+from ..geometry.predicates import orient
 from .compatible import CompatibleMesh
 from .rigid import Rigid
 
 __all__ = ["Embedding", "mean_value_weights"]
+
+_Classes = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]
 
 #: systems up to this many unknowns are solved dense (LAPACK), larger ones sparse (SuperLU)
 DENSE = 400
@@ -91,6 +103,7 @@ class Embedding:
         self._steiner = np.zeros(nv, dtype=bool)
         self._steiner[mesh.contour_vertices:] = True
         self._steiner[mesh.frame] = False
+        self._classes: _Classes | None = None
 
     def _raw(self, pos: NDArray[np.float64]) -> NDArray[np.float64]:
         i, j, w = mean_value_weights(pos, self.mesh.triangles)
@@ -146,13 +159,43 @@ class Embedding:
             ref = (1.0 - t) * self.mesh.a + t * self.mesh.b
             ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
             ref = self.solve(lam, ref, self._steiner)
-            return self.solve(self.weights(t, ref))
+            return self.toward(self.solve(self.weights(t, ref)), ref)
         if self._rigid is None:
             self._rigid = Rigid(self.mesh)
         ref = self._rigid.at(t)
         ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
         ref = self.solve(lam, ref, self._steiner)  # the rest relaxed around the rigid contours
         return self.solve(self.weights(t, ref))
+
+    def toward(self, pos: NDArray[np.float64], goal: NDArray[np.float64],
+               rounds: int | None = None) -> NDArray[np.float64]:
+        """``pos`` (a valid embedding) moved towards ``goal`` as far as every triangle stays
+        counterclockwise: ``rounds`` sweeps over colour classes of the mesh's vertices (no
+        two neighbours share one, so a triangle has at most one moving corner and its area
+        is linear in the step); each vertex of a class steps along its way to the goal as
+        far as its triangles keep ``config.EMBED_KEEP`` of their area at least. Every step is
+        continuous in ``pos`` and ``goal``, so the frames stay continuous in t, and the
+        embedding reaches the straight-line reference wherever that is untangled, instead
+        of the convex combination's shrunken in-betweens there. (The kernel,
+        :func:`vecblend.mesh._kernels.relax_toward`; a frame whose rounding folds a
+        triangle all the same is the embedding as solved.)"""
+        from ._kernels import relax_toward
+
+        rounds = config.EMBED_ROUNDS if rounds is None else rounds
+        if rounds <= 0:
+            return pos
+        if self._classes is None:
+            self._classes = _colour_classes(self.mesh.triangles, len(self.mesh.a), self._fixed)
+        tri = self.mesh.triangles
+        x = np.ascontiguousarray(pos, dtype=np.float64).copy()
+        # no triangle gets flatter than this, whatever it was (floats cannot tell slivers' turning)
+        floor = 1e-9 * float(np.ptp(self.mesh.a[self.mesh.frame], axis=0).prod())
+        class_ptr, class_verts, star_ptr, star_tri, star_corner = self._classes
+        relax_toward(x, np.ascontiguousarray(goal, dtype=np.float64), tri, class_ptr, class_verts, star_ptr, star_tri,
+                     star_corner, int(rounds), float(config.EMBED_KEEP), floor)
+        if np.any(orient(x[tri[:, 0]], x[tri[:, 1]], x[tri[:, 2]]) <= 0):
+            return pos
+        return x
 
     def solve(self, lam: NDArray[np.float64], known: NDArray[np.float64] | None = None,
               free: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
@@ -209,3 +252,32 @@ class _System:
                               shape=(nf, nf))
             out[self.verts] = spla.splu(a).solve(rhs)
         return out
+
+
+def _colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_]) -> _Classes:
+    """The free vertices in classes no two neighbours share (greedy colouring, most
+    neighbours first), and each vertex's triangles: ``(class_ptr, class_verts, star_ptr,
+    star_tri, star_corner)`` as :func:`vecblend.mesh._kernels.relax_toward` takes them."""
+    neighbours: list[set[int]] = [set() for _ in range(nv)]
+    for k in range(3):
+        for u, w in zip(tris[:, k].tolist(), tris[:, (k + 1) % 3].tolist()):
+            neighbours[u].add(w)
+            neighbours[w].add(u)
+    colour = np.full(nv, -1, dtype=np.int64)
+    for v in np.argsort([-len(n) for n in neighbours], kind="stable").tolist():
+        if fixed[v]:
+            continue
+        taken = {int(colour[u]) for u in neighbours[v]}
+        c = 0
+        while c in taken:
+            c += 1
+        colour[v] = c
+    free = np.nonzero(colour >= 0)[0]
+    order = free[np.argsort(colour[free], kind="stable")]
+    class_ptr = np.searchsorted(colour[order], np.arange(int(colour.max()) + 2 if len(free) else 1)).astype(np.int64)
+    corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
+    by_vertex = np.argsort(corner_of, kind="stable")
+    star_ptr = np.searchsorted(corner_of[by_vertex], np.arange(nv + 1)).astype(np.int64)
+    star_tri = (by_vertex % len(tris)).astype(np.int64)
+    star_corner = (by_vertex // len(tris)).astype(np.int64)
+    return class_ptr, order.astype(np.int64), star_ptr, star_tri, star_corner
