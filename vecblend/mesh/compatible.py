@@ -189,6 +189,44 @@ def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64
     return cand[np.argmin(np.hypot(cand[:, 0] - p[0], cand[:, 1] - p[1]))]
 
 
+def _beside(ring: NDArray[np.float64], there: list[NDArray[np.float64]], here: list[NDArray[np.float64]],
+            tries: int = 64) -> list[NDArray[np.float64]]:
+    """Where a small copy of ``ring`` (a contour on the side where it has its shape; a
+    point on the other) can go on the other side so that one straight cut frees it on
+    both: beside the other side's place (``here[j][i]``) of the vertex ``there[j][i]``
+    nearest the ring that a segment from the ring reaches crossing nothing. Candidates,
+    best first: a little way from that vertex along its corner's bisector, either way."""
+    rings = [r for r in there if len(r)]
+    if not rings or not len(ring):
+        return []
+    verts = np.vstack(rings)
+    owner = np.concatenate([np.full(len(r), j) for j, r in enumerate(there) if len(r)])
+    index = np.concatenate([np.arange(len(r)) for r in there if len(r)])
+    d = np.hypot(*(verts[:, None, :] - ring[None, :, :]).transpose(2, 0, 1))
+    near = np.argmin(d, axis=1)
+    ep = np.vstack(rings + [ring])
+    eq = np.vstack([np.roll(r, -1, axis=0) for r in rings + [ring]])
+    for v in np.argsort(d[np.arange(len(verts)), near], kind="stable")[:tries].tolist():
+        a, b = ring[near[v]], verts[v]
+        touching = (np.all(ep == a, axis=1) | np.all(eq == a, axis=1) | np.all(ep == b, axis=1) | np.all(eq == b, axis=1))
+        if crosses_any(a[None], b[None], ep[~touching], eq[~touching])[0]:
+            continue
+        r, i = here[int(owner[v])], int(index[v])
+        o, prev, nxt = r[i], r[i - 1], r[(i + 1) % len(r)]
+        u, w = prev - o, nxt - o
+        lu, lw = float(np.hypot(*u)), float(np.hypot(*w))
+        if lu <= 0 or lw <= 0:
+            return []
+        bis = u / lu + w / lw
+        if not np.any(bis):
+            bis = np.array([-u[1], u[0]]) / lu
+        bis = bis / float(np.hypot(*bis))
+        size = float(np.ptp(np.vstack(here), axis=0).max())
+        steps = (0.3 * min(lu, lw), 0.01 * size, 0.003 * size)
+        return [o + sgn * f * bis for f in steps for sgn in (1.0, -1.0)]
+    return []
+
+
 def is_point(ring: NDArray[np.float64]) -> bool:
     """Whether all of a ring's vertices coincide (within rounding of its coordinates)."""
     return bool(np.ptp(ring, axis=0).max() <= 1e-12 * max(float(np.abs(ring).max()), 1.0))
@@ -270,9 +308,18 @@ def _walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.floa
     edges = face_edges
     # the holes nearest the boundary first: each later one may be cut to an earlier one
     remaining = list(holes)
+    stuck = 0
     while remaining:
         hole = remaining.pop(0)
-        h, o = _bridge(hole, walk, used, edges, sides, face_edges)
+        try:
+            h, o = _bridge(hole, walk, used, edges, sides, face_edges)
+        except MeshError:  # perhaps once another hole is in: it may be cut to that one
+            if stuck >= len(remaining):
+                raise
+            remaining.append(hole)
+            stuck += 1
+            continue
+        stuck = 0
         used.update((h, o))
         k = hole.index(h)
         loop = hole[k:] + hole[:k] + [h]
@@ -467,7 +514,14 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
             peers = [j for j in placed if not there[j]]
             parent = _innermost(other[k][0], [other[j] for j in peers])
             parent = peers[parent] if parent >= 0 else -1
-            at = _in_face(side[k][0], parent, [side[j] for j in placed], placed)
+            at = None
+            for p in _beside(other[k], [other[j] for j in peers], [side[j] for j in peers]):
+                got = _in_face(p, parent, [side[j] for j in placed], placed)
+                if np.array_equal(got, p):
+                    at = p
+                    break
+            if at is None:
+                at = _in_face(side[k][0], parent, [side[j] for j in placed], placed)
             side[k] = _tiny_copy(other[k], at, [side[j] for j in placed])
             placed.append(k)
     _check_side(ra, "A")
