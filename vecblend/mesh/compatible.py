@@ -66,6 +66,10 @@ class MeshError(Exception):
         self.contours = contours
 
 
+class BridgeError(MeshError):
+    """No straight cut joins a hole to its face's boundary on both sides at once."""
+
+
 class NestingError(MeshError):
     """The contours nest differently on the two sides (``contours``: those whose innermost
     surrounding contour differs): no morph keeps them whole without crossings."""
@@ -295,7 +299,7 @@ def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.
         if ok.any():
             k = int(np.argmax(ok))
             return int(bh[k]), int(bo[k])
-    raise MeshError("no straight cut frees a hole on both sides")
+    raise BridgeError("no straight cut frees a hole on both sides")
 
 
 def _walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]]) -> list[int]:
@@ -488,7 +492,25 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
 def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]],
                     margin: float = FRAME_MARGIN) -> CompatibleMesh:
     """A :class:`CompatibleMesh` for closed polygons ``rings_a[i]`` ↔ ``rings_b[i]`` (the
-    same vertex count each). Raises :class:`MeshError` when there is none."""
+    same vertex count each). Raises :class:`MeshError` when there is none.
+
+    Contours that grow or shrink get their small copy where the plan put their point (or
+    the nearest roomy place of the right face); when no straight cut then frees one of
+    them on both sides, they are placed again, beside the place of the vertex their shape
+    reaches first on the other side (:func:`_beside`: the cut is then short), and the mesh
+    is tried once more. (Beside a vertex is the fallback only: the copies there are
+    smaller and the mesh around them finer, which makes the embedded frames grow the
+    contour later: more underweight frames on icon pairs.)"""
+    try:
+        return _compatible_mesh(rings_a, rings_b, margin, beside=False)
+    except BridgeError:
+        if not any(is_point(r) for r in list(rings_a) + list(rings_b)):
+            raise
+        return _compatible_mesh(rings_a, rings_b, margin, beside=True)
+
+
+def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]], margin: float,
+                     beside: bool) -> CompatibleMesh:
     if len(rings_a) != len(rings_b) or not rings_a:
         raise MeshError("the two sides need the same contours, at least one")
     ra, rb = [np.asarray(r, np.float64) for r in rings_a], [np.asarray(r, np.float64) for r in rings_b]
@@ -515,7 +537,7 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
             parent = _innermost(other[k][0], [other[j] for j in peers])
             parent = peers[parent] if parent >= 0 else -1
             at = None
-            for p in _beside(other[k], [other[j] for j in peers], [side[j] for j in peers]):
+            for p in (_beside(other[k], [other[j] for j in peers], [side[j] for j in peers]) if beside else []):
                 got = _in_face(p, parent, [side[j] for j in placed], placed)
                 if np.array_equal(got, p):
                     at = p

@@ -34,6 +34,8 @@ __all__ = ["Flattening", "flatten_pair", "chamfer", "untie", "bezier_points", "C
 
 #: how far (a fraction of the shape's diagonal) coincident vertices are spread at most
 CHAMFER = 2e-4
+#: rings meeting themselves more often than this are not untied (:func:`untie`)
+UNTIE_MEETS = 16
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,15 +134,18 @@ def chamfer(ring: NDArray[np.float64], size: float) -> NDArray[np.float64]:
     return out
 
 
-def _self_meets(ring: NDArray[np.float64]) -> list[tuple[int, int, NDArray[np.float64]]]:
+def _self_meets(ring: NDArray[np.float64], most: int) -> list[tuple[int, int, NDArray[np.float64]]] | None:
     """Where edges of a closed polygon that are not neighbours meet: ``(i, j, point)``
-    with ``i < j`` (edge ``i`` runs from vertex ``i`` to ``i + 1``)."""
+    with ``i < j`` (edge ``i`` runs from vertex ``i`` to ``i + 1``); None when more than
+    ``most`` pairs do."""
     n = len(ring)
     nxt = np.roll(ring, -1, axis=0)
     edges = shapely.linestrings(np.stack([ring, nxt], axis=1))
     tree = shapely.STRtree(edges)
     i, j = tree.query(edges, predicate="intersects")
     keep = (i < j) & (j - i != 1) & ~((i == 0) & (j == n - 1))
+    if np.count_nonzero(keep) > most:
+        return None
     out = []
     for a, b in zip(i[keep].tolist(), j[keep].tolist()):
         where = shapely.get_coordinates(shapely.intersection(edges[a], edges[b]))
@@ -152,15 +157,19 @@ def _self_meets(ring: NDArray[np.float64]) -> list[tuple[int, int, NDArray[np.fl
 def untie(ring: NDArray[np.float64], limit: float) -> NDArray[np.float64]:
     """``ring`` (a closed polygon) with each loop it makes by crossing or touching itself
     that spans at most ``limit`` (its vertices' box, the larger side) collapsed onto the
-    point where it closes, smallest first; a ring that is simple, or whose loops are all
-    larger, is returned as it is (larger loops stay: a mesh refuses the ring)."""
+    point where it closes, smallest first; a ring that is simple, whose loops are all
+    larger, or that meets itself more than ``UNTIE_MEETS`` times, is returned as it is
+    (a mesh then refuses it)."""
     if len(ring) < 4 or shapely.LinearRing(ring).is_simple:
         return ring
     out = ring.copy()
     n = len(ring)
-    for _ in range(n):
+    for _ in range(UNTIE_MEETS):
+        meets = _self_meets(out, UNTIE_MEETS)
+        if meets is None:  # a tangle, not a loop or two: left to the mesh to refuse
+            return ring
         best = None
-        for i, j, meet in _self_meets(out):
+        for i, j, meet in meets:
             inner = np.arange(i + 1, j + 1)
             outer = np.concatenate([np.arange(j + 1, n), np.arange(0, i + 1)])
             loop = inner if len(inner) <= len(outer) else outer
