@@ -74,8 +74,8 @@ def main() -> None:
     notes = [
         "Per set, over the pairs that got at least one mesh with `path=\"embedded\"`: `morph()` median with the "
         "embedded path and with the linear path (same pair, same run; the difference is the mesh), the slowest, "
-        "one frame at t = 0.37 (embedded: two sparse solves per group, the reference and the embedding; linear: "
-        "the fused lerp), and the meshes' vertices after simplification.",
+        "one frame at t = 0.37 (embedded: two sparse solves per group, the reference and the embedding, then the "
+        "guarded steps towards the reference; linear: the fused lerp), and the meshes' vertices after simplification.",
         f"The overlay's Steiner vertices before simplification: median {statistics.median(steiner):.0f}, "
         f"largest {max(steiner)} (over {len(steiner)} faces).",
         f"Mesh kernels (ear clipping, collapses), a fresh process: {cold:.2f} s with an empty numba cache "

@@ -253,15 +253,13 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
         size = CHAMFER * diag  # coincident vertices (collapsed segments) spread apart, on both sides
         limit = config.MESH_UNTIE * diag  # tiny loops (where a contour closes, at cusps): collapsed
-        spread = [[chamfer(r, size) for r in _rings(flat, side)] for side in (0, 1)]
-        ra, rb = ([chamfer(untie(r, limit), size) for r in rings] for rings in spread)
-        # contours untied for the mesh: straight lines would still draw their loops
-        untied = [not (np.array_equal(x, y) and np.array_equal(u, v))
-                  for x, y, u, v in zip(ra, spread[0], rb, spread[1])]
+        # (straight lines keep those loops, as the drawings have them; the continuous test
+        # proves the rest of the contours never meet)
+        ra, rb = ([chamfer(untie(chamfer(r, size), limit), size) for r in _rings(flat, side)] for side in (0, 1))
         queue = contour_groups(ra, rb, rule)
         while queue:
             group = queue.pop(0)
-            got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule, any(untied[c] for c in group))
+            got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule)
             if got.nesting:
                 unpair.extend(s.start + group[i] for i in got.blamed if s.contours[group[i]].kind == "matched")
             if got.blamed and len(got.blamed) < len(group):  # the others may mesh without the contours to blame
@@ -290,11 +288,9 @@ class _Choice:
     nesting: bool = False
 
 
-def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str,
-            untied: bool = False) -> _Choice:
-    """The path of one group of contours (polygons ``ra``, ``rb``) under ``path``;
-    ``untied``: some of them had small loops collapsed (which straight lines keep)."""
-    if path == "auto" and not untied:
+def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str) -> _Choice:
+    """The path of one group of contours (polygons ``ra``, ``rb``) under ``path``."""
+    if path == "auto":
         if ring_knots([r for r in ra if not is_point(r)], rule) or ring_knots([r for r in rb if not is_point(r)], rule):
             return _Choice("linear", "the drawings themselves knot")
         if not linear_contacts(ra, rb, rule):
