@@ -26,9 +26,11 @@ curves written, and to any flattening of them.
 :func:`vecblend.knots.linear_contacts` proves it meets no knot; else the rigid path when
 its frames at ``config.RIGID_CHECKS`` times check clean (:func:`vecblend.knots.ring_knots`);
 else the embedded path. Groups a mesh cannot take (open contours, endpoints that knot,
-contours nested differently on the two sides) keep the straight-line path, and so do
-shapes whose correspondence was made mirror-symmetric (their straight-line in-betweens
-are symmetric; a mesh's are not): the report says why.
+contours touching each other) keep the straight-line path, and so do shapes whose
+correspondence was made mirror-symmetric (their straight-line in-betweens are symmetric; a
+mesh's are not): the report says why. A matched contour nested differently on the two
+sides is made a contour that shrinks and one that grows (:func:`choose_paths` names them,
+:func:`~vecblend.morph.plan.unpaired` splits them, and the paths are chosen again).
 """
 
 from __future__ import annotations
