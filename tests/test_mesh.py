@@ -16,7 +16,7 @@ from vecblend.geometry.predicates import orient, segments_cross
 from vecblend.knots import knots, linear_contacts, ring_knots
 from vecblend.mesh import MeshError, compatible_mesh
 from vecblend.mesh.embed import Embedding
-from vecblend.mesh.flatten import untie
+from vecblend.mesh.flatten import separate, untie
 from vecblend.mesh.rigid import Rigid
 from vecblend.mesh.simplify import simplify
 
@@ -349,6 +349,20 @@ def test_untie_collapses_small_loops_only() -> None:
     assert untie(square, 0.1) is square  # simple: as it is
     bow = np.array([[0.0, 0.0], [10.0, 10.0], [10.0, 0.0], [0.0, 10.0]])
     np.testing.assert_array_equal(untie(bow, 1.0), bow)  # a figure eight is no tiny loop
+
+
+def test_separate_moves_touching_contours_apart_and_leaves_overlaps() -> None:
+    import shapely
+
+    a = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
+    b = a + 10.0  # touches a at (10, 10)
+    out = separate([a, b], 0.05)
+    assert not shapely.LinearRing(out[0]).intersects(shapely.LinearRing(out[1]))
+    assert max(np.abs(x - y).max() for x, y in zip(out, [a, b])) <= 0.05 + 1e-12
+    apart = [a, a + 20.0]
+    assert separate(apart, 0.05) is apart  # nothing touches: as given
+    overlap = [a, a + 5.0]
+    assert separate(overlap, 0.05) is overlap  # a real overlap: left for the mesh to refuse
 
 
 def _curved(ring: np.ndarray) -> str:

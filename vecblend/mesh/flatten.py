@@ -19,7 +19,10 @@ Drawn outlines often cross themselves in a tiny loop where they close (the last 
 hair past the first) or at a cusp: no mesh holds a polygon that is not simple, so such a
 loop, up to ``config.MESH_UNTIE`` of the shape's diagonal across, is collapsed onto the
 point where it closes before the chamfer (:func:`untie`). The frames then draw no loop
-there; the key drawings themselves are written as given.
+there; the key drawings themselves are written as given. Likewise two contours that touch
+at a point, or overlap by less than the chamfer (a node of one on the other's outline, two
+nodes a rounding error apart), have the vertices there moved into their own insides by the
+chamfer's size (:func:`separate`).
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-__all__ = ["Flattening", "flatten_pair", "chamfer", "untie", "bezier_points", "CHAMFER"]
+__all__ = ["Flattening", "flatten_pair", "chamfer", "untie", "separate", "bezier_points", "CHAMFER"]
 
 #: how far (a fraction of the shape's diagonal) coincident vertices are spread at most
 CHAMFER = 2e-4
@@ -183,4 +186,53 @@ def untie(ring: NDArray[np.float64], limit: float) -> NDArray[np.float64]:
         out[best[1]] = best[2]
         if shapely.LinearRing(out).is_simple:
             return out
+    return out
+
+
+def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.float64]]:
+    """``rings`` (closed polygons; a ring of one repeated point is left alone) with the
+    vertices where two of them touch — within ``size`` of a point the two have in common,
+    or of a vertex of the other within a millionth of ``size`` — moved ``size`` into their
+    own ring's inside along their corner's bisector. Returned as given when nothing
+    touches, or when the rings still meet after the move (they really overlap: a mesh then
+    refuses them)."""
+    solid = [k for k, r in enumerate(rings) if len(r) >= 3 and np.ptp(r, axis=0).max() > 0]
+    if len(solid) < 2:
+        return rings
+    geoms = [shapely.LinearRing(rings[k]) for k in solid]
+    tree = shapely.STRtree(geoms)
+    i, j = tree.query(geoms, predicate="dwithin", distance=1e-6 * size)
+    pairs = [(a, b) for a, b in zip(i.tolist(), j.tolist()) if a < b]
+    if not pairs:
+        return rings
+    out = [r.copy() for r in rings]
+    moved = False
+    for a, b in pairs:
+        meet = shapely.get_coordinates(shapely.intersection(geoms[a], geoms[b]))
+        near = shapely.get_coordinates(shapely.shortest_line(geoms[a], geoms[b]))
+        points = np.vstack([meet, near]) if len(meet) else near
+        for k in (solid[a], solid[b]):
+            r = rings[k]
+            d = np.min(np.hypot(*(r[:, None, :] - points[None, :, :]).transpose(2, 0, 1)), axis=1)
+            poly = shapely.Polygon(r)
+            for v in np.nonzero(d <= size)[0].tolist():
+                u, w = r[v - 1] - r[v], r[(v + 1) % len(r)] - r[v]
+                lu, lw = float(np.hypot(*u)), float(np.hypot(*w))
+                if lu <= 0 or lw <= 0:
+                    continue
+                bis = u / lu + w / lw
+                if not np.any(bis):
+                    bis = np.array([-u[1], u[0]]) / lu
+                bis = bis / float(np.hypot(*bis))
+                step = min(size, 0.25 * lu, 0.25 * lw)
+                for p in (r[v] + step * bis, r[v] - step * bis):
+                    if poly.contains(shapely.Point(p)):
+                        out[k][v] = p
+                        moved = True
+                        break
+    if not moved:
+        return rings
+    after = [shapely.LinearRing(out[k]) for k in solid]
+    if any(not g.is_simple for g in after) or len(shapely.STRtree(after).query(after, predicate="intersects")[0]) > len(after):
+        return rings
     return out

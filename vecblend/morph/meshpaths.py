@@ -45,7 +45,7 @@ from .. import config
 from ..geometry.polygon import signed_area
 from ..knots import linear_contacts, relevant_pairs, ring_knots
 from ..mesh.compatible import FRAME_MARGIN, MeshError, NestingError, compatible_mesh, is_point
-from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, untie
+from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, separate, untie
 from ..mesh.simplify import simplify
 from .plan import MorphPlan
 
@@ -257,7 +257,8 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         limit = config.MESH_UNTIE * diag  # tiny loops (where a contour closes, at cusps): collapsed
         # (straight lines keep those loops, as the drawings have them; the continuous test
         # proves the rest of the contours never meet)
-        ra, rb = ([chamfer(untie(chamfer(r, size), limit), size) for r in _rings(flat, side)] for side in (0, 1))
+        ra, rb = (separate([chamfer(untie(chamfer(r, size), limit), size) for r in _rings(flat, side)], size)
+                  for side in (0, 1))
         queue = contour_groups(ra, rb, rule)
         while queue:
             group = queue.pop(0)
