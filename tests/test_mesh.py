@@ -231,7 +231,7 @@ def test_embedded_frames_never_knot(r, seed, hole) -> None:
 def test_steps_towards_the_reference_match_the_oracle_and_keep_the_mesh_valid(r, seed) -> None:
     """The kernel's guarded steps against the bisection oracle (tests/naive.py); every
     triangle stays counterclockwise, and no vertex ends farther from its goal."""
-    from vecblend.mesh.embed import _colour_classes
+    from vecblend.mesh.embed import colour_classes
 
     from .naive import relax_toward_naive
 
@@ -251,7 +251,7 @@ def test_steps_towards_the_reference_match_the_oracle_and_keep_the_mesh_valid(r,
     tri = mesh.triangles
     assert np.all(orient(fast[tri[:, 0]], fast[tri[:, 1]], fast[tri[:, 2]]) > 0)
     assert np.all(np.hypot(*(fast - goal).T) <= np.hypot(*(start - goal).T) + 1e-9)
-    class_ptr, verts, *_ = _colour_classes(tri, len(mesh.a), np.isin(np.arange(len(mesh.a)), mesh.frame))
+    class_ptr, verts, *_ = colour_classes(tri, len(mesh.a), np.isin(np.arange(len(mesh.a)), mesh.frame))
     classes = [verts[class_ptr[c]:class_ptr[c + 1]].tolist() for c in range(len(class_ptr) - 1)]
     floor = 1e-9 * float(np.ptp(mesh.a[mesh.frame], axis=0).prod())
     slow = relax_toward_naive(start, goal, tri, classes, 3, vecblend.config.EMBED_KEEP, floor)

@@ -13,7 +13,7 @@ from ..model import Contour
 
 __all__ = ["flatten", "flatten_all", "signed_area", "centroid", "winding_number", "winding_numbers", "contour_roles",
            "fit_affine", "area_moments",
-           "nearest_on_edges", "even_points"]
+           "corner_bisector", "nearest_on_edges", "even_points"]
 
 
 def flatten(c: Contour, per_segment: int = 8) -> NDArray[np.float64]:
@@ -169,6 +169,21 @@ def area_moments(polys: Sequence[NDArray[np.float64]], signs: Sequence[float]) -
     syy = ((y * y + y * yn + yn * yn) * w).sum() / 12
     sxy = ((x * yn + 2 * x * y + 2 * xn * yn + xn * y) * w).sum() / 24
     return area, c, np.array([[sxx, sxy], [sxy, syy]]) / area - np.outer(c, c)
+
+
+def corner_bisector(ring: NDArray[np.float64], i: int) -> tuple[NDArray[np.float64], float, float] | None:
+    """At vertex ``i`` of closed polygon ``ring``: the unit vector halving the angle between
+    its two edges (perpendicular to them where they run straight on), and the two edges'
+    lengths (to the previous vertex, to the next); None where an edge has no length."""
+    o = ring[i]
+    u, w = ring[i - 1] - o, ring[(i + 1) % len(ring)] - o
+    lu, lw = float(np.hypot(*u)), float(np.hypot(*w))
+    if lu <= 0 or lw <= 0:
+        return None
+    bis = u / lu + w / lw
+    if not np.any(bis):
+        bis = np.array([-u[1], u[0]]) / lu
+    return bis / float(np.hypot(*bis)), lu, lw
 
 
 def nearest_on_edges(points: NDArray[np.float64], p0: NDArray[np.float64],

@@ -43,7 +43,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from ..geometry.polygon import nearest_on_edges, signed_area
+from ..geometry.polygon import corner_bisector, nearest_on_edges, signed_area
 from ..geometry.predicates import crosses_any, orient, point_on_segment
 
 __all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN"]
@@ -216,15 +216,11 @@ def _beside(ring: NDArray[np.float64], there: list[NDArray[np.float64]], here: l
         if crosses_any(a[None], b[None], ep[~touching], eq[~touching])[0]:
             continue
         r, i = here[int(owner[v])], int(index[v])
-        o, prev, nxt = r[i], r[i - 1], r[(i + 1) % len(r)]
-        u, w = prev - o, nxt - o
-        lu, lw = float(np.hypot(*u)), float(np.hypot(*w))
-        if lu <= 0 or lw <= 0:
+        corner = corner_bisector(r, i)
+        if corner is None:
             return []
-        bis = u / lu + w / lw
-        if not np.any(bis):
-            bis = np.array([-u[1], u[0]]) / lu
-        bis = bis / float(np.hypot(*bis))
+        bis, lu, lw = corner
+        o = r[i]
         size = float(np.ptp(np.vstack(here), axis=0).max())
         steps = (0.3 * min(lu, lw), 0.01 * size, 0.003 * size)
         return [o + sgn * f * bis for f in steps for sgn in (1.0, -1.0)]

@@ -43,7 +43,7 @@ from ..geometry.predicates import orient
 from .compatible import CompatibleMesh
 from .rigid import Rigid
 
-__all__ = ["Embedding", "mean_value_weights"]
+__all__ = ["Embedding", "mean_value_weights", "colour_classes"]
 
 _Classes = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]
 
@@ -185,7 +185,7 @@ class Embedding:
         if rounds <= 0:
             return pos
         if self._classes is None:
-            self._classes = _colour_classes(self.mesh.triangles, len(self.mesh.a), self._fixed)
+            self._classes = colour_classes(self.mesh.triangles, len(self.mesh.a), self._fixed)
         tri = self.mesh.triangles
         x = np.ascontiguousarray(pos, dtype=np.float64).copy()
         # no triangle gets flatter than this, whatever it was (floats cannot tell slivers' turning)
@@ -254,7 +254,7 @@ class _System:
         return out
 
 
-def _colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_]) -> _Classes:
+def colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_]) -> _Classes:
     """The free vertices in classes no two neighbours share (greedy colouring, most
     neighbours first), and each vertex's triangles: ``(class_ptr, class_verts, star_ptr,
     star_tri, star_corner)`` as :func:`vecblend.mesh._kernels.relax_toward` takes them."""

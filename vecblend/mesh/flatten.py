@@ -33,6 +33,8 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
+from ..geometry.polygon import corner_bisector
+
 __all__ = ["Flattening", "flatten_pair", "chamfer", "untie", "separate", "bezier_points", "CHAMFER"]
 
 #: how far (a fraction of the shape's diagonal) coincident vertices are spread at most
@@ -216,14 +218,10 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
             d = np.min(np.hypot(*(r[:, None, :] - points[None, :, :]).transpose(2, 0, 1)), axis=1)
             poly = shapely.Polygon(r)
             for v in np.nonzero(d <= size)[0].tolist():
-                u, w = r[v - 1] - r[v], r[(v + 1) % len(r)] - r[v]
-                lu, lw = float(np.hypot(*u)), float(np.hypot(*w))
-                if lu <= 0 or lw <= 0:
+                corner = corner_bisector(r, v)
+                if corner is None:
                     continue
-                bis = u / lu + w / lw
-                if not np.any(bis):
-                    bis = np.array([-u[1], u[0]]) / lu
-                bis = bis / float(np.hypot(*bis))
+                bis, lu, lw = corner
                 step = min(size, 0.25 * lu, 0.25 * lw)
                 for p in (r[v] + step * bis, r[v] - step * bis):
                     if poly.contains(shapely.Point(p)):
