@@ -320,3 +320,92 @@ def relax_toward_naive(x, goal, tris, classes, rounds: int, keep: float, floor: 
                         lo, hi = (mid, hi) if ok(mid) else (lo, mid)
                 x[v] = (x[v][0] + lo * d[0], x[v][1] + lo * d[1])
     return np.array(x)
+
+
+def solve_dense_naive(a_dense, rhs):
+    """The linear solve the sparse LU kernel must match: Gaussian elimination with partial
+    pivoting on the whole matrix (numpy's LAPACK)."""
+    return np.linalg.solve(np.asarray(a_dense, dtype=float), np.asarray(rhs, dtype=float))
+
+
+def fill_rows_naive(n, edges):
+    """The rows of L's pattern (strictly lower) for a symmetric pattern eliminated in the
+    natural order, from the definition: eliminating vertex k joins all its remaining
+    neighbours to each other (the elimination graph); row i of L holds every k < i that
+    was a neighbour of i when k was eliminated."""
+    nb = [set() for _ in range(n)]
+    for u, v in edges:
+        if u != v:
+            nb[u].add(v)
+            nb[v].add(u)
+    rows = [[] for _ in range(n)]
+    for k in range(n):
+        later = sorted(v for v in nb[k] if v > k)
+        for v in later:
+            rows[v].append(k)
+            nb[v] |= set(later) - {v}
+    return [sorted(r) for r in rows]
+
+
+def embedding_weights_naive(frame, tris, fixed, lam):
+    """An embedded frame's weights per directed edge of a free vertex, in the order
+    :func:`vecblend.mesh.embed.mean_value_weights` lists them: the frame's normalised
+    mean-value weights for a vertex whose triangles are all counterclockwise in the frame
+    and whose weights all come out positive, the interpolated ``lam`` for any other."""
+    from vecblend.mesh.embed import mean_value_weights
+
+    i, j, w = mean_value_weights(np.asarray(frame, dtype=float), tris)
+    keep = ~fixed[i]
+    i, w = i[keep], w[keep]
+    out = np.array(lam, dtype=float)
+    for v in np.unique(i):
+        mine = np.nonzero(i == v)[0]
+        ok = True
+        for t in tris:
+            if v in t:
+                p, q, r = (frame[k] for k in t)
+                ok &= (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) > 0
+        total = w[mine].sum()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            mv = w[mine] / total
+        if ok and np.all(np.isfinite(mv)) and np.all(mv > 0):
+            out[mine] = mv
+    return out
+
+
+def place_naive(base, every, nxt, left, right, room):
+    """A meshed frame's pieces placed onto the mesh (``base``: ``(n, 4, 2)`` blended
+    pieces, piece k from ``every[k]`` to ``every[nxt[k]]``), one piece at a time with
+    complex numbers: carried by the similarity chord -> edge, handles ordered along the
+    chord, their offsets scaled down until each control point lies within ``room`` of the
+    triangle edge - centroid of the mesh triangle on its side."""
+    out = np.array(base, dtype=float)
+    n = len(out)
+    scale = max((abs(complex(*every[nxt[k]]) - complex(*every[k])) for k in range(n)), default=0.0)
+    for k in range(n):
+        p0, p3 = complex(*every[k]), complex(*every[nxt[k]])
+        b = [complex(*q) for q in out[k]]
+        cb, cn = b[3] - b[0], p3 - p0
+        if abs(cb) <= 1e-9 * max(scale, 1e-300):
+            hs = [p0 + cn / 3, p0 + 2 * cn / 3]
+        else:
+            loc = [(h - b[0]) / cb for h in b[1:3]]  # chord units: real along, imag off (left)
+            f1 = min(max(loc[0].real, 0.0), 1.0)
+            f2 = min(max(loc[1].real, f1), 1.0)
+            shrink = 1.0
+            for f, o in ((f1, loc[0].imag), (f2, loc[1].imag)):
+                third = complex(*every[left[k] if o >= 0 else right[k]])
+                c = ((p0 + p3 + third) / 3 - p0) / cn
+                fc, oc = c.real, abs(c.imag)
+                rise = f / fc if fc > 0 else math.inf
+                fall = (1 - f) / (1 - fc) if fc < 1 else math.inf
+                height = room * oc * min(rise, fall)
+                if abs(o) > height:
+                    shrink = min(shrink, height / abs(o))
+            if not math.isfinite(shrink):
+                shrink = 0.0
+            hs = [p0 + cn * complex(f1, shrink * loc[0].imag), p0 + cn * complex(f2, shrink * loc[1].imag)]
+        for h, z in zip((1, 2), hs):
+            out[k, h] = (z.real, z.imag)
+        out[k, 0], out[k, 3] = (p0.real, p0.imag), (p3.real, p3.imag)
+    return out

@@ -1,7 +1,8 @@
 """numba caches per source file: a kernel that calls a jitted function in another file can
 run a stale cached copy after that file changes. Jitted code lives in a few kernel files,
-each self-contained: one for the correspondence, one for the meshes (compiled on first
-use, so a morph that builds no mesh never waits for it)."""
+each self-contained: one for the correspondence, one for the meshes and one for the
+meshed paths' frames (the last two compiled on first use, so a morph that builds no mesh
+never waits for them)."""
 
 from __future__ import annotations
 
@@ -11,13 +12,15 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parent.parent / "vecblend"
 KERNELS = PACKAGE / "correspondence" / "_kernels.py"
 MESH_KERNELS = PACKAGE / "mesh" / "_kernels.py"
+PATH_KERNELS = PACKAGE / "morph" / "_kernels.py"
+LAZY_FILES = (MESH_KERNELS, PATH_KERNELS)
 
 
 def test_all_jitted_code_is_in_the_kernel_files() -> None:
     offenders = [
         str(p.relative_to(PACKAGE))
         for p in PACKAGE.rglob("*.py")
-        if p not in (KERNELS, MESH_KERNELS)
+        if p not in (KERNELS, *LAZY_FILES)
         and re.search(r"@(numba\.)?(njit|jit|vectorize|guvectorize|cfunc)\b", p.read_text())
     ]
     assert offenders == [], f"jitted functions outside the kernel files: {offenders}"
@@ -25,16 +28,16 @@ def test_all_jitted_code_is_in_the_kernel_files() -> None:
 
 def test_kernel_files_are_self_contained() -> None:
     """A kernel file imports nothing of vecblend's (so no kernel calls another file's)."""
-    for p in (KERNELS, MESH_KERNELS):
+    for p in (KERNELS, *LAZY_FILES):
         assert not re.search(r"^\s*(from \.|from vecblend|import vecblend)", p.read_text(), flags=re.M), p
 
 
 def test_mesh_kernels_are_cached() -> None:
-    text = MESH_KERNELS.read_text()
-    decorated = re.findall(r"@numba\.njit\((.*?)\)\ndef (\w+)", text, flags=re.S)
-    assert decorated
-    for args, name in decorated:
-        assert "cache=True" in args, name
+    for p in LAZY_FILES:
+        decorated = re.findall(r"@numba\.njit\((.*?)\)\ndef (\w+)", p.read_text(), flags=re.S)
+        assert decorated, p
+        for args, name in decorated:
+            assert "cache=True" in args, name
 
 
 # kernels Python calls only for rare inputs (zero-length edges): compiled on first use, so

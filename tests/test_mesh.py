@@ -259,6 +259,119 @@ def test_steps_towards_the_reference_match_the_oracle_and_keep_the_mesh_valid(r,
     np.testing.assert_allclose(fast, slow, atol=1e-6 * scale)
 
 
+def _star_embedding(r, seed):
+    rng = np.random.default_rng(seed)
+    a = star(r)
+    b = star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)]
+    try:
+        mesh = simplify(compatible_mesh([a], [b]))
+    except MeshError:
+        return None, None, None
+    return rng, mesh, Embedding(mesh)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31))
+def test_sparse_lu_solve_matches_the_dense_solve(r, seed) -> None:
+    """The embedding's sparse LU on fixed patterns (no pivoting, a minimum-degree order)
+    against a dense solve with partial pivoting of the same system, written out from the
+    definition "each free vertex is its weights' combination of its neighbours"; and the
+    fill pattern of its factors against the elimination graph's."""
+    from vecblend.mesh._kernels import elimination_rows
+    from vecblend.mesh.embed import mean_value_weights
+
+    from .naive import fill_rows_naive, solve_dense_naive
+
+    rng, mesh, emb = _star_embedding(r, seed)
+    if mesh is None:
+        return
+    t = float(rng.uniform(0.05, 0.95))
+    lam = emb.interpolated(t)
+    fast = emb.solve(lam)
+    i, j, _ = mean_value_weights(mesh.a, mesh.triangles)
+    fixed = np.isin(np.arange(len(mesh.a)), mesh.frame)
+    keep = ~fixed[i]
+    i, j = i[keep], j[keep]
+    free = np.nonzero(~fixed)[0]
+    index = {int(v): k for k, v in enumerate(free)}
+    m = np.eye(len(free))
+    rhs = np.zeros((len(free), 2))
+    for a_, b_, w in zip(i.tolist(), j.tolist(), lam.tolist()):
+        if b_ in index:
+            m[index[a_], index[b_]] -= w
+        else:
+            rhs[index[a_]] += w * mesh.a[b_]
+    slow = solve_dense_naive(m, rhs)
+    scale = float(np.ptp(mesh.a, axis=0).max())
+    np.testing.assert_allclose(fast[free], slow, atol=1e-9 * scale)
+    # the symbolic factorisation on a random order of the same graph
+    order = rng.permutation(len(free))
+    rank = np.argsort(order)
+    edges = {(int(rank[index[a_]]), int(rank[index[b_]])) for a_, b_ in zip(i.tolist(), j.tolist()) if b_ in index}
+    edges |= {(v, u) for u, v in edges} | {(k, k) for k in range(len(free))}
+    keys = np.array(sorted(u * len(free) + v for u, v in edges), dtype=np.int64)
+    ptr = np.searchsorted(keys, np.arange(len(free) + 1) * len(free)).astype(np.int64)
+    l_ptr, l_col = elimination_rows(ptr, keys % len(free))
+    want = fill_rows_naive(len(free), edges)
+    assert [l_col[l_ptr[k]:l_ptr[k + 1]].tolist() for k in range(len(free))] == want
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31))
+def test_frame_weights_match_the_oracle(r, seed) -> None:
+    """The weights of an embedded frame from a reference that may be tangled (the
+    straight-line frame): the kernel against the per-vertex definition."""
+    from .naive import embedding_weights_naive
+
+    rng, mesh, emb = _star_embedding(r, seed)
+    if mesh is None:
+        return
+    t = float(rng.uniform(0.05, 0.95))
+    ref = (1 - t) * mesh.a + t * mesh.b
+    ref[mesh.frame] = mesh.a[mesh.frame]
+    fixed = np.isin(np.arange(len(mesh.a)), mesh.frame)
+    fast = emb.weights(t, ref)
+    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.interpolated(t))
+    np.testing.assert_allclose(fast, slow, rtol=1e-9, atol=1e-12)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31))
+def test_pieces_placed_on_the_mesh_match_the_oracle(r, seed) -> None:
+    """A meshed frame's pieces (random Béziers along the contour, some with a chord that
+    is a point) placed onto an embedded frame: the kernel against the per-piece
+    complex-number oracle."""
+    from vecblend.morph.meshpaths import MeshPath
+
+    from .naive import place_naive
+
+    rng, mesh, emb = _star_embedding(r, seed)
+    if mesh is None:
+        return
+    n = len(r)
+    mp = MeshPath(np.arange(n, dtype=np.int64), np.array([0, n], dtype=np.int64), emb)
+    ring = star(r)
+    base = np.empty((n, 4, 2))
+    base[:, 0], base[:, 3] = ring, np.roll(ring, -1, axis=0)
+    base[:, 1:3] = base[:, :1] + rng.normal(0.0, 2.0, (n, 2, 2))
+    point = rng.random(n) < 0.1
+    base[point, 3] = base[point, 0]
+    t = float(rng.uniform(0.05, 0.95))
+    every = emb.at(t)
+    nxt = (np.arange(n) + 1) % n
+    third = {}
+    for tri in mesh.triangles.tolist():
+        for k in range(3):
+            third[(tri[k], tri[(k + 1) % 3])] = tri[(k + 2) % 3]
+    left = np.array([third[(k, int(nxt[k]))] for k in range(n)])
+    right = np.array([third[(int(nxt[k]), k)] for k in range(n)])
+    slow = place_naive(base, every, nxt, left, right, vecblend.config.MESH_CURVE_ROOM)
+    fast = base.copy()
+    mp.place(t, fast)
+    scale = float(np.ptp(mesh.a, axis=0).max())
+    np.testing.assert_allclose(fast, slow, atol=1e-9 * scale)
+
+
 def test_rigid_path_turns_a_turned_shape() -> None:
     """A bar turned a quarter: the rigid frame halfway is the bar turned an eighth."""
     bar = np.array([[-10.0, -2.0], [0.0, -2.0], [10.0, -2.0], [10.0, 2.0], [0.0, 2.0], [-10.0, 2.0]])

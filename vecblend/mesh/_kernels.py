@@ -12,7 +12,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["ear_clip", "collapse_round", "relax_toward"]
+__all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -212,37 +212,195 @@ def collapse_round(tris: np.ndarray, alive: np.ndarray, ax: np.ndarray, ay: np.n
 
 
 @numba.njit(cache=True, nogil=True)
-def relax_toward(x: np.ndarray, goal: np.ndarray, tris: np.ndarray, class_ptr: np.ndarray, class_verts: np.ndarray,
-                 star_ptr: np.ndarray, star_tri: np.ndarray, star_corner: np.ndarray, rounds: int, keep: float,
+def relax_toward(x: np.ndarray, goal: np.ndarray, class_ptr: np.ndarray, class_verts: np.ndarray,
+                 star_ptr: np.ndarray, star_a: np.ndarray, star_b: np.ndarray, rounds: int, keep: float,
                  floor: float) -> int:  # pragma: no cover - numba
     """Move the vertices of ``x`` (``(V, 2)``, in place) towards ``goal``: ``rounds``
     sweeps over the colour classes (class ``c`` is ``class_verts[class_ptr[c]:class_ptr[c +
     1]]``; no two vertices of a class share a triangle), each vertex stepping along its way
-    as far as every triangle around it (``star_tri[star_ptr[v]:star_ptr[v + 1]]``, the
-    vertex at corner ``star_corner``) keeps ``keep`` of its area and at least ``floor``.
-    Returns 0."""
+    as far as every triangle around it (the ones ``v, star_a[e], star_b[e]`` for ``e`` in
+    ``star_ptr[v]:star_ptr[v + 1]``, counterclockwise) keeps ``keep`` of its area and at
+    least ``floor``. A sweep in which nothing moves ends the work (the next would be the
+    same). Returns the number of sweeps made."""
+    done = 0
     for _ in range(rounds):
+        moved = False
         for c in range(class_ptr.shape[0] - 1):
             for q in range(class_ptr[c], class_ptr[c + 1]):
                 v = class_verts[q]
-                dx = goal[v, 0] - x[v, 0]
-                dy = goal[v, 1] - x[v, 1]
+                xv = x[v, 0]
+                yv = x[v, 1]
+                dx = goal[v, 0] - xv
+                dy = goal[v, 1] - yv
                 if dx == 0.0 and dy == 0.0:
                     continue
                 step = 1.0
                 for e in range(star_ptr[v], star_ptr[v + 1]):
-                    t = star_tri[e]
-                    k = star_corner[e]
-                    a = tris[t, (k + 1) % 3]
-                    b = tris[t, (k + 2) % 3]
-                    o0 = (x[a, 0] - x[v, 0]) * (x[b, 1] - x[v, 1]) - (x[a, 1] - x[v, 1]) * (x[b, 0] - x[v, 0])
-                    kk = dx * (x[b, 1] - x[a, 1]) - dy * (x[b, 0] - x[a, 0])
+                    a = star_a[e]
+                    b = star_b[e]
+                    xa = x[a, 0]
+                    ya = x[a, 1]
+                    xb = x[b, 0]
+                    yb = x[b, 1]
+                    kk = dx * (yb - ya) - dy * (xb - xa)
                     if kk > 0.0:
+                        o0 = (xa - xv) * (yb - yv) - (ya - yv) * (xb - xv)
                         least = max(keep * o0, floor)
                         room = (o0 - least) / kk if o0 > least else 0.0
                         if room < step:
                             step = room
+                            if step <= 0.0:
+                                break
                 if step > 0.0:
-                    x[v, 0] += step * dx
-                    x[v, 1] += step * dy
+                    nx = xv + step * dx
+                    ny = yv + step * dy
+                    if nx != xv or ny != yv:
+                        moved = True
+                    x[v, 0] = nx
+                    x[v, 1] = ny
+        done += 1
+        if not moved:
+            break
+    return done
+
+
+@numba.njit(cache=True, nogil=True)
+def elimination_rows(ptr: np.ndarray, col: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - numba
+    """The rows of ``L`` (strictly below the diagonal, each in ascending order) of the LU
+    factors of a structurally symmetric ``n x n`` matrix eliminated in its own order, from
+    its off-diagonal pattern (row ``i``: ``col[ptr[i]:ptr[i + 1]]``, both triangles): row
+    ``i`` of ``L`` is every vertex met walking the elimination tree up from each neighbour
+    ``k < i`` of ``i`` (Liu 1986; ``U``'s pattern is its transpose). Returns ``(l_ptr,
+    l_col)``."""
+    n = ptr.shape[0] - 1
+    parent = np.full(n, -1, np.int64)
+    ancestor = np.full(n, -1, np.int64)
+    for i in range(n):
+        for q in range(ptr[i], ptr[i + 1]):
+            r = col[q]
+            if r >= i:
+                continue
+            while ancestor[r] != -1 and ancestor[r] != i:
+                nxt = ancestor[r]
+                ancestor[r] = i
+                r = nxt
+            if ancestor[r] == -1:
+                ancestor[r] = i
+                parent[r] = i
+    mark = np.full(n, -1, np.int64)
+    count = np.zeros(n + 1, np.int64)
+    for sweep in range(2):
+        if sweep == 1:
+            for i in range(n):
+                count[i + 1] += count[i]
+            out = np.empty(count[n], np.int64)
+            mark[:] = -1
+        else:
+            out = np.empty(0, np.int64)
+        for i in range(n):
+            mark[i] = i
+            k0 = count[i]
+            m = 0
+            for q in range(ptr[i], ptr[i + 1]):
+                j = col[q]
+                while j < i and mark[j] != i:
+                    mark[j] = i
+                    if sweep == 1:
+                        out[k0 + m] = j
+                    m += 1
+                    j = parent[j]
+            if sweep == 0:
+                count[i + 1] = m
+            else:
+                out[k0:k0 + m] = np.sort(out[k0:k0 + m])
+    return count, out
+
+
+@numba.njit(cache=True, nogil=True)
+def lu_solve(a_ptr: np.ndarray, a_col: np.ndarray, a_val: np.ndarray, l_ptr: np.ndarray, l_col: np.ndarray,
+             u_ptr: np.ndarray, u_col: np.ndarray, rhs: np.ndarray, x: np.ndarray) -> int:  # pragma: no cover - numba
+    """Solve ``A x = rhs`` (``rhs``, ``x``: ``(n, m)``) by LU without pivoting on fixed
+    patterns: ``A`` in rows (``a_col[a_ptr[i]:a_ptr[i + 1]]``, values ``a_val``), the rows
+    of ``L`` from :func:`elimination_rows` and of ``U`` (``u_col``, the diagonal first,
+    then ascending). Without pivoting is safe for the matrices given here: diagonally
+    dominant by rows, which elimination keeps. Returns 0, or -1 at a pivot that is not
+    positive (a matrix that is not diagonally dominant)."""
+    n = a_ptr.shape[0] - 1
+    l_val = np.empty(l_col.shape[0])
+    u_val = np.empty(u_col.shape[0])
+    w = np.zeros(n)
+    for i in range(n):
+        for q in range(a_ptr[i], a_ptr[i + 1]):
+            w[a_col[q]] += a_val[q]
+        for q in range(l_ptr[i], l_ptr[i + 1]):
+            k = l_col[q]
+            lik = w[k] / u_val[u_ptr[k]]
+            w[k] = 0.0
+            l_val[q] = lik
+            for p in range(u_ptr[k] + 1, u_ptr[k + 1]):
+                w[u_col[p]] -= lik * u_val[p]
+        for p in range(u_ptr[i], u_ptr[i + 1]):
+            u_val[p] = w[u_col[p]]
+            w[u_col[p]] = 0.0
+        if not u_val[u_ptr[i]] > 0.0:
+            return -1
+    m = rhs.shape[1]
+    for i in range(n):
+        for d in range(m):
+            s = rhs[i, d]
+            for q in range(l_ptr[i], l_ptr[i + 1]):
+                s -= l_val[q] * x[l_col[q], d]
+            x[i, d] = s
+    for i in range(n - 1, -1, -1):
+        for d in range(m):
+            s = x[i, d]
+            for p in range(u_ptr[i] + 1, u_ptr[i + 1]):
+                s -= u_val[p] * x[u_col[p], d]
+            x[i, d] = s / u_val[u_ptr[i]]
+    return 0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def blend_weights(frame: np.ndarray, tris: np.ndarray, keep: np.ndarray, ent_i: np.ndarray, lam: np.ndarray,
+                  out: np.ndarray) -> int:  # pragma: no cover - numba
+    """An embedded frame's weights (as :meth:`vecblend.mesh.embed.Embedding.weights`): per
+    kept directed edge ``e`` (``keep[e]``, an index into the ``6T`` mean-value entries laid
+    out as :func:`vecblend.mesh.embed.mean_value_weights` lays them out; ``ent_i[e]``, the
+    vertex it belongs to) the normalised mean-value weight of ``frame`` where every
+    triangle around that vertex is counterclockwise in ``frame`` and all its weights are
+    positive, else ``lam[e]``; into ``out``. Returns 0."""
+    nt = tris.shape[0]
+    nv = frame.shape[0]
+    raw = np.empty(6 * nt)
+    bad = np.zeros(nv, np.bool_)
+    for t in range(nt):
+        i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
+        area = ((frame[i1, 0] - frame[i0, 0]) * (frame[i2, 1] - frame[i0, 1])
+                - (frame[i1, 1] - frame[i0, 1]) * (frame[i2, 0] - frame[i0, 0]))
+        if area <= 0.0:
+            bad[i0] = True
+            bad[i1] = True
+            bad[i2] = True
+        for k in range(3):
+            i, j, o = tris[t, k], tris[t, (k + 1) % 3], tris[t, (k + 2) % 3]
+            ux, uy = frame[j, 0] - frame[i, 0], frame[j, 1] - frame[i, 1]
+            vx, vy = frame[o, 0] - frame[i, 0], frame[o, 1] - frame[i, 1]
+            lu, lv = np.hypot(ux, uy), np.hypot(vx, vy)
+            cross = ux * vy - uy * vx
+            dot = ux * vx + uy * vy
+            half = cross / (lu * lv + dot) if dot >= 0 else (lu * lv - dot) / cross
+            raw[2 * k * nt + t] = half / lu
+            raw[(2 * k + 1) * nt + t] = half / lv
+    total = np.zeros(nv)
+    for e in range(keep.shape[0]):
+        total[ent_i[e]] += raw[keep[e]]
+    mixed = bad.copy()
+    for e in range(keep.shape[0]):
+        w = raw[keep[e]] / total[ent_i[e]]
+        out[e] = w
+        if not (np.isfinite(w) and w > 0.0):
+            mixed[ent_i[e]] = True
+    for e in range(keep.shape[0]):
+        if mixed[ent_i[e]]:
+            out[e] = lam[e]
     return 0

@@ -40,16 +40,12 @@ from numpy.typing import NDArray
 
 from .. import config
 from ..geometry.predicates import orient
-from .compatible import CompatibleMesh
+from .compatible import CompatibleMesh, MeshError
 from .rigid import Rigid
 
 __all__ = ["Embedding", "mean_value_weights", "colour_classes"]
 
 _Classes = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]
-
-#: systems up to this many unknowns are solved dense (LAPACK), larger ones sparse (SuperLU)
-DENSE = 400
-
 
 def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
         NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
@@ -94,10 +90,9 @@ class Embedding:
         i, j, _ = mean_value_weights(mesh.a, mesh.triangles)
         keep = ~fixed[i]
         self._i, self._j = i[keep], j[keep]
+        self._keep = np.nonzero(keep)[0].astype(np.int64)
         self._lam_a = self._normalised(mesh.a)
         self._lam_b = self._normalised(mesh.b)
-        tris = mesh.triangles
-        self._corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
         # the vertices that are not the contours' (Steiner vertices), re-embedded in a reference
         self._systems: dict[bytes, _System] = {}
         self._steiner = np.zeros(nv, dtype=bool)
@@ -123,23 +118,16 @@ class Embedding:
 
     def weights(self, t: float, frame: NDArray[np.float64]) -> NDArray[np.float64]:
         """Normalised weights per directed edge at t: from ``frame``'s mean-value weights
-        where every triangle around the vertex is counterclockwise in it, else interpolated."""
-        lam = self.interpolated(t)
-        tris = self.mesh.triangles
-        p0, p1, p2 = frame[tris[:, 0]], frame[tris[:, 1]], frame[tris[:, 2]]
-        area = (p1[:, 0] - p0[:, 0]) * (p2[:, 1] - p0[:, 1]) - (p1[:, 1] - p0[:, 1]) * (p2[:, 0] - p0[:, 0])
-        bad = np.zeros(len(frame), dtype=bool)
-        flat = np.tile(area <= 0, 3)
-        bad[self._corner_of[flat]] = True
-        w = self._raw(frame)
-        total = np.bincount(self._i, weights=w, minlength=len(frame))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            rigid = w / total[self._i]
-        use = ~bad[self._i] & np.isfinite(rigid) & (rigid > 0)
-        # a vertex takes all its weights from one source
-        mixed = np.bincount(self._i, weights=(~use).astype(np.float64), minlength=len(frame)) > 0
-        use &= ~mixed[self._i]
-        return np.where(use, rigid, lam)
+        where every triangle around the vertex is counterclockwise in it (and so all its
+        weights are positive), else interpolated. (The kernel,
+        :func:`vecblend.mesh._kernels.blend_weights`; :func:`mean_value_weights` is the
+        same in numpy.)"""
+        from ._kernels import blend_weights
+
+        out = np.empty(len(self._i))
+        blend_weights(np.ascontiguousarray(frame, dtype=np.float64), self.mesh.triangles, self._keep, self._i,
+                      self.interpolated(t), out)
+        return out
 
     def at(self, t: float) -> NDArray[np.float64]:
         """Vertex positions at t, ``(V, 2)``; exactly A at 0 and B at 1. (The family keeps
@@ -190,9 +178,9 @@ class Embedding:
         x = np.ascontiguousarray(pos, dtype=np.float64).copy()
         # no triangle gets flatter than this, whatever it was (floats cannot tell slivers' turning)
         floor = 1e-9 * float(np.ptp(self.mesh.a[self.mesh.frame], axis=0).prod())
-        class_ptr, class_verts, star_ptr, star_tri, star_corner = self._classes
-        relax_toward(x, np.ascontiguousarray(goal, dtype=np.float64), tri, class_ptr, class_verts, star_ptr, star_tri,
-                     star_corner, int(rounds), float(config.EMBED_KEEP), floor)
+        class_ptr, class_verts, star_ptr, star_a, star_b = self._classes
+        relax_toward(x, np.ascontiguousarray(goal, dtype=np.float64), class_ptr, class_verts, star_ptr, star_a,
+                     star_b, int(rounds), float(config.EMBED_KEEP), floor)
         if np.any(orient(x[tri[:, 0]], x[tri[:, 1]], x[tri[:, 2]]) <= 0):
             return pos
         return x
@@ -213,10 +201,19 @@ class Embedding:
 
 
 class _System:
-    """The index work of "each free vertex is its weights' combination of its neighbours"
-    for one mask of free vertices, so that a frame only fills in numbers."""
+    """"Each free vertex is its weights' combination of its neighbours" for one mask of
+    free vertices: the index work and the LU factors' patterns, so that a frame only fills
+    in numbers. The unknowns are eliminated in a minimum-degree order of the mesh's graph
+    (SuperLU's, on the pattern, once), and the factors are computed on their fixed patterns
+    without pivoting (:func:`vecblend.mesh._kernels.lu_solve`): the matrix, ``I`` less the
+    weights among free vertices, is diagonally dominant by rows (each vertex's weights are
+    positive and sum to one), so no pivot is needed. On a planar mesh the factors hold a
+    few times the matrix's entries: a frame of a thousand-vertex mesh solves in a fraction
+    of a millisecond."""
 
     def __init__(self, free: NDArray[np.bool_], i: NDArray[np.int64], j: NDArray[np.int64]):
+        from ._kernels import elimination_rows
+
         self.verts = np.nonzero(free)[0]
         nf = self.nf = len(self.verts)
         index = np.full(len(free), -1, dtype=np.int64)
@@ -227,11 +224,37 @@ class _System:
         self.inner = np.nonzero(inner)[0]
         self.outer = np.nonzero(~inner)[0]
         self.r_out, self.j_out = ri[self.outer], jj[self.outer]
-        self.r_in, self.c_in = ri[self.inner], index[jj[self.inner]]
-        self.flat = self.r_in * nf + self.c_in
-        self.diag = np.arange(nf) * (nf + 1)
+        r_in, c_in = ri[self.inner], index[jj[self.inner]]
+        if not nf:
+            return
+        # the elimination order: minimum degree on the (symmetric) pattern
+        pattern = sp.csc_matrix((np.ones(len(r_in) + nf), (np.concatenate([r_in, np.arange(nf)]),
+                                                          np.concatenate([c_in, np.arange(nf)]))), shape=(nf, nf))
+        pattern = (pattern + pattern.T).tocsc()
+        if nf > 2:
+            lu = spla.splu(pattern, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                           options={"SymmetricMode": True})
+            self.order = np.argsort(lu.perm_c).astype(np.int64)
+        else:
+            self.order = np.arange(nf, dtype=np.int64)
+        rank = np.empty(nf, dtype=np.int64)
+        rank[self.order] = np.arange(nf)
+        sym = pattern.tocoo()
+        keys = np.unique(rank[sym.row] * nf + rank[sym.col])
+        self.a_ptr = np.searchsorted(keys, np.arange(nf + 1) * nf).astype(np.int64)
+        self.a_col = (keys % nf).astype(np.int64)
+        self.slot = np.searchsorted(keys, rank[r_in] * nf + rank[c_in])
+        self.diag = np.searchsorted(keys, np.arange(nf) * (nf + 1))
+        self.l_ptr, self.l_col = elimination_rows(self.a_ptr, self.a_col)
+        # U's pattern is L's transposed, with the diagonal first in each row
+        l_row = np.repeat(np.arange(nf), np.diff(self.l_ptr))
+        u_keys = np.sort(np.concatenate([self.l_col * nf + l_row, np.arange(nf) * (nf + 1)]))
+        self.u_ptr = np.searchsorted(u_keys, np.arange(nf + 1) * nf).astype(np.int64)
+        self.u_col = (u_keys % nf).astype(np.int64)
 
     def solve(self, lam: NDArray[np.float64], known: NDArray[np.float64]) -> NDArray[np.float64]:
+        from ._kernels import lu_solve
+
         nf = self.nf
         out = known.copy()
         if not nf:
@@ -241,23 +264,21 @@ class _System:
         rhs = np.empty((nf, 2))
         for d in (0, 1):
             rhs[:, d] = np.bincount(self.r_out, weights=wo * known[self.j_out, d], minlength=nf)
-        vals = -w[self.inner]
-        if nf <= DENSE:  # small systems: a dense LU beats building a sparse one
-            m = np.bincount(self.flat, weights=vals, minlength=nf * nf).astype(np.float64)
-            m[self.diag] += 1.0
-            out[self.verts] = np.linalg.solve(m.reshape(nf, nf), rhs)
-        else:
-            a = sp.csc_matrix((np.concatenate([np.ones(nf), vals]),
-                               (np.concatenate([np.arange(nf), self.r_in]), np.concatenate([np.arange(nf), self.c_in]))),
-                              shape=(nf, nf))
-            out[self.verts] = spla.splu(a).solve(rhs)
+        vals = np.bincount(self.slot, weights=-w[self.inner], minlength=len(self.a_col)).astype(np.float64)
+        vals[self.diag] += 1.0
+        x = np.empty((nf, 2))
+        if lu_solve(self.a_ptr, self.a_col, vals, self.l_ptr, self.l_col, self.u_ptr, self.u_col,
+                    rhs[self.order], x) != 0:
+            raise MeshError("the embedding's weights are not a convex combination (a pivot that is not positive)")
+        out[self.verts[self.order]] = x
         return out
 
 
 def colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_]) -> _Classes:
     """The free vertices in classes no two neighbours share (greedy colouring, most
-    neighbours first), and each vertex's triangles: ``(class_ptr, class_verts, star_ptr,
-    star_tri, star_corner)`` as :func:`vecblend.mesh._kernels.relax_toward` takes them."""
+    neighbours first), and each vertex's triangles by their two other corners in
+    counterclockwise order: ``(class_ptr, class_verts, star_ptr, star_a, star_b)`` as
+    :func:`vecblend.mesh._kernels.relax_toward` takes them."""
     neighbours: list[set[int]] = [set() for _ in range(nv)]
     for k in range(3):
         for u, w in zip(tris[:, k].tolist(), tris[:, (k + 1) % 3].tolist()):
@@ -278,6 +299,8 @@ def colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_]) -
     corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
     by_vertex = np.argsort(corner_of, kind="stable")
     star_ptr = np.searchsorted(corner_of[by_vertex], np.arange(nv + 1)).astype(np.int64)
-    star_tri = (by_vertex % len(tris)).astype(np.int64)
-    star_corner = (by_vertex // len(tris)).astype(np.int64)
-    return class_ptr, order.astype(np.int64), star_ptr, star_tri, star_corner
+    star_tri = by_vertex % len(tris)
+    star_corner = by_vertex // len(tris)
+    star_a = tris[star_tri, (star_corner + 1) % 3].astype(np.int64)
+    star_b = tris[star_tri, (star_corner + 2) % 3].astype(np.int64)
+    return class_ptr, order.astype(np.int64), star_ptr, star_a, star_b

@@ -111,52 +111,10 @@ class MeshPath:
         on each side. Those small triangles of different edges share no inside, and the
         curve lies in the hull of its control points: no two pieces meet but at their
         common ends."""
-        base = out[self.rows]
-        every = self.mover.at(t)
-        nxt = self._next
-        p0 = every[:len(self.rows)]
-        p3 = p0[nxt]
-        b0 = base[:, 0].copy()
-        cb = base[:, 3] - b0
-        cn = p3 - p0
-        zb = cb[:, 0] + 1j * cb[:, 1]
-        zn = cn[:, 0] + 1j * cn[:, 1]
-        scale = float(np.abs(zn).max()) if len(zn) else 0.0
-        tiny = np.abs(zb) <= 1e-9 * max(scale, 1e-300)
-        z = np.where(tiny, 0.0, zn / np.where(tiny, 1.0, zb))
-        # the handles in chord units: along the blended chord (f) and off it to the left (o)
-        ll = np.where(tiny, 1.0, (cb * cb).sum(axis=1))
-        rels = [base[:, h] - b0 for h in (1, 2)]
-        f1 = np.clip((rels[0] * cb).sum(axis=1) / ll, 0.0, 1.0)
-        f2 = np.clip((rels[1] * cb).sum(axis=1) / ll, f1, 1.0)
-        o1, o2 = [(cb[:, 0] * r[:, 1] - cb[:, 1] * r[:, 0]) / ll for r in rels]
-        # the room on each side: the triangle edge-centroid, in the mesh edge's chord units
-        nn = np.where(tiny, 1.0, (cn * cn).sum(axis=1))
-        room = []
-        for third in (self._left, self._right):
-            c = (p0 + p3 + every[third]) / 3.0 - p0
-            fc = (c * cn).sum(axis=1) / nn
-            oc = np.abs(cn[:, 0] * c[:, 1] - cn[:, 1] * c[:, 0]) / nn
-            room.append((fc, oc))
-        shrink = np.ones(len(base))
-        for f, o in ((f1, o1), (f2, o2)):
-            fc, oc = (np.where(o >= 0, room[0][k], room[1][k]) for k in (0, 1))
-            with np.errstate(divide="ignore", invalid="ignore"):
-                rise = np.where(fc > 0, f / fc, np.inf)
-                fall = np.where(fc < 1, (1.0 - f) / (1.0 - fc), np.inf)
-                height = config.MESH_CURVE_ROOM * oc * np.minimum(rise, fall)
-                need = np.where(np.abs(o) > height, height / np.abs(o), 1.0)
-            shrink = np.minimum(shrink, need)
-        shrink = np.where(tiny | ~np.isfinite(shrink), 0.0, shrink)
-        left = np.column_stack([-cb[:, 1], cb[:, 0]])
-        for h, f, o in ((1, f1, o1), (2, f2, o2)):
-            rel = f[:, None] * cb + (shrink * o)[:, None] * left
-            w = z * (rel[:, 0] + 1j * rel[:, 1])
-            moved = np.column_stack([w.real, w.imag])
-            base[:, h] = p0 + np.where(tiny[:, None], (h / 3.0) * cn, moved)
-        base[:, 0] = p0
-        base[:, 3] = p3
-        out[self.rows] = base
+        from ._kernels import place_pieces
+
+        place_pieces(out, self.rows, self.mover.at(t), self._next, self._left, self._right,
+                     float(config.MESH_CURVE_ROOM))
 
 
 @dataclass(frozen=True, eq=False)
