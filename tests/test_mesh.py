@@ -556,6 +556,8 @@ def test_orient_is_exact_on_a_grid_of_collinear_points() -> None:
 @settings(max_examples=30, deadline=None)
 @given(st.integers(0, 2**31))
 def test_crosses_any_is_the_all_pairs_test(seed) -> None:
+    """With the box pairs found all at once and from the spatial index alike."""
+    from vecblend.geometry import predicates
     from vecblend.geometry.predicates import crosses_any
 
     rng = np.random.default_rng(seed)
@@ -563,6 +565,34 @@ def test_crosses_any_is_the_all_pairs_test(seed) -> None:
     p, q, e0, e1 = pts[:10, :2], pts[:10, 2:], pts[10:, :2], pts[10:, 2:]
     want = segments_cross(p[:, None], q[:, None], e0[None], e1[None]).any(axis=1)
     assert np.array_equal(crosses_any(p, q, e0, e1), want)
+    keep = predicates.INDEXED_PAIRS
+    try:
+        predicates.INDEXED_PAIRS = 0
+        assert np.array_equal(crosses_any(p, q, e0, e1), want)
+    finally:
+        predicates.INDEXED_PAIRS = keep
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**31))
+def test_distance_to_edges_is_the_all_pairs_distance(seed) -> None:
+    """The indexed distance against every point measured to every edge (some edges points)."""
+    from vecblend.geometry.polygon import distance_to_edges
+
+    rng = np.random.default_rng(seed)
+    p0 = rng.integers(0, 8, (int(rng.integers(1, 30)), 2)).astype(np.float64)
+    p1 = np.where(rng.random((len(p0), 1)) < 0.2, p0, rng.integers(0, 8, p0.shape).astype(np.float64))
+    pts = rng.uniform(-2, 10, (25, 2))
+    want = []
+    for x in pts:
+        best = np.inf
+        for a, b in zip(p0, p1):
+            d = b - a
+            f = 0.0 if not d.any() else min(max(float((x - a) @ d / (d @ d)), 0.0), 1.0)
+            best = min(best, float(np.hypot(*(a + f * d - x))))
+        want.append(best)
+    np.testing.assert_allclose(distance_to_edges(pts, p0, p1), want, rtol=1e-12, atol=1e-12)
+    assert np.all(np.isinf(distance_to_edges(pts, p0[:0], p1[:0])))
 
 
 def test_an_overlay_past_its_bound_is_refused(monkeypatch) -> None:

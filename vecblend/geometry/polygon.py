@@ -13,7 +13,7 @@ from ..model import Contour
 
 __all__ = ["flatten", "flatten_all", "signed_area", "centroid", "winding_number", "winding_numbers", "contour_roles",
            "fit_affine", "area_moments",
-           "corner_bisector", "nearest_on_edges", "even_points"]
+           "corner_bisector", "nearest_on_edges", "distance_to_edges", "even_points"]
 
 
 def flatten(c: Contour, per_segment: int = 8) -> NDArray[np.float64]:
@@ -197,6 +197,24 @@ def nearest_on_edges(points: NDArray[np.float64], p0: NDArray[np.float64],
     f = np.clip(((pts[:, None, :] - p0[None]) * d[None]).sum(axis=2) / dd[None], 0.0, 1.0)
     k = np.argmin(((pts[:, None, :] - p0[None] - f[..., None] * d[None]) ** 2).sum(axis=2), axis=1)
     return k, f[np.arange(len(pts)), k]
+
+
+def distance_to_edges(points: NDArray[np.float64], p0: NDArray[np.float64],
+                      p1: NDArray[np.float64]) -> NDArray[np.float64]:
+    """For each of ``points`` (k, 2), its distance to the nearest of the edges ``p0[e] ->
+    p1[e]`` (infinite with no edge): the edges in a spatial index (shapely's STRtree), so
+    that many points against many edges cost about ``k log e``, not ``k e``
+    (:func:`nearest_on_edges` is the same, every point against every edge)."""
+    import shapely
+
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    out = np.full(len(pts), np.inf)
+    if not len(p0) or not len(pts):
+        return out
+    tree = shapely.STRtree(shapely.linestrings(np.stack([p0, p1], axis=1)))
+    (which, _), dist = tree.query_nearest(shapely.points(pts), return_distance=True, all_matches=False)
+    out[which] = dist
+    return out
 
 
 def even_points(polys: Sequence[NDArray[np.float64]], closed: Sequence[bool], *, count: int | None = None,

@@ -20,7 +20,7 @@ from fractions import Fraction
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["orient", "segments_cross", "crosses_any", "point_on_segment"]
+__all__ = ["orient", "segments_cross", "box_pairs", "crosses_any", "point_on_segment"]
 
 # Shewchuk's ccwerrboundA: (3 + 16ε)ε with ε = 2^-53
 _BOUND = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53
@@ -62,23 +62,38 @@ def segments_cross(p: NDArray[np.float64], q: NDArray[np.float64], r: NDArray[np
     return (o1 * o2 < 0) & (o3 * o4 < 0)
 
 
+#: past this many segment pairs, the pairs whose boxes meet are found with a spatial index
+INDEXED_PAIRS = 16384
+
+
+def box_pairs(lo_a: NDArray[np.float64], hi_a: NDArray[np.float64], lo_b: NDArray[np.float64],
+              hi_b: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """Every ``(i, j)`` whose boxes ``lo_a[i]..hi_a[i]`` and ``lo_b[j]..hi_b[j]`` meet (on
+    their edges too): all pairs at once when there are few, else from shapely's STRtree
+    over the second boxes (the same pairs, in another order)."""
+    if len(lo_a) * len(lo_b) <= INDEXED_PAIRS:
+        i, j = np.nonzero(np.all((lo_a[:, None] <= hi_b[None]) & (hi_a[:, None] >= lo_b[None]), axis=2))
+        return i, j
+    import shapely
+
+    tree = shapely.STRtree(shapely.box(lo_b[:, 0], lo_b[:, 1], hi_b[:, 0], hi_b[:, 1]))
+    i, j = tree.query(shapely.box(lo_a[:, 0], lo_a[:, 1], hi_a[:, 0], hi_a[:, 1]))
+    return i.astype(np.intp), j.astype(np.intp)
+
+
 def crosses_any(p: NDArray[np.float64], q: NDArray[np.float64], e0: NDArray[np.float64],
                 e1: NDArray[np.float64]) -> NDArray[np.bool_]:
     """Per segment ``p[i]q[i]``: whether it properly crosses any of the segments ``e0[j]e1[j]``
-    (exactly, as :func:`segments_cross`), testing only the pairs whose boxes meet."""
+    (exactly, as :func:`segments_cross`), testing only the pairs whose boxes meet
+    (:func:`box_pairs`)."""
     p, q, e0, e1 = (np.asarray(x, np.float64).reshape(-1, 2) for x in (p, q, e0, e1))
     out = np.zeros(len(p), dtype=bool)
     if not len(p) or not len(e0):
         return out
-    slo, shi = np.minimum(p, q), np.maximum(p, q)
-    elo, ehi = np.minimum(e0, e1), np.maximum(e0, e1)
-    for k0 in range(0, len(p), 256):
-        sl = slice(k0, k0 + 256)
-        meet = np.all((slo[sl, None] <= ehi[None]) & (shi[sl, None] >= elo[None]), axis=2)
-        i, j = np.nonzero(meet)
-        if len(i):
-            hit = segments_cross(p[sl][i], q[sl][i], e0[j], e1[j])
-            np.logical_or.at(out, k0 + i[hit], True)
+    i, j = box_pairs(np.minimum(p, q), np.maximum(p, q), np.minimum(e0, e1), np.maximum(e0, e1))
+    if len(i):
+        hit = segments_cross(p[i], q[i], e0[j], e1[j])
+        out[i[hit]] = True
     return out
 
 

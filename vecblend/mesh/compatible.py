@@ -43,8 +43,8 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from ..geometry.polygon import corner_bisector, nearest_on_edges, signed_area
-from ..geometry.predicates import crosses_any, orient, point_on_segment
+from ..geometry.polygon import corner_bisector, distance_to_edges, signed_area
+from ..geometry.predicates import box_pairs, crosses_any, orient, point_on_segment
 
 __all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN"]
 
@@ -148,11 +148,7 @@ def _clearance(points: NDArray[np.float64], rings: list[NDArray[np.float64]]) ->
     rings = [r for r in rings if len(r)]
     if not rings:
         return np.full(len(points), np.inf)
-    p0 = np.vstack(rings)
-    p1 = np.vstack([np.roll(r, -1, axis=0) for r in rings])
-    k, f = nearest_on_edges(points, p0, p1)
-    near = p0[k] + f[:, None] * (p1[k] - p0[k])
-    return np.hypot(near[:, 0] - points[:, 0], near[:, 1] - points[:, 1])
+    return distance_to_edges(points, np.vstack(rings), np.vstack([np.roll(r, -1, axis=0) for r in rings]))
 
 
 def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64]], ids: list[int]) -> NDArray[np.float64]:
@@ -275,9 +271,10 @@ def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.
     spread = np.argsort(cost[best, np.arange(len(o))], kind="stable")[:BRIDGE_CANDIDATES]
     ch, co = np.concatenate([h[hi], h[best[spread]]]), np.concatenate([o[oi], o[spread]])
     verts = np.unique(edges)
-    batch = 64
-    for k0 in range(0, len(ch), batch):
+    k0, batch = 0, 64  # the nearest first; batches growing, so that a hole no cut frees costs a few passes
+    while k0 < len(ch):
         bh, bo = ch[k0:k0 + batch], co[k0:k0 + batch]
+        k0, batch = k0 + batch, 4 * batch
         ok = np.ones(len(bh), dtype=bool)
         for pos in sides:
             p, q = pos[bh], pos[bo]
@@ -285,9 +282,12 @@ def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.
             ok &= ~crosses_any(p, q, ep, eq)
             if not ok.any():
                 break
-            other = (verts[None, :] != bh[:, None]) & (verts[None, :] != bo[:, None])
-            on = point_on_segment(pos[verts][None], p[:, None], q[:, None]) & other
-            ok &= ~np.any(on, axis=1)
+            # no vertex but the cut's own ends on it
+            pv = pos[verts]
+            i, j = box_pairs(np.minimum(p, q), np.maximum(p, q), pv, pv)
+            keep = (verts[j] != bh[i]) & (verts[j] != bo[i])
+            i, j = i[keep], j[keep]
+            ok[i[point_on_segment(pv[j], p[i], q[i])]] = False
             mid = 0.5 * (p + q)
             ok &= _even_odd(mid, pos[face_edges[:, 0]], pos[face_edges[:, 1]])
             if not ok.any():
@@ -517,6 +517,9 @@ def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[n
     # same face as the other side's contour (inside the same contour, outside its siblings)
     point_a = [is_point(r) for r in ra]
     point_b = [is_point(r) for r in rb]
+    for k, (x, y, p, q) in enumerate(zip(ra, rb, point_a, point_b)):  # cheap, so before the work
+        if not (p or q) and signed_area(x) * signed_area(y) < 0:
+            raise MeshError(f"contour {k} turns the other way on side B", (k,))
     # (outermost first, so that a contour inside one that also grows or shrinks — an island
     # in a hole that closes — is put inside that one's copy)
     for side, other, here, there in ((ra, rb, point_a, point_b), (rb, ra, point_b, point_a)):
@@ -545,8 +548,8 @@ def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[n
     _check_side(ra, "A")
     _check_side(rb, "B")
     turn_a = [signed_area(r) for r in ra]
-    turn_b = [signed_area(r) for r in rb]
-    for k, (wa, wb) in enumerate(zip(turn_a, turn_b)):
+    for k, (wa, r) in enumerate(zip(turn_a, rb)):
+        wb = signed_area(r)
         if wa == 0 or wb == 0 or (wa > 0) != (wb > 0):
             raise MeshError(f"contour {k} turns the other way on side B", (k,))
     parents = _parents(ra)

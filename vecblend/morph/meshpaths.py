@@ -178,13 +178,17 @@ def contour_groups(ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]],
 
 
 def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64],
-                 path: str) -> tuple[list[ShapePath], list[Meshed], list[int]]:
+                 path: str, memo: dict[tuple[object, ...], object] | None = None
+                 ) -> tuple[list[ShapePath], list[Meshed], list[int]]:
     """Per shape of ``plan`` (sides ``sa``, ``sb`` as the frames blend them), per group of
     its contours (:func:`contour_groups`), the path it gets under ``path`` (``"rigid"``,
     ``"embedded"`` or ``"auto"``); for the groups on a mesh, their :class:`Meshed` record;
     and the matched contours (indices in ``plan.contours``) that no mesh took because they
     nest differently on the two sides (:func:`~vecblend.morph.plan.unpaired` makes each a
-    contour that shrinks and one that grows, which a mesh can hold)."""
+    contour that shrinks and one that grows, which a mesh can hold). ``memo``: a dict kept
+    between calls on plans that differ in a few contours (the plan made again with those
+    unpaired): a group of the very same polygons gets the path it got before, unmeshed
+    again."""
     choices: list[ShapePath] = []
     meshes: list[Meshed] = []
     unpair: list[int] = []
@@ -220,7 +224,12 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         queue = contour_groups(ra, rb, rule)
         while queue:
             group = queue.pop(0)
-            got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule)
+            key = (path, rule, *(ra[c].tobytes() for c in group), None, *(rb[c].tobytes() for c in group))
+            got = memo.get(key) if memo is not None else None
+            if not isinstance(got, _Choice):
+                got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule)
+                if memo is not None:
+                    memo[key] = got
             if got.nesting:
                 unpair.extend(s.start + group[i] for i in got.blamed if s.contours[group[i]].kind == "matched")
             if got.blamed and len(got.blamed) < len(group):  # the others may mesh without the contours to blame

@@ -197,11 +197,12 @@ class Morph:
                 self.paths = tuple(ShapePath(k, "linear", "a feature-driven morph has no mesh")
                                    for k in range(len(shapes)))
             else:
-                chosen, meshed_shapes, unpair = choose_paths(plan, plan.segments_a, self._segments_b, path)
+                memo: dict[tuple[object, ...], object] = {}
+                chosen, meshed_shapes, unpair = choose_paths(plan, plan.segments_a, self._segments_b, path, memo)
                 if unpair:  # contours nested differently on the two sides: each shrinks and grows
                     plan = self.plan = self._reported = unpaired(plan, unpair)
                     self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
-                    chosen, meshed_shapes, _ = choose_paths(plan, plan.segments_a, self._segments_b, path)
+                    chosen, meshed_shapes, _ = choose_paths(plan, plan.segments_a, self._segments_b, path, memo)
                 self.paths = tuple(chosen)
                 if meshed_shapes:  # their shapes' segments split at the flattening's vertices
                     counts = np.ones(len(plan.segments_a), dtype=np.int64)
