@@ -409,3 +409,53 @@ def place_naive(base, every, nxt, left, right, room):
             out[k, h] = (z.real, z.imag)
         out[k, 0], out[k, 3] = (p0.real, p0.imag), (p3.real, p3.imag)
     return out
+
+
+def flip_naive(mesh, rounds: int = 8):
+    """Edge flips of a compatible mesh in plain Python, edge by edge from a dict of edges in
+    the order they first appear: a flip where both new triangles are counterclockwise on
+    both sides and the pair's worst quality (4·sqrt(3)·area / sum of squared edges) rises
+    by more than 5%; a triangle flipped at most once a round."""
+    def quality(pos, t):
+        (x0, y0), (x1, y1), (x2, y2) = pos[t[0]], pos[t[1]], pos[t[2]]
+        area = 0.5 * ((x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0))
+        sq = (x1 - x0) ** 2 + (y1 - y0) ** 2 + (x2 - x1) ** 2 + (y2 - y1) ** 2 + (x0 - x2) ** 2 + (y0 - y2) ** 2
+        return 4.0 * math.sqrt(3.0) * area / max(sq, 1e-300)
+
+    def ccw(pos, a, b, c, eps):
+        pa, pb, pc = pos[a], pos[b], pos[c]
+        return (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]) > eps
+
+    tris = [list(t) for t in mesh.triangles.tolist()]
+    la, lb = mesh.a.tolist(), mesh.b.tolist()
+    fixed = mesh.constrained()
+    scale = float(max(np.ptp(mesh.a, axis=0).max(), np.ptp(mesh.b, axis=0).max(), 1e-300))
+    eps = 1e-12 * scale * scale
+    for _ in range(rounds):
+        edge = {}
+        for k, t in enumerate(tris):
+            for i in range(3):
+                u, v = t[i], t[(i + 1) % 3]
+                edge.setdefault((min(u, v), max(u, v)), []).append(k)
+        changed = False
+        touched = set()
+        for (u, v), ks in edge.items():
+            if len(ks) != 2 or (u, v) in fixed or ks[0] in touched or ks[1] in touched:
+                continue
+            t1, t2 = tris[ks[0]], tris[ks[1]]
+            p = next(w for w in t1 if w not in (u, v))
+            q = next(w for w in t2 if w not in (u, v))
+            i = t1.index(p)
+            x, y = t1[(i + 1) % 3], t1[(i + 2) % 3]
+            n1, n2 = [p, x, q], [p, q, y]
+            if not all(ccw(s_, n[0], n[1], n[2], eps) for s_ in (la, lb) for n in (n1, n2)):
+                continue
+            old = min(quality(s_, t) for s_ in (la, lb) for t in (t1, t2))
+            new = min(quality(s_, t) for s_ in (la, lb) for t in (n1, n2))
+            if new > old * 1.05:
+                tris[ks[0]], tris[ks[1]] = n1, n2
+                touched.update(ks)
+                changed = True
+        if not changed:
+            break
+    return np.array(tris, dtype=np.int64)

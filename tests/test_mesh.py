@@ -372,6 +372,28 @@ def test_pieces_placed_on_the_mesh_match_the_oracle(r, seed) -> None:
     np.testing.assert_allclose(fast, slow, atol=1e-9 * scale)
 
 
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31), st.booleans())
+def test_edge_flips_match_the_oracle(r, seed, hole) -> None:
+    """The flip kernel against the plain-Python flips edge by edge, triangle for triangle,
+    on the overlay of star pairs (with a hole, some): the same flips in the same order."""
+    from vecblend.mesh.simplify import flip
+
+    from .naive import flip_naive
+
+    rng = np.random.default_rng(seed)
+    a = [star(r)]
+    b = [star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)]]
+    if hole:
+        a.append(star(np.full(6, 1.0))[::-1].copy())
+        b.append(star(np.full(6, 1.5))[::-1].copy())
+    try:
+        mesh = compatible_mesh(a, b)
+    except MeshError:
+        return
+    assert np.array_equal(flip(mesh).triangles, flip_naive(mesh))
+
+
 def test_rigid_path_turns_a_turned_shape() -> None:
     """A bar turned a quarter: the rigid frame halfway is the bar turned an eighth."""
     bar = np.array([[-10.0, -2.0], [0.0, -2.0], [10.0, -2.0], [10.0, 2.0], [0.0, 2.0], [-10.0, 2.0]])

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights"]
+__all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights", "flip_round"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -404,3 +404,91 @@ def blend_weights(frame: np.ndarray, tris: np.ndarray, keep: np.ndarray, ent_i: 
         if mixed[ent_i[e]]:
             out[e] = lam[e]
     return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def _quality(x: np.ndarray, y: np.ndarray, t0: int, t1: int, t2: int) -> float:
+    area = 0.5 * ((x[t1] - x[t0]) * (y[t2] - y[t0]) - (y[t1] - y[t0]) * (x[t2] - x[t0]))
+    sq = (x[t1] - x[t0]) ** 2 + (y[t1] - y[t0]) ** 2 + (x[t2] - x[t1]) ** 2 + (y[t2] - y[t1]) ** 2 \
+        + (x[t0] - x[t2]) ** 2 + (y[t0] - y[t2]) ** 2
+    return 4.0 * np.sqrt(3.0) * area / max(sq, 1e-300)
+
+
+@numba.njit(cache=True, nogil=True)
+def _ccw_xy(x: np.ndarray, y: np.ndarray, a: int, b: int, c: int, eps: float) -> bool:
+    return (x[b] - x[a]) * (y[c] - y[a]) - (y[b] - y[a]) * (x[c] - x[a]) > eps
+
+
+@numba.njit(cache=True, nogil=True)
+def flip_round(tris: np.ndarray, ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray,
+               fixed: np.ndarray, eps: float) -> int:  # pragma: no cover - numba
+    """One round of edge flips on a compatible triangulation (``tris``, in place): the
+    edges in the order they first appear in ``tris``, each interior edge not in ``fixed``
+    (sorted keys ``min·V + max``) whose two triangles no flip of this round has touched is
+    flipped when both new triangles are counterclockwise (beyond ``eps``) on both sides
+    and the pair's worst quality ``4√3·area / Σ edge²`` over both sides rises by more
+    than 5%. Returns the number of flips."""
+    nt = tris.shape[0]
+    nv = max(ax.shape[0], 1)
+    keys = np.empty(3 * nt, np.int64)
+    for k in range(nt):
+        for i in range(3):
+            u, v = tris[k, i], tris[k, (i + 1) % 3]
+            keys[3 * k + i] = min(u, v) * nv + max(u, v)
+    order = np.argsort(keys, kind="mergesort")
+    # groups of equal keys, visited in the order of their first appearance
+    starts = np.empty(3 * nt + 1, np.int64)
+    firsts = np.empty(3 * nt, np.int64)
+    ng = 0
+    for s in range(3 * nt):
+        if s == 0 or keys[order[s]] != keys[order[s - 1]]:
+            starts[ng] = s
+            firsts[ng] = order[s]
+            ng += 1
+    starts[ng] = 3 * nt
+    visit = np.argsort(firsts[:ng], kind="mergesort")
+    touched = np.zeros(nt, np.bool_)
+    done = 0
+    for g in visit:
+        s, e = starts[g], starts[g + 1]
+        if e - s != 2:
+            continue
+        key = keys[order[s]]
+        f = np.searchsorted(fixed, key)
+        if f < fixed.shape[0] and fixed[f] == key:
+            continue
+        k1, k2 = order[s] // 3, order[s + 1] // 3
+        if touched[k1] or touched[k2]:
+            continue
+        u, v = key // nv, key % nv
+        p = -1
+        ip = -1
+        for i in range(3):
+            w = tris[k1, i]
+            if w != u and w != v:
+                p = w
+                ip = i
+                break
+        q = -1
+        for i in range(3):
+            w = tris[k2, i]
+            if w != u and w != v:
+                q = w
+                break
+        x, y = tris[k1, (ip + 1) % 3], tris[k1, (ip + 2) % 3]
+        if not (_ccw_xy(ax, ay, p, x, q, eps) and _ccw_xy(ax, ay, p, q, y, eps)
+                and _ccw_xy(bx, by, p, x, q, eps) and _ccw_xy(bx, by, p, q, y, eps)):
+            continue
+        old = min(_quality(ax, ay, tris[k1, 0], tris[k1, 1], tris[k1, 2]),
+                  _quality(ax, ay, tris[k2, 0], tris[k2, 1], tris[k2, 2]),
+                  _quality(bx, by, tris[k1, 0], tris[k1, 1], tris[k1, 2]),
+                  _quality(bx, by, tris[k2, 0], tris[k2, 1], tris[k2, 2]))
+        new = min(_quality(ax, ay, p, x, q), _quality(ax, ay, p, q, y),
+                  _quality(bx, by, p, x, q), _quality(bx, by, p, q, y))
+        if new > old * 1.05:
+            tris[k1, 0], tris[k1, 1], tris[k1, 2] = p, x, q
+            tris[k2, 0], tris[k2, 1], tris[k2, 2] = p, q, y
+            touched[k1] = True
+            touched[k2] = True
+            done += 1
+    return done

@@ -15,8 +15,6 @@ Steiner vertices smoothed on each (:func:`smooth`).
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from .compatible import CompatibleMesh
@@ -87,50 +85,22 @@ def smooth(mesh: CompatibleMesh, rounds: int = 4) -> CompatibleMesh:
     return CompatibleMesh(sides[0], sides[1], tris, mesh.contour_vertices, mesh.frame, mesh.inside, mesh.offsets)
 
 
-def _quality(pos: list[list[float]], t: list[int]) -> float:
-    (x0, y0), (x1, y1), (x2, y2) = pos[t[0]], pos[t[1]], pos[t[2]]
-    area = 0.5 * ((x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0))
-    sq = (x1 - x0) ** 2 + (y1 - y0) ** 2 + (x2 - x1) ** 2 + (y2 - y1) ** 2 + (x0 - x2) ** 2 + (y0 - y2) ** 2
-    return 4.0 * math.sqrt(3.0) * area / max(sq, 1e-300)
-
-
 def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
     """``mesh`` with edges flipped where the flip is valid on both sides and raises the worse
     side's worse triangle quality (``4√3·area / Σ edge²``) of the pair: fewer slivers for
-    the rigid fit. Contour and frame edges stay."""
-    tris = [list(t) for t in mesh.triangles.tolist()]
+    the rigid fit. Contour and frame edges stay. Rounds of flips (a numba kernel,
+    :func:`vecblend.mesh._kernels.flip_round`: the edges in the order they first appear, a
+    pair of triangles flipped at most once a round) until none is left or ``rounds``."""
+    from ._kernels import flip_round
+
+    tris = np.ascontiguousarray(mesh.triangles, dtype=np.int64).copy()
     a, b = mesh.a, mesh.b
-    la, lb = a.tolist(), b.tolist()
-    fixed = mesh.constrained()
+    nv = max(len(a), 1)
+    fixed = np.array(sorted(u * nv + v for u, v in mesh.constrained()), dtype=np.int64)
     scale = float(max(np.ptp(a, axis=0).max(), np.ptp(b, axis=0).max(), 1e-300))
     eps = 1e-12 * scale * scale
+    cols = [np.ascontiguousarray(c) for c in (a[:, 0], a[:, 1], b[:, 0], b[:, 1])]
     for _ in range(rounds):
-        edge: dict[tuple[int, int], list[int]] = {}
-        for k, t in enumerate(tris):
-            for i in range(3):
-                u, v = t[i], t[(i + 1) % 3]
-                edge.setdefault((min(u, v), max(u, v)), []).append(k)
-        changed = False
-        touched: set[int] = set()
-        for (u, v), ks in edge.items():
-            if len(ks) != 2 or (u, v) in fixed or ks[0] in touched or ks[1] in touched:
-                continue
-            t1, t2 = tris[ks[0]], tris[ks[1]]
-            p = next(w for w in t1 if w not in (u, v))
-            q = next(w for w in t2 if w not in (u, v))
-            # orient: t1 has u→v or v→u; the new pair is (p, q) with the old ends on either side
-            i = t1.index(p)
-            x, y = t1[(i + 1) % 3], t1[(i + 2) % 3]  # t1 = (p, x, y) counterclockwise
-            n1, n2 = [p, x, q], [p, q, y]
-            if not all(_ccw(s_, n[0], n[1], n[2], eps) for s_ in (la, lb) for n in (n1, n2)):
-                continue
-            old = min(_quality(s_, t) for s_ in (la, lb) for t in (t1, t2))
-            new = min(_quality(s_, t) for s_ in (la, lb) for t in (n1, n2))
-            if new > old * 1.05:
-                tris[ks[0]], tris[ks[1]] = n1, n2
-                touched.update(ks)
-                changed = True
-        if not changed:
+        if flip_round(tris, *cols, fixed, eps) == 0:
             break
-    return CompatibleMesh(a, b, np.array(tris, dtype=np.int64), mesh.contour_vertices, mesh.frame,
-                          mesh.inside, mesh.offsets)
+    return CompatibleMesh(a, b, tris, mesh.contour_vertices, mesh.frame, mesh.inside, mesh.offsets)
