@@ -517,8 +517,8 @@ def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[n
     # same face as the other side's contour (inside the same contour, outside its siblings)
     point_a = [is_point(r) for r in ra]
     point_b = [is_point(r) for r in rb]
-    for k, (x, y, p, q) in enumerate(zip(ra, rb, point_a, point_b)):  # cheap, so before the work
-        if not (p or q) and signed_area(x) * signed_area(y) < 0:
+    for k, (x, y, xp, yp) in enumerate(zip(ra, rb, point_a, point_b)):  # cheap, so before the work
+        if not (xp or yp) and signed_area(x) * signed_area(y) < 0:
             raise MeshError(f"contour {k} turns the other way on side B", (k,))
     # (outermost first, so that a contour inside one that also grows or shrinks — an island
     # in a hole that closes — is put inside that one's copy)

@@ -99,8 +99,8 @@ def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
     fixed = np.array(sorted(u * nv + v for u, v in mesh.constrained()), dtype=np.int64)
     scale = float(max(np.ptp(a, axis=0).max(), np.ptp(b, axis=0).max(), 1e-300))
     eps = 1e-12 * scale * scale
-    cols = [np.ascontiguousarray(c) for c in (a[:, 0], a[:, 1], b[:, 0], b[:, 1])]
+    ax, ay, bx, by = (np.ascontiguousarray(c) for c in (a[:, 0], a[:, 1], b[:, 0], b[:, 1]))
     for _ in range(rounds):
-        if flip_round(tris, *cols, fixed, eps) == 0:
+        if flip_round(tris, ax, ay, bx, by, fixed, eps) == 0:
             break
     return CompatibleMesh(a, b, tris, mesh.contour_vertices, mesh.frame, mesh.inside, mesh.offsets)
