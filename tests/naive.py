@@ -459,3 +459,24 @@ def flip_naive(mesh, rounds: int = 8):
         if not changed:
             break
     return np.array(tris, dtype=np.int64)
+
+
+def fan_faces_naive(nxt, src, px, py):
+    """The bounded faces of a half-edge graph walked in plain Python (each from its lowest
+    half-edge, in order) and fanned from their first vertex; faces of no positive area
+    (the outer one) left out."""
+    m = len(nxt)
+    seen = [False] * m
+    tris = []
+    for h0 in range(m):
+        if seen[h0]:
+            continue
+        face, h = [], h0
+        while not seen[h]:
+            seen[h] = True
+            face.append(int(src[h]))
+            h = int(nxt[h])
+        area = sum(px[i] * py[j] - py[i] * px[j] for i, j in zip(face, face[1:] + face[:1]))
+        if area > 0:
+            tris.extend((face[0], face[t], face[t + 1]) for t in range(1, len(face) - 1))
+    return np.array(tris, dtype=np.int64).reshape(-1, 3)

@@ -394,6 +394,40 @@ def test_edge_flips_match_the_oracle(r, seed, hole) -> None:
     assert np.array_equal(flip(mesh).triangles, flip_naive(mesh))
 
 
+@settings(max_examples=20, deadline=None)
+@given(st.integers(0, 2**31))
+def test_faces_of_a_planar_graph_match_the_oracle(seed) -> None:
+    """The face-walk kernel of the overlay against the plain-Python walk, on the half-edges
+    of a Delaunay triangulation of random points with some edges dropped (faces of more
+    than three sides, fanned)."""
+    from scipy.spatial import Delaunay
+
+    from vecblend.mesh._kernels import fan_faces
+
+    from .naive import fan_faces_naive
+
+    rng = np.random.default_rng(seed)
+    pts = rng.uniform(0, 10, (int(rng.integers(4, 40)), 2))
+    tri = Delaunay(pts).simplices
+    edges = {tuple(sorted((int(t[k]), int(t[(k + 1) % 3])))) for t in tri for k in range(3)}
+    hull = {tuple(sorted(e)) for e in Delaunay(pts).convex_hull.tolist()}
+    inner = sorted(edges - hull)
+    drop = set(map(tuple, rng.permutation(np.array(inner, dtype=np.int64).reshape(-1, 2))[:len(inner) // 5].tolist()))
+    e = np.array(sorted(edges - drop), dtype=np.int64)
+    src, dst = np.concatenate([e[:, 0], e[:, 1]]), np.concatenate([e[:, 1], e[:, 0]])
+    order = np.lexsort((np.arctan2(pts[dst, 1] - pts[src, 1], pts[dst, 0] - pts[src, 0]), src))
+    src, dst = src[order], dst[order]
+    first = np.searchsorted(src, np.arange(len(pts)))
+    last = np.searchsorted(src, np.arange(len(pts)), side="right")
+    key = {(int(x), int(y)): h for h, (x, y) in enumerate(zip(src, dst))}
+    twin = np.array([key[(int(y), int(x))] for x, y in zip(src, dst)])
+    nxt = np.where(twin > first[dst], twin - 1, last[dst] - 1).astype(np.int64)
+    px, py = np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1])
+    got = fan_faces(nxt, src.astype(np.int64), px, py)
+    assert np.array_equal(got, fan_faces_naive(nxt, src, px, py))
+    assert len(got) >= len(tri) - 2 * len(drop)  # every bounded face fanned
+
+
 def test_rigid_path_turns_a_turned_shape() -> None:
     """A bar turned a quarter: the rigid frame halfway is the bar turned an eighth."""
     bar = np.array([[-10.0, -2.0], [0.0, -2.0], [10.0, -2.0], [10.0, 2.0], [0.0, 2.0], [-10.0, 2.0]])

@@ -12,7 +12,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights", "flip_round"]
+__all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights", "flip_round",
+           "fan_faces"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -492,3 +493,43 @@ def flip_round(tris: np.ndarray, ax: np.ndarray, ay: np.ndarray, bx: np.ndarray,
             touched[k2] = True
             done += 1
     return done
+
+
+@numba.njit(cache=True, nogil=True)
+def fan_faces(nxt: np.ndarray, src: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:  # pragma: no cover - numba
+    """The bounded faces of a planar graph given by half-edges (``src[h]`` its origin,
+    ``nxt[h]`` the next half-edge around its face), each walked from its lowest half-edge
+    and fanned into triangles from its first vertex, in order of that half-edge; a face
+    whose shoelace area (``px``, ``py``) is not positive is the outer face, left out.
+    Returns ``(T, 3)`` vertex indices."""
+    m = nxt.shape[0]
+    seen = np.zeros(m, np.bool_)
+    face = np.empty(m, np.int64)
+    out = np.empty((max(m, 1), 3), np.int64)
+    nt = 0
+    for h0 in range(m):
+        if seen[h0]:
+            continue
+        n = 0
+        h = h0
+        while not seen[h]:
+            seen[h] = True
+            face[n] = src[h]
+            n += 1
+            h = nxt[h]
+        area = 0.0
+        for k in range(n):
+            i = face[k]
+            j = face[(k + 1) % n]
+            area += px[i] * py[j] - py[i] * px[j]
+        if area > 0:
+            for t in range(1, n - 1):
+                if nt == out.shape[0]:
+                    grown = np.empty((2 * out.shape[0], 3), np.int64)
+                    grown[:nt] = out[:nt]
+                    out = grown
+                out[nt, 0] = face[0]
+                out[nt, 1] = face[t]
+                out[nt, 2] = face[t + 1]
+                nt += 1
+    return out[:nt].copy()

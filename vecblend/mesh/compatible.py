@@ -456,33 +456,19 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
     ang = np.arctan2(pts[dst, 1] - pts[src, 1], pts[dst, 0] - pts[src, 0])
     order = np.lexsort((ang, src))
     src, dst = src[order], dst[order]
-    m = len(src)
     first = np.searchsorted(src, np.arange(len(pts)))
     last = np.searchsorted(src, np.arange(len(pts)), side="right")
-    key = {(int(x), int(y)): h for h, (x, y) in enumerate(zip(src.tolist(), dst.tolist()))}
-    twin = np.array([key[(y, x)] for x, y in zip(src.tolist(), dst.tolist())], dtype=np.int64)
+    # each half-edge's twin: (u→v) -> (v→u), by their keys (sorted, as src is)
+    size = len(pts)
+    keys = src * size + dst
+    by_key = np.argsort(keys, kind="stable")
+    twin = by_key[np.searchsorted(keys[by_key], dst * size + src)]
     # next half-edge of (u→v): out of v, just before (v→u) in v's counterclockwise order
-    tv = twin
-    prev_pos = np.where(tv > first[dst], tv - 1, last[dst] - 1)
-    nxt = prev_pos
-    seen = [False] * m
-    tris: list[tuple[int, int, int]] = []
-    nxt_l, src_l, px, py = nxt.tolist(), src.tolist(), pts[:, 0].tolist(), pts[:, 1].tolist()
-    for h0 in range(m):
-        if seen[h0]:
-            continue
-        face = []
-        h = h0
-        while not seen[h]:
-            seen[h] = True
-            face.append(src_l[h])
-            h = nxt_l[h]
-        area = 0.0
-        for i_, j_ in zip(face, face[1:] + face[:1]):
-            area += px[i_] * py[j_] - py[i_] * px[j_]
-        if area > 0:
-            tris.extend((face[0], face[t], face[t + 1]) for t in range(1, len(face) - 1))
-    return (np.array(tris, dtype=np.int64).reshape(-1, 3), a_only[xa], s, b_only[xb], u)
+    nxt = np.where(twin > first[dst], twin - 1, last[dst] - 1).astype(np.int64)
+    from ._kernels import fan_faces
+
+    tris = fan_faces(nxt, src.astype(np.int64), np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1]))
+    return (tris, a_only[xa], s, b_only[xb], u)
 
 
 def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]],
