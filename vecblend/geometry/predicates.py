@@ -15,7 +15,6 @@ rational), so the sign is always the true sign for the coordinates given.
 
 from __future__ import annotations
 
-from fractions import Fraction
 
 import numpy as np
 from numpy.typing import NDArray
@@ -44,12 +43,20 @@ def orient(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64
     unsure = (np.abs(det) <= bound) & ~sure
     if unsure.any():
         for idx in zip(*np.nonzero(unsure)):
-            ax, ay = Fraction(float(a[idx][0])), Fraction(float(a[idx][1]))
-            bx, by = Fraction(float(b[idx][0])), Fraction(float(b[idx][1]))
-            cx, cy = Fraction(float(c[idx][0])), Fraction(float(c[idx][1]))
-            d = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
-            sign[idx] = (d > 0) - (d < 0)
+            sign[idx] = _exact_sign(float(a[idx][0]), float(a[idx][1]), float(b[idx][0]), float(b[idx][1]),
+                                    float(c[idx][0]), float(c[idx][1]))
     return sign
+
+
+def _exact_sign(ax: float, ay: float, bx: float, by: float, cx: float, cy: float) -> int:
+    """The sign of orient2d in integers: each double is an integer over a power of two, so
+    all six scaled by the largest denominator are integers exactly (Python's ints have no
+    bound), and so is the determinant. (Fractions give the same, several times slower.)"""
+    ratios = [v.as_integer_ratio() for v in (ax, ay, bx, by, cx, cy)]
+    den = max(d for _, d in ratios)
+    ix, iy, jx, jy, kx, ky = (n * (den // d) for n, d in ratios)
+    d = (ix - kx) * (jy - ky) - (iy - ky) * (jx - kx)
+    return (d > 0) - (d < 0)
 
 
 def segments_cross(p: NDArray[np.float64], q: NDArray[np.float64], r: NDArray[np.float64],
