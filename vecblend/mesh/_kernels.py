@@ -13,7 +13,7 @@ import numba
 import numpy as np
 
 __all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights", "flip_round",
-           "fan_faces"]
+           "fan_faces", "system_solve"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -215,14 +215,15 @@ def collapse_round(tris: np.ndarray, alive: np.ndarray, ax: np.ndarray, ay: np.n
 @numba.njit(cache=True, nogil=True)
 def relax_toward(x: np.ndarray, goal: np.ndarray, class_ptr: np.ndarray, class_verts: np.ndarray,
                  star_ptr: np.ndarray, star_a: np.ndarray, star_b: np.ndarray, rounds: int, keep: float,
-                 floor: float) -> int:  # pragma: no cover - numba
+                 floor: float, tris: np.ndarray) -> int:  # pragma: no cover - numba
     """Move the vertices of ``x`` (``(V, 2)``, in place) towards ``goal``: ``rounds``
     sweeps over the colour classes (class ``c`` is ``class_verts[class_ptr[c]:class_ptr[c +
     1]]``; no two vertices of a class share a triangle), each vertex stepping along its way
     as far as every triangle around it (the ones ``v, star_a[e], star_b[e]`` for ``e`` in
     ``star_ptr[v]:star_ptr[v + 1]``, counterclockwise) keeps ``keep`` of its area and at
     least ``floor``. A sweep in which nothing moves ends the work (the next would be the
-    same). Returns the number of sweeps made."""
+    same). Returns the number of sweeps made, or -1 when a triangle of ``tris`` is not
+    surely counterclockwise by the floating-point filter (the caller decides exactly)."""
     done = 0
     for _ in range(rounds):
         moved = False
@@ -262,6 +263,13 @@ def relax_toward(x: np.ndarray, goal: np.ndarray, class_ptr: np.ndarray, class_v
         done += 1
         if not moved:
             break
+    bound = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53  # Shewchuk's ccwerrboundA
+    for t in range(tris.shape[0]):
+        a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
+        left = (x[a, 0] - x[c, 0]) * (x[b, 1] - x[c, 1])
+        right = (x[a, 1] - x[c, 1]) * (x[b, 0] - x[c, 0])
+        if not left - right > bound * (abs(left) + abs(right)):
+            return -1
     return done
 
 
@@ -533,3 +541,35 @@ def fan_faces(nxt: np.ndarray, src: np.ndarray, px: np.ndarray, py: np.ndarray) 
                 out[nt, 2] = face[t + 1]
                 nt += 1
     return out[:nt].copy()
+
+
+@numba.njit(cache=True, nogil=True)
+def system_solve(lam: np.ndarray, known: np.ndarray, e_in: np.ndarray, slot: np.ndarray, e_out: np.ndarray,
+                 rank_out: np.ndarray, j_out: np.ndarray, diag: np.ndarray, a_ptr: np.ndarray, a_col: np.ndarray,
+                 l_ptr: np.ndarray, l_col: np.ndarray, u_ptr: np.ndarray, u_col: np.ndarray, verts: np.ndarray,
+                 out: np.ndarray) -> int:  # pragma: no cover - numba
+    """"Each free vertex is its weights' combination of its neighbours", filled in and
+    solved (:func:`lu_solve`) in one call: the weight ``lam[e_in[k]]`` of a free neighbour
+    goes to matrix entry ``slot[k]`` (less), the diagonal entries ``diag`` are one, and
+    a fixed neighbour's weight times its position ``known[j_out[k]]`` goes to the right
+    side's row ``rank_out[k]``; unknown ``k`` (in elimination order) is vertex
+    ``verts[k]`` of ``out`` (the others keep their value). Returns :func:`lu_solve`'s."""
+    nf = a_ptr.shape[0] - 1
+    vals = np.zeros(a_col.shape[0])
+    for k in range(e_in.shape[0]):
+        vals[slot[k]] -= lam[e_in[k]]
+    for k in range(nf):
+        vals[diag[k]] += 1.0
+    rhs = np.zeros((nf, 2))
+    for k in range(e_out.shape[0]):
+        w = lam[e_out[k]]
+        rhs[rank_out[k], 0] += w * known[j_out[k], 0]
+        rhs[rank_out[k], 1] += w * known[j_out[k], 1]
+    x = np.empty((nf, 2))
+    status = lu_solve(a_ptr, a_col, vals, l_ptr, l_col, u_ptr, u_col, rhs, x)
+    if status != 0:
+        return status
+    for k in range(nf):
+        out[verts[k], 0] = x[k, 0]
+        out[verts[k], 1] = x[k, 1]
+    return 0

@@ -179,9 +179,9 @@ class Embedding:
         # no triangle gets flatter than this, whatever it was (floats cannot tell slivers' turning)
         floor = 1e-9 * float(np.ptp(self.mesh.a[self.mesh.frame], axis=0).prod())
         class_ptr, class_verts, star_ptr, star_a, star_b = self._classes
-        relax_toward(x, np.ascontiguousarray(goal, dtype=np.float64), class_ptr, class_verts, star_ptr, star_a,
-                     star_b, int(rounds), float(config.EMBED_KEEP), floor)
-        if np.any(orient(x[tri[:, 0]], x[tri[:, 1]], x[tri[:, 2]]) <= 0):
+        done = relax_toward(x, np.ascontiguousarray(goal, dtype=np.float64), class_ptr, class_verts, star_ptr,
+                            star_a, star_b, int(rounds), float(config.EMBED_KEEP), floor, tri)
+        if done < 0 and np.any(orient(x[tri[:, 0]], x[tri[:, 1]], x[tri[:, 2]]) <= 0):
             return pos
         return x
 
@@ -251,26 +251,24 @@ class _System:
         u_keys = np.sort(np.concatenate([self.l_col * nf + l_row, np.arange(nf) * (nf + 1)]))
         self.u_ptr = np.searchsorted(u_keys, np.arange(nf + 1) * nf).astype(np.int64)
         self.u_col = (u_keys % nf).astype(np.int64)
+        # what a frame fills in: entries of lam by the matrix entry or right-side row they go to
+        self.e_in = self.rows[self.inner].astype(np.int64)
+        self.e_out = self.rows[self.outer].astype(np.int64)
+        self.rank_out = rank[self.r_out].astype(np.int64)
+        self.j_out = self.j_out.astype(np.int64)
+        self.slot = self.slot.astype(np.int64)
+        self.diag = self.diag.astype(np.int64)
+        self.by_rank = self.verts[self.order].astype(np.int64)
 
     def solve(self, lam: NDArray[np.float64], known: NDArray[np.float64]) -> NDArray[np.float64]:
-        from ._kernels import lu_solve
+        from ._kernels import system_solve
 
-        nf = self.nf
-        out = known.copy()
-        if not nf:
+        out = np.array(known, dtype=np.float64, order="C")
+        if not self.nf:
             return out
-        w = lam[self.rows]
-        wo = w[self.outer]
-        rhs = np.empty((nf, 2))
-        for d in (0, 1):
-            rhs[:, d] = np.bincount(self.r_out, weights=wo * known[self.j_out, d], minlength=nf)
-        vals = np.bincount(self.slot, weights=-w[self.inner], minlength=len(self.a_col)).astype(np.float64)
-        vals[self.diag] += 1.0
-        x = np.empty((nf, 2))
-        if lu_solve(self.a_ptr, self.a_col, vals, self.l_ptr, self.l_col, self.u_ptr, self.u_col,
-                    rhs[self.order], x) != 0:
+        if system_solve(lam, out, self.e_in, self.slot, self.e_out, self.rank_out, self.j_out, self.diag, self.a_ptr,
+                        self.a_col, self.l_ptr, self.l_col, self.u_ptr, self.u_col, self.by_rank, out) != 0:
             raise MeshError("the embedding's weights are not a convex combination (a pivot that is not positive)")
-        out[self.verts[self.order]] = x
         return out
 
 
