@@ -63,9 +63,11 @@ def main() -> None:
                      f"{med(frame_l):.3f}", f"{med(verts):.0f}", f"{max(verts)}"])
     compatible.overlay = overlay
     with tempfile.TemporaryDirectory() as cache:
-        code = ("import time, numpy as np; t0 = time.perf_counter(); from vecblend.mesh._kernels import ear_clip; "
-                "o = np.empty((2, 3), dtype=np.int64); ear_clip(np.array([0., 1, 1, 0]), np.array([0., 0, 1, 1]), o); "
-                "print(time.perf_counter() - t0)")
+        samples = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "svg_samples")
+        code = ("import time; t0 = time.perf_counter(); import vecblend; "
+                f"a = vecblend.read_svg({os.path.join(samples, 'heart.svg')!r}); "
+                f"b = vecblend.read_svg({os.path.join(samples, 'star.svg')!r}); "
+                "vecblend.morph(a, b, path='embedded').at(0.37); print(time.perf_counter() - t0)")
         env = dict(os.environ, NUMBA_CACHE_DIR=cache)
         cold = float(subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                                     check=True).stdout)
@@ -78,8 +80,9 @@ def main() -> None:
         "guarded steps towards the reference; linear: the fused lerp), and the meshes' vertices after simplification.",
         f"The overlay's Steiner vertices before simplification: median {statistics.median(steiner):.0f}, "
         f"largest {max(steiner)} (over {len(steiner)} faces).",
-        f"Mesh kernels (ear clipping, collapses), a fresh process: {cold:.2f} s with an empty numba cache "
-        f"(compiling), {warm:.2f} s with it filled (numba's import included).",
+        f"A first embedded frame (heart -> star, `path='embedded'`) in a fresh process: {cold:.2f} s with an empty "
+        f"numba cache (compiling every kernel it uses, the correspondence's too), {warm:.2f} s with it filled "
+        "(imports included).",
         "Targets (issue 13): mesh ≤ 50 ms median per icon pair, a guaranteed frame ≤ 3 ms.",
     ]
     write_table("never_knot", "The guaranteed path's cost on simple-icons pairs",

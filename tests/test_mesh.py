@@ -226,6 +226,18 @@ def test_embedded_frames_never_knot(r, seed, hole) -> None:
         assert crossings(rings) == 0, f"a knot at t={t}"
 
 
+def _star_embedding(r, seed):
+    """A star and a squashed star of other radii, meshed and embedded (None: no mesh)."""
+    rng = np.random.default_rng(seed)
+    a = star(r)
+    b = star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)]
+    try:
+        mesh = simplify(compatible_mesh([a], [b]))
+    except MeshError:
+        return None, None, None
+    return rng, mesh, Embedding(mesh)
+
+
 @settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(radii, st.integers(0, 2**31))
 def test_steps_towards_the_reference_match_the_oracle_and_keep_the_mesh_valid(r, seed) -> None:
@@ -235,14 +247,9 @@ def test_steps_towards_the_reference_match_the_oracle_and_keep_the_mesh_valid(r,
 
     from .naive import relax_toward_naive
 
-    rng = np.random.default_rng(seed)
-    a = star(r)
-    b = star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)]
-    try:
-        mesh = simplify(compatible_mesh([a], [b]))
-    except MeshError:
+    rng, mesh, emb = _star_embedding(r, seed)
+    if mesh is None:
         return
-    emb = Embedding(mesh)
     t = float(rng.uniform(0.2, 0.8))
     start = emb.solve(emb.interpolated(t))
     goal = (1 - t) * mesh.a + t * mesh.b  # the straight-line frame, tangled or not
@@ -257,17 +264,6 @@ def test_steps_towards_the_reference_match_the_oracle_and_keep_the_mesh_valid(r,
     slow = relax_toward_naive(start, goal, tri, classes, 3, vecblend.config.EMBED_KEEP, floor)
     scale = float(np.ptp(mesh.a, axis=0).max())
     np.testing.assert_allclose(fast, slow, atol=1e-6 * scale)
-
-
-def _star_embedding(r, seed):
-    rng = np.random.default_rng(seed)
-    a = star(r)
-    b = star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)]
-    try:
-        mesh = simplify(compatible_mesh([a], [b]))
-    except MeshError:
-        return None, None, None
-    return rng, mesh, Embedding(mesh)
 
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])

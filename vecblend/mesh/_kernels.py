@@ -320,8 +320,14 @@ def elimination_rows(ptr: np.ndarray, col: np.ndarray) -> tuple[np.ndarray, np.n
                     j = parent[j]
             if sweep == 0:
                 count[i + 1] = m
-            else:
-                out[k0:k0 + m] = np.sort(out[k0:k0 + m])
+            else:  # rows are short: an insertion sort
+                for p in range(k0 + 1, k0 + m):
+                    v = out[p]
+                    q = p - 1
+                    while q >= k0 and out[q] > v:
+                        out[q + 1] = out[q]
+                        q -= 1
+                    out[q + 1] = v
     return count, out
 
 
@@ -430,32 +436,19 @@ def _ccw_xy(x: np.ndarray, y: np.ndarray, a: int, b: int, c: int, eps: float) ->
 
 @numba.njit(cache=True, nogil=True)
 def flip_round(tris: np.ndarray, ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray,
-               fixed: np.ndarray, eps: float) -> int:  # pragma: no cover - numba
-    """One round of edge flips on a compatible triangulation (``tris``, in place): the
-    edges in the order they first appear in ``tris``, each interior edge not in ``fixed``
-    (sorted keys ``min·V + max``) whose two triangles no flip of this round has touched is
-    flipped when both new triangles are counterclockwise (beyond ``eps``) on both sides
-    and the pair's worst quality ``4√3·area / Σ edge²`` over both sides rises by more
-    than 5%. Returns the number of flips."""
+               fixed: np.ndarray, eps: float, keys: np.ndarray, order: np.ndarray, starts: np.ndarray,
+               visit: np.ndarray) -> int:  # pragma: no cover - numba
+    """One round of edge flips on a compatible triangulation (``tris``, in place). The
+    edges, as the caller sorted them: ``keys`` (``min·V + max`` per triangle corner ``3k +
+    i``, the edge from corner ``i``), ``order`` (the corners by key, stably), ``starts``
+    (where each key's run begins in ``order``, one past the end last) and ``visit`` (the
+    runs in the order their edges first appear). Each interior edge not in ``fixed``
+    (sorted keys) whose two triangles no flip of this round has touched is flipped when both
+    new triangles are counterclockwise (beyond ``eps``) on both sides and the pair's worst
+    quality ``4√3·area / Σ edge²`` over both sides rises by more than 5%. Returns the
+    number of flips."""
     nt = tris.shape[0]
     nv = max(ax.shape[0], 1)
-    keys = np.empty(3 * nt, np.int64)
-    for k in range(nt):
-        for i in range(3):
-            u, v = tris[k, i], tris[k, (i + 1) % 3]
-            keys[3 * k + i] = min(u, v) * nv + max(u, v)
-    order = np.argsort(keys, kind="mergesort")
-    # groups of equal keys, visited in the order of their first appearance
-    starts = np.empty(3 * nt + 1, np.int64)
-    firsts = np.empty(3 * nt, np.int64)
-    ng = 0
-    for s in range(3 * nt):
-        if s == 0 or keys[order[s]] != keys[order[s - 1]]:
-            starts[ng] = s
-            firsts[ng] = order[s]
-            ng += 1
-    starts[ng] = 3 * nt
-    visit = np.argsort(firsts[:ng], kind="mergesort")
     touched = np.zeros(nt, np.bool_)
     done = 0
     for g in visit:
@@ -463,8 +456,14 @@ def flip_round(tris: np.ndarray, ax: np.ndarray, ay: np.ndarray, bx: np.ndarray,
         if e - s != 2:
             continue
         key = keys[order[s]]
-        f = np.searchsorted(fixed, key)
-        if f < fixed.shape[0] and fixed[f] == key:
+        lo, hi = 0, fixed.shape[0]  # is the edge fixed? (a binary search of the sorted keys)
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if fixed[mid] < key:
+                lo = mid + 1
+            else:
+                hi = mid
+        if lo < fixed.shape[0] and fixed[lo] == key:
             continue
         k1, k2 = order[s] // 3, order[s + 1] // 3
         if touched[k1] or touched[k2]:
@@ -511,36 +510,38 @@ def fan_faces(nxt: np.ndarray, src: np.ndarray, px: np.ndarray, py: np.ndarray) 
     whose shoelace area (``px``, ``py``) is not positive is the outer face, left out.
     Returns ``(T, 3)`` vertex indices."""
     m = nxt.shape[0]
-    seen = np.zeros(m, np.bool_)
     face = np.empty(m, np.int64)
-    out = np.empty((max(m, 1), 3), np.int64)
-    nt = 0
-    for h0 in range(m):
-        if seen[h0]:
-            continue
-        n = 0
-        h = h0
-        while not seen[h]:
-            seen[h] = True
-            face[n] = src[h]
-            n += 1
-            h = nxt[h]
-        area = 0.0
-        for k in range(n):
-            i = face[k]
-            j = face[(k + 1) % n]
-            area += px[i] * py[j] - py[i] * px[j]
-        if area > 0:
-            for t in range(1, n - 1):
-                if nt == out.shape[0]:
-                    grown = np.empty((2 * out.shape[0], 3), np.int64)
-                    grown[:nt] = out[:nt]
-                    out = grown
-                out[nt, 0] = face[0]
-                out[nt, 1] = face[t]
-                out[nt, 2] = face[t + 1]
-                nt += 1
-    return out[:nt].copy()
+    count = 0
+    out = np.empty((0, 3), np.int64)
+    for sweep in range(2):  # count, then fill
+        if sweep == 1:
+            out = np.empty((count, 3), np.int64)
+        seen = np.zeros(m, np.bool_)
+        nt = 0
+        for h0 in range(m):
+            if seen[h0]:
+                continue
+            n = 0
+            h = h0
+            while not seen[h]:
+                seen[h] = True
+                face[n] = src[h]
+                n += 1
+                h = nxt[h]
+            area = 0.0
+            for k in range(n):
+                i = face[k]
+                j = face[(k + 1) % n]
+                area += px[i] * py[j] - py[i] * px[j]
+            if area > 0:
+                for t in range(1, n - 1):
+                    if sweep == 1:
+                        out[nt, 0] = face[0]
+                        out[nt, 1] = face[t]
+                        out[nt, 2] = face[t + 1]
+                    nt += 1
+        count = nt
+    return out
 
 
 @numba.njit(cache=True, nogil=True)

@@ -101,6 +101,12 @@ def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
     eps = 1e-12 * scale * scale
     ax, ay, bx, by = (np.ascontiguousarray(c) for c in (a[:, 0], a[:, 1], b[:, 0], b[:, 1]))
     for _ in range(rounds):
-        if flip_round(tris, ax, ay, bx, by, fixed, eps) == 0:
+        lo, hi = np.minimum(tris, np.roll(tris, -1, axis=1)), np.maximum(tris, np.roll(tris, -1, axis=1))
+        keys = (lo * nv + hi).ravel()  # corner 3k + i: the edge from corner i of triangle k
+        order = np.argsort(keys, kind="stable")
+        head = np.concatenate([[True], keys[order][1:] != keys[order][:-1]])
+        starts = np.append(np.nonzero(head)[0], len(keys)).astype(np.int64)
+        visit = np.argsort(order[starts[:-1]], kind="stable").astype(np.int64)
+        if flip_round(tris, ax, ay, bx, by, fixed, eps, keys, order.astype(np.int64), starts, visit) == 0:
             break
     return CompatibleMesh(a, b, tris, mesh.contour_vertices, mesh.frame, mesh.inside, mesh.offsets)
