@@ -162,3 +162,40 @@ def test_pins_are_checked() -> None:
         vecblend.morph(heart, star, pins=[{"a": [500, 500], "b": [120, 18]}])
     with pytest.raises(TypeError):
         vecblend.morph(heart, star, _pins=[])
+
+
+def test_shape_pairing_costs_match_the_pair_by_pair_definition() -> None:
+    """The shape pairing's cost matrix, all pairs at once, against the definition pair by
+    pair (centroids apart + size term + colour term; refused when one is filled and the
+    other not, unless both are stroked): the same pairs on a mixed drawing."""
+    import random
+
+    from vecblend import config, parse_svg
+    from vecblend.correspondence.pairing import BIG, assign, pair_shapes, shape_info
+
+    rng = random.Random(5)
+    ns = 'xmlns="http://www.w3.org/2000/svg"'
+
+    def drawing(k):
+        parts = []
+        for _ in range(k):
+            x, y, r = rng.uniform(10, 190), rng.uniform(10, 190), rng.uniform(3, 20)
+            fill = rng.choice(["#d33", "#3d3", "#33d", "none"])
+            stroke = rng.choice(["none", "#000"]) if fill != "none" else "#000"
+            parts.append(f'<circle cx="{x:.2f}" cy="{y:.2f}" r="{r:.2f}" fill="{fill}" stroke="{stroke}"/>')
+        return parse_svg(f'<svg {ns} width="200" height="200">{"".join(parts)}</svg>')
+
+    a, b = drawing(9), drawing(7)
+    ia, ib = [shape_info(a, s) for s in a.shapes], [shape_info(b, s) for s in b.shapes]
+    cost = np.zeros((len(ia), len(ib)))
+    for i, x in enumerate(ia):
+        for j, y in enumerate(ib):
+            pa, pb = a.shapes[i].paint, b.shapes[j].paint
+            if (pa.fill is not None) != (pb.fill is not None) and not (pa.stroke is not None and pb.stroke is not None):
+                cost[i, j] = BIG
+                continue
+            c = float(np.hypot(*(x.centroid - y.centroid))) + config.PAIR_SIZE_WEIGHT * abs(np.log(x.area / y.area))
+            if x.colour is not None and y.colour is not None:
+                c += config.PAIR_COLOUR_WEIGHT * float(np.linalg.norm(x.colour - y.colour))
+            cost[i, j] = c
+    assert pair_shapes(list(a.shapes), list(b.shapes), ia, ib) == assign(cost, config.PAIR_UNMATCHED)

@@ -103,19 +103,30 @@ def pair_shapes(
 ) -> list[tuple[int, int]]:
     """Pairs of shape indices (A, B)."""
     m, n = len(infos_a), len(infos_b)
-    cost = np.zeros((m, n))
-    for i, ia in enumerate(infos_a):
-        for j, ib in enumerate(infos_b):
-            sa, sb = shapes_a[i], shapes_b[j]
-            filled_a, filled_b = sa.paint.fill is not None, sb.paint.fill is not None
-            if filled_a != filled_b and not (sa.paint.stroke is not None and sb.paint.stroke is not None):
-                cost[i, j] = BIG
-                continue
-            c = float(np.hypot(*(ia.centroid - ib.centroid)))
-            c += config.PAIR_SIZE_WEIGHT * abs(np.log(ia.area / ib.area))
-            if ia.colour is not None and ib.colour is not None:
-                c += config.PAIR_COLOUR_WEIGHT * float(np.linalg.norm(ia.colour - ib.colour))
-            cost[i, j] = c
+    if not m or not n:
+        return []
+    # every pair at once: centroids apart, sizes apart (log of the area ratio), colours apart
+    ca = np.array([ia.centroid for ia in infos_a], dtype=np.float64).reshape(m, 2)
+    cb = np.array([ib.centroid for ib in infos_b], dtype=np.float64).reshape(n, 2)
+    aa = np.array([ia.area for ia in infos_a], dtype=np.float64)
+    ab = np.array([ib.area for ib in infos_b], dtype=np.float64)
+    cost = np.hypot(ca[:, None, 0] - cb[None, :, 0], ca[:, None, 1] - cb[None, :, 1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cost = cost + config.PAIR_SIZE_WEIGHT * np.abs(np.log(aa[:, None] / ab[None, :]))
+    has_a = [i for i, ia in enumerate(infos_a) if ia.colour is not None]
+    has_b = [j for j, ib in enumerate(infos_b) if ib.colour is not None]
+    if has_a and has_b:
+        qa = np.array([infos_a[i].colour for i in has_a], dtype=np.float64)
+        qb = np.array([infos_b[j].colour for j in has_b], dtype=np.float64)
+        d = qa[:, None, :] - qb[None, :, :]
+        cost[np.ix_(has_a, has_b)] += config.PAIR_COLOUR_WEIGHT * np.sqrt((d * d).sum(axis=2))
+    # a filled shape pairs with an unfilled one only when both are stroked
+    fill_a = np.array([s.paint.fill is not None for s in shapes_a])
+    fill_b = np.array([s.paint.fill is not None for s in shapes_b])
+    stroke_a = np.array([s.paint.stroke is not None for s in shapes_a])
+    stroke_b = np.array([s.paint.stroke is not None for s in shapes_b])
+    refuse = (fill_a[:, None] != fill_b[None, :]) & ~(stroke_a[:, None] & stroke_b[None, :])
+    cost[refuse] = BIG
     if m == 1 and n == 1 and cost[0, 0] < BIG:
         return [(0, 0)]
     return assign(cost, config.PAIR_UNMATCHED)
