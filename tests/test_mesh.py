@@ -694,3 +694,16 @@ def test_the_report_counts_the_contours_own_segments() -> None:
     count = [[c["segments"] for c in s["contours"]] for s in plain["shapes"]]
     assert [[c["segments"] for c in s["contours"]] for s in meshed["shapes"]] == count
     assert meshed["shapes"][0]["path"] == "embedded"
+
+
+def test_a_solve_the_kernel_refuses_falls_back_to_superlu(monkeypatch) -> None:
+    """Were rounding ever to make a pivot non-positive, the kernel says so and the same
+    system is solved by SuperLU with pivoting: the same positions."""
+    import vecblend.mesh._kernels as kernels
+
+    th = np.linspace(0, 2 * np.pi, 12, endpoint=False)
+    a = np.c_[np.cos(th), np.sin(th)] * 5
+    emb = Embedding(simplify(compatible_mesh([a], [a * [1.0, 0.5] + [1.0, 0.0]])))
+    want = emb.solve(emb.interpolated(0.4))
+    monkeypatch.setattr(kernels, "system_solve", lambda *args: -1)
+    np.testing.assert_allclose(emb.solve(emb.interpolated(0.4)), want, atol=1e-12)

@@ -40,7 +40,7 @@ from numpy.typing import NDArray
 
 from .. import config
 from ..geometry.predicates import orient
-from .compatible import CompatibleMesh, MeshError
+from .compatible import CompatibleMesh
 from .rigid import Rigid
 
 __all__ = ["Embedding", "mean_value_weights", "colour_classes"]
@@ -268,7 +268,17 @@ class _System:
             return out
         if system_solve(lam, out, self.e_in, self.slot, self.e_out, self.rank_out, self.j_out, self.diag, self.a_ptr,
                         self.a_col, self.l_ptr, self.l_col, self.u_ptr, self.u_col, self.by_rank, out) != 0:
-            raise MeshError("the embedding's weights are not a convex combination (a pivot that is not positive)")
+            # a pivot that is not positive: weights that rounding made not quite dominant;
+            # SuperLU with partial pivoting solves the same system
+            nf = self.nf
+            rows = np.repeat(np.arange(nf), np.diff(self.a_ptr))
+            vals = np.bincount(self.slot, weights=-lam[self.e_in], minlength=len(self.a_col)).astype(np.float64)
+            vals[self.diag] += 1.0
+            rhs = np.zeros((nf, 2))
+            for d in (0, 1):
+                rhs[:, d] = np.bincount(self.rank_out, weights=lam[self.e_out] * known[self.j_out, d], minlength=nf)
+            a = sp.csc_matrix((vals, (rows, self.a_col)), shape=(nf, nf))
+            out[self.by_rank] = spla.splu(a).solve(rhs)
         return out
 
 
