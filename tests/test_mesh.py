@@ -504,6 +504,26 @@ def test_an_island_in_a_closing_hole_shrinks_with_it_instead_of_crossing_it() ->
         assert knots(m.at(float(t)), per_segment=16) == [], t
 
 
+def test_unpaired_contours_leave_the_later_shapes_meshes_in_their_own_rows() -> None:
+    """The island of the test above, with a second, meshed shape after it: once the island
+    is made a contour that shrinks and one that grows, the contours after it are numbered
+    anew, and the second shape's mesh must move the second shape's rows. Every shape stays
+    near the box of its two ends at every t (the first shape's copies in the mesh's frame
+    a little outside), and neither reaches the other's side of the canvas."""
+    a = vecblend.parse_svg(f'<svg {NS} width="300" height="100"><path d="M10 10H90V90H10Z M30 30V70H70V30Z '
+                           f'M40 40H60V60H40Z"/><path fill="red" d="M200 20H260V80H200Z"/></svg>')
+    b = vecblend.parse_svg(f'<svg {NS} width="300" height="100"><path d="M5 20H45V60H5Z M55 20H95V60H55Z"/>'
+                           f'<path fill="red" d="M210 30L280 50L210 70L240 50Z"/></svg>')
+    m = vecblend.morph(a, b, path="embedded")
+    assert [p.path for p in m.paths] == ["embedded", "embedded"]
+    assert "grows" in [c.kind for c in m.report().shapes[0].contours]
+    boxes = [(min(sa.bounds()[0], sb.bounds()[0]), max(sa.bounds()[2], sb.bounds()[2])) for sa, sb in zip(a.shapes, b.shapes)]
+    for t in (1e-9, 0.25, 0.5, 0.75, 1 - 1e-9):
+        for s, (lo, hi) in zip(m.at(t).shapes, boxes):
+            x = np.vstack([c.segments.reshape(-1, 2) for c in s.contours])[:, 0]
+            assert lo - 10 <= x.min() and x.max() <= hi + 10, (t, lo, hi, x.min(), x.max())
+
+
 def test_untie_collapses_small_loops_only() -> None:
     ring = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.05, 10.0], [0.05, -0.05]])
     out = untie(ring, 0.1)

@@ -201,6 +201,7 @@ class Morph:
                 chosen, meshed_shapes, unpair = choose_paths(plan, plan.segments_a, self._segments_b, path, memo)
                 if unpair:  # contours nested differently on the two sides: each shrinks and grows
                     plan = self.plan = self._reported = unpaired(plan, unpair)
+                    shapes = plan.shapes  # the same shapes, their contours numbered anew
                     self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
                     chosen, meshed_shapes, _ = choose_paths(plan, plan.segments_a, self._segments_b, path, memo)
                 self.paths = tuple(chosen)
