@@ -458,7 +458,7 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
     src, dst = src[order], dst[order]
     first = np.searchsorted(src, np.arange(len(pts)))
     last = np.searchsorted(src, np.arange(len(pts)), side="right")
-    # each half-edge's twin: (u→v) -> (v→u), by their keys (sorted, as src is)
+    # each half-edge's twin: (u→v) -> (v→u), found by its key among the sorted keys
     size = len(pts)
     keys = src * size + dst
     by_key = np.argsort(keys, kind="stable")
