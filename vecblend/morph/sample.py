@@ -187,7 +187,6 @@ class Morph:
         self._transforms = (np.array([s.transform_a for s in shapes], dtype=np.float64).reshape(-1, 6),
                             np.array([s.transform_b for s in shapes], dtype=np.float64).reshape(-1, 6))
         self._still = [s.transform_a == s.transform_b for s in shapes]
-        off = plan.contour_offsets
         self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
         self._meshes: list[MeshPath] = []
         self._meshed_shapes: set[int] = set()
@@ -218,20 +217,16 @@ class Morph:
                         first = int(off[shapes[ms.shape].start])
                         self._meshes.append(MeshPath(first + ms.vertices, ms.offsets, ms.mover))
                         self._meshed_shapes.add(ms.shape)
-            shapes, contours, off = plan.shapes, plan.contours, plan.contour_offsets
-            shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool)
-            meshed = np.zeros(len(contours), dtype=bool)
-            for k in self._meshed_shapes:  # a meshed shape moves as one: no early contours
-                meshed[shapes[k].start:shapes[k].stop] = True
-            shrinks &= ~meshed
-            early = plan.early & ~meshed
-            self._groups = {"linear": np.arange(len(contours), dtype=np.int64)}
+            self._groups = {"linear": np.arange(len(plan.contours), dtype=np.int64)}
         else:
             self.paths = tuple(ShapePath(k, path, "asked for") for k in range(len(shapes)))
-            contours = plan.contours
-            shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool)
-            early = plan.early
-            self._groups = {path: np.arange(len(contours), dtype=np.int64)}
+            self._groups = {path: np.arange(len(plan.contours), dtype=np.int64)}
+        contours, off = plan.contours, plan.contour_offsets
+        meshed = np.zeros(len(contours), dtype=bool)
+        for k in self._meshed_shapes:  # a meshed shape moves as one: no early contours
+            meshed[shapes[k].start:shapes[k].stop] = True
+        shrinks = np.array([c.kind == "shrinks" for c in contours], dtype=bool) & ~meshed
+        early = plan.early & ~meshed
         self._shrink_early = early & shrinks
         self._grow_early = early & ~shrinks  # an early contour that does not shrink grows
         self._starts = off[:-1]
