@@ -59,6 +59,21 @@ def client():
             yield c
 
 
+def _start_environment() -> dict[str, str]:
+    """The environment this process was started with (what glibc's malloc read), not
+    ``os.environ`` as changed since."""
+    raw = Path("/proc/self/environ").read_bytes()
+    return dict(item.split("=", 1) for item in raw.decode(errors="replace").split("\0") if "=" in item)
+
+
+@pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="needs /proc (Linux)")
+def test_local_workers_start_with_the_malloc_settings(client) -> None:
+    from vecblend.batch.run import WORKER_ENV
+
+    for env in client.run(_start_environment).values():
+        assert {k: env.get(k) for k in WORKER_ENV} == WORKER_ENV
+
+
 def test_a_batch_on_a_local_cluster(tmp_path, client) -> None:
     p = _jobs(tmp_path, [{"a": "heart.svg", "b": "star.svg", "out": "hs.gif", "frames": 4, "size": 48},
                          {"a": "ring.svg", "b": "heart.svg", "out": "sub/rh.webp", "frames": 3, "size": "40x30"},

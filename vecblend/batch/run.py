@@ -50,20 +50,26 @@ def _run_job(job: Job, outdir: str) -> Record:
 
 #: glibc settings for local workers. Dask starts workers with MALLOC_TRIM_THRESHOLD_=65536
 #: (memory back to the system early), which also pins the mmap threshold at 128 KiB: every
-#: frame buffer is then a fresh mapping, page-faulted in and unmapped. In a plain spawned
-#: process with that setting the batch's jobs ran 26-35% slower; keeping up to 256 MiB and
-#: mapping only blocks from 32 MiB gave plain-process speed back there. (Inside a Dask
-#: worker the same jobs still run ~20% slower than in a plain process: not found yet.)
+#: frame buffer is then a fresh mapping, page-faulted in and unmapped (a 256 KiB array took
+#: 16 times as long to allocate and fill in a worker as in a plain process, and a batch's
+#: jobs ran ~25% slower). glibc reads these once, when the process starts, so they are
+#: given to Dask's ``distributed.nanny.pre-spawn-environ`` (set before a worker is spawned);
+#: a Nanny's ``env=`` is applied inside the worker, too late for malloc. Keeping up to
+#: 256 MiB and mapping only blocks from 32 MiB gives the plain process's speed back.
 WORKER_ENV = {"MALLOC_TRIM_THRESHOLD_": str(1 << 28), "MALLOC_MMAP_THRESHOLD_": str(1 << 25)}
 
 
 def local_cluster(workers: int | None = None) -> Any:
     """A ``distributed.LocalCluster`` for batch work: ``workers`` processes (default: one a
-    core) of one thread each, with :data:`WORKER_ENV`, no dashboard port taken."""
+    core) of one thread each, spawned with :data:`WORKER_ENV` (a variable already set in
+    this process's environment wins), no dashboard port taken."""
+    import dask
     from distributed import LocalCluster
 
-    return LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                        dashboard_address=":0", env=dict(WORKER_ENV))
+    spawn_env = {**dask.config.get("distributed.nanny.pre-spawn-environ", {}), **WORKER_ENV}
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": spawn_env}):
+        return LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                            dashboard_address=":0")
 
 
 def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any]:
