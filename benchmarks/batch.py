@@ -30,6 +30,37 @@ def jobs_file(folder: Path, n: int) -> Path:
     return path
 
 
+def job_costs(jobs: list, sample: int = 50) -> tuple[float, float, float]:
+    """Mean milliseconds a job spends on its plan (reading both files and ``morph``), on its
+    24 frames (``Morph.at`` and ``render_array`` at 256 px) and on the rest (compressing and
+    writing the GIF), over the first ``sample`` jobs: the plan and the frames timed alone,
+    the rest as the whole job less both."""
+    import os
+
+    from vecblend import render_array
+    from vecblend.api import morph_of_files
+    from vecblend.batch.run import run_job
+
+    plan = frames = whole = 0.0
+    n = 0
+    with tempfile.TemporaryDirectory() as d:
+        for j in jobs[:sample]:
+            t0 = time.perf_counter()
+            m = morph_of_files(j.a, j.b)
+            t1 = time.perf_counter()
+            for k in range(24):
+                render_array(m.at(k / 23), width=256)
+            t2 = time.perf_counter()
+            r = run_job(j, os.path.join(d, "out"))
+            if r.status == "ok":
+                plan += t1 - t0
+                frames += t2 - t1
+                whole += r.seconds
+                n += 1
+    n = max(n, 1)
+    return 1e3 * plan / n, 1e3 * frames / n, 1e3 * max(whole - plan - frames, 0.0) / n
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--pairs", type=int, default=200)
@@ -60,11 +91,15 @@ def main() -> None:
             rows.append([f"vecblend.batch.run, {workers} worker(s)", f"{times[workers]:.1f}",
                          f"{t_plain / times[workers]:.2f}x", ok])
         per_job = [r.seconds for r in plain if r.status == "ok"]
+        plan_ms, frames_ms, rest_ms = job_costs(jobs)
     write_table("batch", f"Batch of {len(jobs)} icon pairs x 24 frames at 256 px (GIF)",
                 ["run", "seconds", "speed-up over the plain loop", "jobs ok"], rows,
                 [f"A job takes {sum(per_job) / max(1, len(per_job)) * 1e3:.0f} ms on average in the plain loop "
-                 "(read, plan, 24 frames rendered and compressed, written); what travels to a worker is the job's "
-                 "line (paths and options), and back its record: a few hundred bytes each way.",
+                 f"(read, plan, 24 frames rendered and compressed, written): on the first 50 jobs, the plan "
+                 f"{plan_ms:.0f} ms, the frames {frames_ms:.0f} ms, compressing and writing {rest_ms:.0f} ms. What "
+                 "travels to a worker is the job's line (paths and options), and back its record: a few hundred "
+                 "bytes each way; no job waits on another, so throughput grows with workers until the shared "
+                 "storage or the scheduler (under a millisecond of its time a task) is the limit.",
                  "Targets (issue 15): 2 workers >= 1.7x the plain loop; 1 worker within 15% of it.", steal.note()])
 
 

@@ -67,11 +67,12 @@ def _start_environment() -> dict[str, str]:
 
 
 @pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="needs /proc (Linux)")
-def test_local_workers_start_with_the_malloc_settings(client) -> None:
+def test_local_workers_start_with_the_malloc_settings_and_no_profiler(client) -> None:
     from vecblend.batch.run import WORKER_ENV
 
     for env in client.run(_start_environment).values():
         assert {k: env.get(k) for k in WORKER_ENV} == WORKER_ENV
+    assert set(client.run(lambda: __import__("dask").config.get("distributed.worker.profile.enabled")).values()) == {False}
 
 
 def test_a_batch_on_a_local_cluster(tmp_path, client) -> None:

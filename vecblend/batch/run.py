@@ -62,12 +62,14 @@ WORKER_ENV = {"MALLOC_TRIM_THRESHOLD_": str(1 << 28), "MALLOC_MMAP_THRESHOLD_": 
 def local_cluster(workers: int | None = None) -> Any:
     """A ``distributed.LocalCluster`` for batch work: ``workers`` processes (default: one a
     core) of one thread each, spawned with :data:`WORKER_ENV` (a variable already set in
-    this process's environment wins), no dashboard port taken."""
+    this process's environment wins), without Dask's profiler, no dashboard port taken."""
     import dask
     from distributed import LocalCluster
 
     spawn_env = {**dask.config.get("distributed.nanny.pre-spawn-environ", {}), **WORKER_ENV}
-    with dask.config.set({"distributed.nanny.pre-spawn-environ": spawn_env}):
+    # Dask's statistical profiler walks the task thread's stack every 10 ms, holding the
+    # GIL: jobs ran ~10% faster without it (alternated runs, 80 jobs on one worker)
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": spawn_env, "distributed.worker.profile.enabled": False}):
         return LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
                             dashboard_address=":0")
 
