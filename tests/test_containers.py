@@ -143,3 +143,30 @@ def test_one_progress_bar_over_planning_and_frames(tmp_path, capsys) -> None:
     assert "planning" in err and "rendering" in err
     # one bar: 1 step to plan, one a frame, one to finish
     assert "7/7" in err
+
+
+@pytest.mark.parametrize("threads", [0, 1, 3])
+def test_frames_compressed_in_a_pool_or_in_this_thread_make_the_same_file(tmp_path, monkeypatch, threads: int) -> None:
+    """``threads=0`` (a batch job's: one core) compresses each frame where it is rendered;
+    the file is byte for byte the pool's."""
+    import threading
+
+    import vecblend
+    from vecblend.render import containers
+    from vecblend.render.animation import write_animation
+
+    from .conftest import SAMPLES
+
+    m = vecblend.morph(vecblend.read_svg(SAMPLES / "heart.svg"), vecblend.read_svg(SAMPLES / "star.svg"))
+    write_animation(m, str(tmp_path / "ref.gif"), frames=6, size=(40, None), threads=2)
+    where: set[str] = set()
+    compress = containers.GifWriter.compress
+
+    def spy(frame):
+        where.add(threading.current_thread().name)
+        return compress(frame)
+
+    monkeypatch.setattr(containers.GifWriter, "compress", staticmethod(spy))
+    write_animation(m, str(tmp_path / "x.gif"), frames=6, size=(40, None), threads=threads)
+    assert (tmp_path / "x.gif").read_bytes() == (tmp_path / "ref.gif").read_bytes()
+    assert len(where) >= 1 and (where == {threading.current_thread().name}) == (threads == 0)

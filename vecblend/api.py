@@ -164,7 +164,8 @@ def morph_files(a_path, b_path, out, *, method="work", path="auto", ease=None, p
                 size=None, fps=30.0, loop=True, pingpong=False, background=None, frame_format="svg",
                 progress=False, features=None, warp_ease=None, threads=None, pins=None, report=None) -> str:
     """Morph two SVG files and write the animation; returns the kind of output written.
-    ``threads``: how many threads compress frames (default: one a core). ``pins``: see
+    ``threads``: how many threads compress frames (default: one a core; 0: none, each frame
+    compressed after it is rendered). ``pins``: see
     :func:`morph_of_files`; ``report``: called with the morph's
     :class:`~vecblend.morph.report.MorphReport` once it is planned. (On a Dask cluster:
     :func:`vecblend.batch.frames.morph_files_on`.)"""

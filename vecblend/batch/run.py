@@ -21,7 +21,8 @@ __all__ = ["run", "run_file", "run_job", "local_cluster", "connect", "WORKER_ENV
 
 def run_job(job: Job, outdir: str) -> Record:
     """Make one job's output (on a worker): ``vecblend morph`` with the job's options,
-    one thread inside (the cluster is the parallelism)."""
+    one thread inside (the cluster is the parallelism): no table threads, and frames
+    compressed in the job's own thread."""
     from .. import config
 
     threaded, config.THREADED_ENTRIES = config.THREADED_ENTRIES, 10**18  # one core a task: no table threads
@@ -42,7 +43,7 @@ def _run_job(job: Job, outdir: str) -> Record:
         frame_format = opts.pop("format", "svg")
         os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
         morph_files(job.a, job.b, out, size=parse_size(str(size)) if size is not None else None,
-                    frame_format=frame_format, threads=1, **opts)
+                    frame_format=frame_format, threads=0, **opts)
         return Record(job.line, job.out, "ok", None, time.perf_counter() - t0, job.text)
     except (VecblendError, ValueError, OSError) as e:
         return Record(job.line, job.out, "error", str(e), time.perf_counter() - t0, job.text)

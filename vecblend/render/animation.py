@@ -88,7 +88,8 @@ def write_animation(
     Frames are sampled, rendered and encoded one at a time, so memory does not grow with
     their number. ``progress``: show a bar (or advance the caller's
     :class:`~vecblend.progress.Progress`, one step a frame and one to finish). ``threads``
-    compress frames (default: one a core)."""
+    compress frames while the next are rendered (default: one a core; 0: each frame
+    compressed in this thread after it is rendered)."""
     if frames < 2:
         raise ValueError(f"frames must be at least 2, got {frames}")
     if fps <= 0:
@@ -118,7 +119,8 @@ def write_animation(
                     writer.add(a)
                     bar.advance()
             else:
-                write_frames(writer, rasters, workers=threads or os.cpu_count() or 1, done=bar.advance)
+                write_frames(writer, rasters, workers=threads if threads is not None else os.cpu_count() or 1,
+                             done=bar.advance)
             bar.stage("encoding")
             writer.close()
             bar.advance()

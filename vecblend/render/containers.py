@@ -291,12 +291,17 @@ def write_frames(writer: FrameWriter, frames: Iterable[NDArray[np.uint8]], worke
                  done: Any = None) -> None:
     """Feed ``frames`` to ``writer``: each is compressed in a pool of ``workers`` threads
     (Pillow's compressors release the GIL) while the next ones are rendered, and put in
-    order; at most ``2 * workers`` frames are in flight, so memory stays flat. ``done()`` is
-    called after each frame is put."""
+    order; at most ``2 * workers`` frames are in flight, so memory stays flat. ``workers=0``:
+    each compressed in this thread as it comes (one core, as a batch job on a cluster
+    wants). ``done()`` is called after each frame is put."""
     def put(compressed: Any) -> None:
         writer.put(compressed)
         if done is not None:
             done()
 
+    if workers <= 0:
+        for f in frames:
+            put(writer.compress(f))
+        return
     with ThreadPoolExecutor(max(1, workers)) as pool:
         in_order((pool.submit(writer.compress, f) for f in frames), 2 * max(1, workers), put)
