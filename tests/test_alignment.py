@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -135,3 +136,22 @@ def test_leftover_contours_shrink_inside_their_partner() -> None:
     for t in np.linspace(0, 1, 21):
         x0, y0, x1, y1 = mo.at(float(t)).bounds()
         assert x0 >= box[0] - 1e-9 and y0 >= box[1] - 1e-9 and x1 <= box[2] + 1e-9 and y1 <= box[3] + 1e-9
+
+
+def test_a_moved_copy_is_aligned_by_its_shift_and_proved_knot_free() -> None:
+    """A shape that only moves (unchanged parts of a drawing, clones of a symbol) is aligned
+    by exactly its shift, without the turn search, and its straight path is a move: proved
+    knot-free at every t; its frames are A moved."""
+    a = read_svg(SAMPLES / "ring.svg")
+    shift = (37.5, -12.25)
+    b = a.replace(shapes=tuple(dataclasses.replace(s, contours=tuple(c.transformed((1, 0, 0, 1, *shift))
+                                                                     for c in s.contours)) for s in a.shapes))
+    mo = morph(a, b)
+    al = mo.plan.shapes[0].alignment
+    assert al.aligned and np.allclose(al.matrix, (1, 0, 0, 1, *shift), atol=1e-12) and al.residual == 0.0
+    assert [p.path for p in mo.paths] == ["linear"] * len(mo.paths)
+    assert all(p.reason == "proved knot-free" for p in mo.paths)
+    for t in (0.25, 0.5, 0.8):
+        got = _points(mo.at(t))
+        want = _points(a) + t * np.array(shift)
+        assert _hausdorff(got, want) < 1e-9 * _diag(want)

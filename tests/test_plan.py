@@ -199,3 +199,23 @@ def test_shape_pairing_costs_match_the_pair_by_pair_definition() -> None:
                 c += config.PAIR_COLOUR_WEIGHT * float(np.linalg.norm(x.colour - y.colour))
             cost[i, j] = c
     assert pair_shapes(list(a.shapes), list(b.shapes), ia, ib) == assign(cost, config.PAIR_UNMATCHED)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.lists(st.tuples(coord, coord), min_size=2, max_size=9), min_size=1, max_size=4),
+       st.tuples(coord, coord), st.integers(0, 10**6), st.floats(1e-6, 5.0))
+def test_shifted_copy_finds_exactly_the_moved_copies(polys, shift, pick, nudge) -> None:
+    from vecblend.geometry.polygon import shifted_copy
+
+    a = [np.array(p, dtype=np.float64) for p in polys]
+    b = [p + np.array(shift) for p in a]
+    got = shifted_copy(a, b)
+    assert got is not None and np.allclose(got, shift, atol=1e-9 * (1 + np.abs(shift).max()))
+    # one vertex nudged off by more than rounding: not a moved copy
+    k = pick % len(b)
+    bad = [p.copy() for p in b]
+    bad[k][pick % len(bad[k]), pick % 2] += nudge * (1 + float(np.abs(np.vstack(a)).max()) + float(np.abs(shift).max()))
+    assert shifted_copy(a, bad) is None
+    # another count of polygons or of vertices: not one either
+    assert shifted_copy(a, b[:-1]) is None or len(a) == 1 and shifted_copy(a, []) is None
+    assert shifted_copy(a, b[:k] + [np.vstack([b[k], b[k][:1]])] + b[k + 1:]) is None

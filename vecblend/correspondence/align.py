@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
-from ..geometry.polygon import area_moments, even_points
+from ..geometry.polygon import area_moments, even_points, shifted_copy
 from ..model import Affine
 
 __all__ = ["Alignment", "ALIGNMENTS", "estimate_alignment", "pose_cost", "polar", "NO_ALIGNMENT"]
@@ -138,6 +138,9 @@ def estimate_alignment(polys_a: Sequence[NDArray[np.float64]], polys_b: Sequence
     caller has them already."""
     if not polys_a or not polys_b:
         return NO_ALIGNMENT
+    shift = shifted_copy(polys_a, polys_b) if list(closed_a) == list(closed_b) else None
+    if shift is not None:  # B is A moved: the plainest of all maps fits it exactly
+        return Alignment("affine", (1.0, 0.0, 0.0, 1.0, float(shift[0]), float(shift[1])), 0.0, (1.0, 1.0), 0.0)
     from scipy.spatial import cKDTree
 
     (area_a, ca, sa), (area_b, cb, sb) = moments or (area_moments(polys_a, signs_a), area_moments(polys_b, signs_b))

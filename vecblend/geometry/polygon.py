@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from ..model import Contour
 
 __all__ = ["flatten", "flatten_all", "signed_area", "centroid", "winding_number", "winding_numbers", "contour_roles",
-           "fit_affine", "area_moments",
+           "fit_affine", "area_moments", "shifted_copy",
            "corner_bisector", "nearest_on_edges", "distance_to_edges", "even_points"]
 
 
@@ -169,6 +169,24 @@ def area_moments(polys: Sequence[NDArray[np.float64]], signs: Sequence[float]) -
     syy = ((y * y + y * yn + yn * yn) * w).sum() / 12
     sxy = ((x * yn + 2 * x * y + 2 * xn * yn + xn * y) * w).sum() / 24
     return area, c, np.array([[sxx, sxy], [sxy, syy]]) / area - np.outer(c, c)
+
+
+def shifted_copy(polys_a: Sequence[NDArray[np.float64]],
+                 polys_b: Sequence[NDArray[np.float64]]) -> NDArray[np.float64] | None:
+    """The shift ``(dx, dy)`` when ``polys_b`` are ``polys_a`` moved — as many polygons,
+    each the same vertices from the same start, up to rounding (``1e-9`` of the size and
+    the shift) — else None. The parts of a drawing that stay as they are or only move, and
+    clones of one symbol (``<use>``), pair so."""
+    if len(polys_a) != len(polys_b) or not len(polys_a):
+        return None
+    if any(pa.shape != pb.shape or not len(pa) for pa, pb in zip(polys_a, polys_b)):
+        return None
+    shift = polys_b[0][0] - polys_a[0][0]
+    size = max(float(np.ptp(polys_a[0], axis=0).max()), float(np.abs(shift).max()), 1e-300)
+    for pa, pb in zip(polys_a, polys_b):
+        if float(np.abs(pb - pa - shift).max()) > 1e-9 * size:
+            return None
+    return shift
 
 
 def corner_bisector(ring: NDArray[np.float64], i: int) -> tuple[NDArray[np.float64], float, float] | None:

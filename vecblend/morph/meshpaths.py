@@ -42,7 +42,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
-from ..geometry.polygon import signed_area
+from ..geometry.polygon import shifted_copy, signed_area
 from ..knots import linear_contacts, relevant_pairs, ring_knots
 from ..mesh.compatible import FRAME_MARGIN, MeshError, NestingError, compatible_mesh, is_point
 from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, separate, untie
@@ -261,9 +261,11 @@ class _Choice:
 def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str) -> _Choice:
     """The path of one group of contours (polygons ``ra``, ``rb``) under ``path``."""
     if path == "auto":
-        if ring_knots([r for r in ra if not is_point(r)], rule) or ring_knots([r for r in rb if not is_point(r)], rule):
+        moved = shifted_copy(ra, rb) is not None  # every frame is A moved: knots only where A has them
+        if ring_knots([r for r in ra if not is_point(r)], rule) or (
+                not moved and ring_knots([r for r in rb if not is_point(r)], rule)):
             return _Choice("linear", "the drawings themselves knot")
-        if not linear_contacts(ra, rb, rule):
+        if moved or not linear_contacts(ra, rb, rule):
             return _Choice("linear", "proved knot-free")
     try:
         mesh = simplify(compatible_mesh(ra, rb))
