@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -87,3 +88,34 @@ def test_a_path_typo_warns_once_and_nothing_else_leaks(tmp_path, capsys) -> None
     assert main(["morph", str(bad), str(SAMPLES / "star.svg"), "-o", str(tmp_path / "x.gif"), "--frames", "3"]) == 0
     err = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
     assert len(err) == 1 and f"{bad}: <path>: expected a number for 'L'" in err[0]
+
+
+def test_the_correspondence_kernels_compile_at_their_own_level(tmp_path) -> None:
+    """In a fresh process with an empty cache, the kernels are compiled at
+    ``CORRESPONDENCE_OPT`` and numba's own level is back afterwards; a ``NUMBA_OPT`` of the
+    user's is left alone."""
+    code = (
+        "import numba.core.config as c\n"
+        "from vecblend import kernel_cache as k\n"
+        "seen = []\n"
+        "import numba.core.compiler as comp\n"
+        "orig = comp.compile_extra\n"
+        "def spy(*a, **kw):\n"
+        "    seen.append(int(vars(c)['OPT']))\n"
+        "    return orig(*a, **kw)\n"
+        "comp.compile_extra = spy\n"
+        "import numba.core.dispatcher as d\n"
+        "d.compiler.compile_extra = spy\n"
+        "import vecblend.correspondence.cyclic\n"
+        "print(sorted(set(seen)), int(vars(c)['OPT']), k.CORRESPONDENCE_OPT)\n"
+    )
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    env.pop("NUMBA_OPT", None)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    levels, after, wanted = r.stdout.split("]")[0] + "]", *r.stdout.split("]")[1].split()
+    assert levels == f"[{wanted}]" and after == "3"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env={**env, "NUMBA_OPT": "1", "NUMBA_CACHE_DIR": str(tmp_path / "cache1")})
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("[1]") and r.stdout.split("]")[1].split()[0] == "1"

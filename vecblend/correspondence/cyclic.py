@@ -30,7 +30,10 @@ from numpy.typing import NDArray
 
 from .. import config
 from ..errors import CorrespondenceError
-from . import _kernels as K
+from ..kernel_cache import CORRESPONDENCE_OPT, compile_level
+
+with compile_level(CORRESPONDENCE_OPT):  # the kernels compile as they are defined (signatures)
+    from . import _kernels as K
 from .work import Prepared, thread_pool
 
 
