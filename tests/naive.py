@@ -480,3 +480,43 @@ def fan_faces_naive(nxt, src, px, py):
         if area > 0:
             tris.extend((face[0], face[t], face[t + 1]) for t in range(1, len(face) - 1))
     return np.array(tris, dtype=np.int64).reshape(-1, 3)
+
+
+def chords_clear_naive(poly, ci, cj, tol):
+    """Whether each chord (ci[k], cj[k]) of ``poly`` has no vertex within ``tol`` of it
+    (nearest point on the segment) but copies of its ends, one vertex at a time."""
+    out = []
+    for a, b in zip(ci, cj):
+        p, q = poly[a], poly[b]
+        d = q - p
+        ll = max(float(d @ d), 1e-300)
+        clear = True
+        for v in poly:
+            if (v == p).all() or (v == q).all():
+                continue
+            f = min(max(float((v - p) @ d) / ll, 0.0), 1.0)
+            if float(np.hypot(*(p + f * d - v))) <= tol:
+                clear = False
+        out.append(clear)
+    return np.array(out, dtype=bool)
+
+
+def overlay_edges_naive(n, tri_a, tri_b):
+    """The overlay's edges as the first implementation built them, from sets of chords:
+    the polygon's sides, the chords both triangulations have, and each chord of one side
+    only cut at its crossings with the other's (in order along it). A set of edges."""
+    def chords(tris):
+        out = set()
+        for t in np.asarray(tris).tolist():
+            for i, j in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
+                i, j = min(i, j), max(i, j)
+                if j - i != 1 and not (i == 0 and j == n - 1):
+                    out.add((i, j))
+        return out
+
+    ca, cb = chords(tri_a), chords(tri_b)
+    a_only, b_only = sorted(ca - cb), sorted(cb - ca)
+    crossings = [(x, y) for x, (i, j) in enumerate(a_only) for y, (k, m) in enumerate(b_only)
+                 if i < k < j < m or k < i < m < j]
+    edges = {(v, (v + 1) % n) for v in range(n)} | (ca & cb)
+    return edges, a_only, b_only, crossings

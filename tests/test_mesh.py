@@ -727,3 +727,61 @@ def test_a_solve_the_kernel_refuses_falls_back_to_superlu(monkeypatch) -> None:
     want = emb.solve(emb.interpolated(0.4))
     monkeypatch.setattr(kernels, "system_solve", lambda *args: -1)
     np.testing.assert_allclose(emb.solve(emb.interpolated(0.4)), want, atol=1e-12)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.integers(0, 10**6))
+def test_chords_clear_kernel_matches_the_oracle(seed) -> None:
+    """Vertices on a chord (exactly, within the tolerance, or just past it), copies of its
+    ends, and chords of every kind: the kernel says what the one-vertex-at-a-time oracle says."""
+    from vecblend.mesh._kernels import chords_clear
+
+    from .naive import chords_clear_naive
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(4, 30))
+    poly = np.round(rng.uniform(0, 10, (n, 2)), int(rng.integers(0, 3)))
+    ci = rng.integers(0, n, 25)
+    cj = rng.integers(0, n, 25)
+    for k in range(0, 25, 3):  # put some vertex on, or beside, a chord
+        v = int(rng.integers(n))
+        f = float(rng.choice([0.0, 0.3, 0.5, 1.0]))
+        off = float(rng.choice([0.0, 5e-10, 2e-9]))
+        poly[v] = poly[ci[k]] + f * (poly[cj[k]] - poly[ci[k]]) + off
+    tol = 1e-9 * float(np.ptp(poly, axis=0).max())
+    got = np.empty(25, dtype=np.bool_)
+    chords_clear(np.ascontiguousarray(poly[:, 0]), np.ascontiguousarray(poly[:, 1]), ci.astype(np.int64),
+                 cj.astype(np.int64), tol, got)
+    assert np.array_equal(got, chords_clear_naive(poly, ci, cj, tol))
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_overlay_is_made_of_the_chords_and_crossings_of_both_sides(seed) -> None:
+    """The overlay of two triangulations of one n-gon, against sets of chords built one
+    triangle at a time: its crossings are exactly the pairs of chords that interleave,
+    and its triangles use exactly the sides, shared chords and cut chords as edges."""
+    from vecblend.mesh._kernels import ear_clip
+    from vecblend.mesh.compatible import overlay
+
+    from .naive import overlay_edges_naive
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(5, 40))
+    tris = []
+    for _ in range(2):  # two triangulations of a convex n-gon, from random ear orders
+        phi = np.sort(rng.uniform(0, 2 * np.pi, n))
+        hull = np.column_stack([np.cos(phi), np.sin(phi)])
+        out = np.empty((n - 2, 3), dtype=np.int64)
+        shift = int(rng.integers(n))
+        order = np.roll(np.arange(n), shift)
+        assert ear_clip(np.ascontiguousarray(hull[order, 0]), np.ascontiguousarray(hull[order, 1]), out) == n - 2
+        tris.append(order[out])
+    tri, chords_a, s, chords_b, u = overlay(n, tris[0], tris[1])
+    edges, a_only, b_only, crossings = overlay_edges_naive(n, tris[0], tris[1])
+    assert sorted(map(tuple, chords_a.tolist())) == sorted(a_only[x] for x, _ in crossings)
+    assert sorted(map(tuple, chords_b.tolist())) == sorted(b_only[y] for _, y in crossings)
+    assert np.all((s > 0) & (s < 1) & (u > 0) & (u < 1))
+    got = {tuple(sorted((int(t[k]), int(t[(k + 1) % 3])))) for t in tri for k in range(3)}
+    sides_and_shared = {tuple(sorted(e)) for e in edges}
+    assert sides_and_shared <= got  # every side and shared chord is an overlay edge
+    assert len(tri) == n - 2 + 2 * len(crossings)  # Euler: each crossing adds two triangles

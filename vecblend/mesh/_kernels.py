@@ -9,11 +9,13 @@ builds a mesh never pays for it.
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 
 __all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights", "flip_round",
-           "fan_faces", "system_solve"]
+           "fan_faces", "system_solve", "chords_clear"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -573,4 +575,31 @@ def system_solve(lam: np.ndarray, known: np.ndarray, e_in: np.ndarray, slot: np.
     for k in range(nf):
         out[verts[k], 0] = x[k, 0]
         out[verts[k], 1] = x[k, 1]
+    return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def chords_clear(x: np.ndarray, y: np.ndarray, ci: np.ndarray, cj: np.ndarray, tol: float,
+                 out: np.ndarray) -> int:  # pragma: no cover - numba
+    """For each chord from vertex ``ci[k]`` to ``cj[k]`` of the polygon ``x, y``:
+    ``out[k]`` is False when a vertex lies within ``tol`` of the chord (on the segment,
+    its nearest point) without being at one of its ends (equal coordinates), else True.
+    Returns 0."""
+    n = x.shape[0]
+    for k in range(ci.shape[0]):
+        px, py = x[ci[k]], y[ci[k]]
+        qx, qy = x[cj[k]], y[cj[k]]
+        dx, dy = qx - px, qy - py
+        ll = max(dx * dx + dy * dy, 1e-300)
+        clear = True
+        for v in range(n):
+            vx, vy = x[v], y[v]
+            if (vx == px and vy == py) or (vx == qx and vy == qy):
+                continue
+            f = ((vx - px) * dx + (vy - py) * dy) / ll
+            f = min(max(f, 0.0), 1.0)
+            if math.hypot(px + f * dx - vx, py + f * dy - vy) <= tol:
+                clear = False
+                break
+        out[k] = clear
     return 0

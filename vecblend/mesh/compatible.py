@@ -369,7 +369,7 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
     it, crossing none of its sides — and ear-clips the pieces between them. Two diagonals of
     one triangulation never interleave, so those kept never cross."""
     n = len(poly)
-    chords = np.array(sorted(_chords(tris, n)), dtype=np.int64).reshape(-1, 2)
+    chords = _pairs(_chord_keys(tris, n), n)
     scale = float(np.ptp(poly, axis=0).max())
     if len(chords):
         i, j = chords[:, 0], chords[:, 1]
@@ -377,17 +377,13 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
         e0, e1 = poly, np.roll(poly, -1, axis=0)
         for k0 in range(0, len(chords), 256):
             sl = slice(k0, k0 + 256)
-            p, q = poly[i[sl]], poly[j[sl]]
-            hit = crosses_any(p, q, e0, e1)
-            same = (np.all(poly[None] == p[:, None], axis=2) | np.all(poly[None] == q[:, None], axis=2))
-            # a vertex on the chord, or within rounding of it, makes a piece too thin to cut
-            d = q - p
-            ll = np.maximum((d * d).sum(axis=1), 1e-300)
-            f = np.clip(((poly[None] - p[:, None]) * d[:, None]).sum(axis=2) / ll[:, None], 0.0, 1.0)
-            gap = np.hypot(*(p[:, None] + f[..., None] * d[:, None] - poly[None]).transpose(2, 0, 1))
-            on = (gap <= 1e-9 * scale) & ~same
-            ok[sl] &= ~hit & ~on.any(axis=1)
-        chords = chords[ok]
+            ok[sl] &= ~crosses_any(poly[i[sl]], poly[j[sl]], e0, e1)
+        # a vertex on the chord, or within rounding of it, makes a piece too thin to cut
+        from ._kernels import chords_clear
+
+        clear = np.empty(len(chords), dtype=np.bool_)
+        chords_clear(np.ascontiguousarray(poly[:, 0]), np.ascontiguousarray(poly[:, 1]), i, j, 1e-9 * scale, clear)
+        chords = chords[ok & clear]
     pieces = [list(range(n))]
     for a, b in chords.tolist():
         for k, piece in enumerate(pieces):
@@ -396,21 +392,44 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
                 pieces[k] = piece[ia:ib + 1]
                 pieces.append(piece[ib:] + piece[:ia + 1])
                 break
+    # most pieces are triangles: as ear clipping makes them ((2, 0, 1), counterclockwise
+    # beyond its rounding bound, else refused), all at once
+    threes = np.array([piece for piece in pieces if len(piece) == 3], dtype=np.int64).reshape(-1, 3)
+    corners = poly[threes]  # (m, 3, 2)
+    finite = np.asarray(np.isfinite(corners).all(axis=(1, 2)), dtype=bool)
+    size = np.abs(corners).max(axis=(1, 2)) if len(threes) else np.zeros(0)
+    (ax, ay), (bx, by), (cx, cy) = corners[:, 2].T, corners[:, 0].T, corners[:, 1].T
+    with np.errstate(invalid="ignore", over="ignore"):
+        turns = np.asarray((bx - ax) * (cy - ay) - (by - ay) * (cx - ax) > 1e-14 * size * size, dtype=bool)
     out = []
+    k = 0
     for piece in pieces:
+        if len(piece) == 3:
+            if not finite[k]:
+                raise MeshError("a face's boundary has fewer than three vertices")
+            if not turns[k]:
+                raise MeshError("a face's boundary is not a simple polygon (ear clipping stalled)")
+            out.append(threes[k, [2, 0, 1]][None])
+            k += 1
+            continue
         idx = np.array(piece, dtype=np.int64)
         out.append(idx[_triangulate(poly[idx])])
     return np.vstack(out)
 
 
-def _chords(tris: NDArray[np.int64], n: int) -> set[tuple[int, int]]:
-    out = set()
-    for t in tris.tolist():
-        for i, j in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
-            i, j = min(i, j), max(i, j)
-            if j - i != 1 and not (i == 0 and j == n - 1):
-                out.add((i, j))
-    return out
+def _chord_keys(tris: NDArray[np.int64], n: int) -> NDArray[np.int64]:
+    """The diagonals of a triangulation of an n-gon (its edges that are not the polygon's
+    sides), each ``(i, j)`` with ``i < j`` as the key ``i·n + j``: sorted, unique."""
+    tris = np.asarray(tris, dtype=np.int64).reshape(-1, 3)
+    e0 = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
+    e1 = np.concatenate([tris[:, 1], tris[:, 2], tris[:, 0]])
+    lo, hi = np.minimum(e0, e1), np.maximum(e0, e1)
+    keep = (hi - lo != 1) & ~((lo == 0) & (hi == n - 1))
+    return np.unique(lo[keep] * n + hi[keep])
+
+
+def _pairs(keys: NDArray[np.int64], n: int) -> NDArray[np.int64]:
+    return np.column_stack([keys // n, keys % n]).astype(np.int64).reshape(-1, 2)
 
 
 def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple[
@@ -423,10 +442,10 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
     rng = np.random.default_rng(n)
     phi = 2 * np.pi * (np.arange(n) + 0.5 + rng.uniform(-0.25, 0.25, n)) / n
     dom = np.column_stack([np.cos(phi), np.sin(phi)])
-    ca, cb = _chords(tri_a, n), _chords(tri_b, n)
-    shared = ca & cb
-    a_only = np.array(sorted(ca - shared), dtype=np.int64).reshape(-1, 2)
-    b_only = np.array(sorted(cb - shared), dtype=np.int64).reshape(-1, 2)
+    ka, kb = _chord_keys(tri_a, n), _chord_keys(tri_b, n)
+    shared = _pairs(np.intersect1d(ka, kb), n)
+    a_only = _pairs(np.setdiff1d(ka, kb), n)
+    b_only = _pairs(np.setdiff1d(kb, ka), n)
     i, j = a_only[:, None, 0], a_only[:, None, 1]
     k, m_ = b_only[None, :, 0], b_only[None, :, 1]
     cross = ((i < k) & (k < j) & (j < m_)) | ((k < i) & (i < m_) & (m_ < j))
@@ -441,16 +460,23 @@ def overlay(n: int, tri_a: NDArray[np.int64], tri_b: NDArray[np.int64]) -> tuple
     u = (d0[:, 0] * d1[:, 1] - d0[:, 1] * d1[:, 0]) / den
     pts = np.vstack([dom, p + s[:, None] * d1])
     # the overlay's edges: the polygon's sides, the shared chords, each chord cut at its crossings
-    edges = [(v, (v + 1) % n) for v in range(n)] + [tuple(c) for c in shared]
+    sides = np.arange(n, dtype=np.int64)
+    edges = [np.column_stack([sides, (sides + 1) % n]), shared]
     for chords, which, frac in ((a_only, xa, s), (b_only, xb, u)):
+        # each chord as the chain of its end, its crossings in order along it, its other end
         order = np.lexsort((frac, which))
-        which_sorted = which[order]
-        starts = np.searchsorted(which_sorted, np.arange(len(chords)))
-        stops = np.searchsorted(which_sorted, np.arange(len(chords)), side="right")
-        for c in range(len(chords)):
-            seq = [int(chords[c, 0])] + [n + int(x) for x in order[starts[c]:stops[c]]] + [int(chords[c, 1])]
-            edges.extend(zip(seq[:-1], seq[1:]))
-    e = np.array(edges, dtype=np.int64)
+        count = np.bincount(which, minlength=len(chords)).astype(np.int64)
+        first = (np.cumsum(count + 2) - (count + 2)).astype(np.int64)
+        chain = np.empty(int((count + 2).sum()), dtype=np.int64)
+        chain[first] = chords[:, 0]
+        chain[first + count + 1] = chords[:, 1]
+        inner = np.ones(len(chain), dtype=bool)
+        inner[first] = inner[first + count + 1] = False
+        chain[inner] = n + order  # crossings sorted by chord, then along it
+        link = np.ones(len(chain) - 1, dtype=bool) if len(chain) else np.zeros(0, dtype=bool)
+        link[(first + count + 1)[:-1]] = False  # no link from a chord's end to the next chord
+        edges.append(np.column_stack([chain[:-1][link], chain[1:][link]]))
+    e = np.concatenate(edges).astype(np.int64)
     src = np.concatenate([e[:, 0], e[:, 1]])
     dst = np.concatenate([e[:, 1], e[:, 0]])
     ang = np.arctan2(pts[dst, 1] - pts[src, 1], pts[dst, 0] - pts[src, 0])
@@ -580,7 +606,7 @@ def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[n
                     pair = (ta, _keeping(pb[w], ta)) if keep_a else (_keeping(pa[w], tb), tb)
                 except MeshError:  # a piece ear clipping cannot take: the plain overlay then
                     continue
-                differ = len(_chords(pair[0], n) ^ _chords(pair[1], n))
+                differ = len(np.setxor1d(_chord_keys(pair[0], n), _chord_keys(pair[1], n)))
                 if best is None or differ < best[0]:
                     best = (differ, pair)
             if best is not None:
