@@ -1,10 +1,10 @@
 """Batch throughput on Dask: 200 shared icon pairs x 24 frames at 256 px (GIF), as a plain
 loop in this process, then through `vecblend.batch.run` on a LocalCluster of 1 and of 2
-worker processes, in the same run. Each job runs single-threaded inside (the
-correspondence's table threads off, one thread compressing frames), so the figures measure
-the engine, not our threads.
+worker processes, in the same run, each twice in turn (the faster of the two kept). Each
+job runs single-threaded inside (the correspondence's table threads off, frames compressed
+in the job's own thread), so the figures measure the engine, not our threads.
 
-usage: python benchmarks/batch.py [--pairs N]
+usage: python benchmarks/batch.py [--pairs N] [--repeats R]
 Writes benchmarks/results/batch.md.
 """
 
@@ -64,6 +64,7 @@ def job_costs(jobs: list, sample: int = 50) -> tuple[float, float, float]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--pairs", type=int, default=200)
+    ap.add_argument("--repeats", type=int, default=2, help="runs of each, in turn; the fastest is kept")
     args = ap.parse_args()
     from distributed import Client
 
@@ -75,21 +76,28 @@ def main() -> None:
         folder = Path(d)
         jobs = read_jobs(jobs_file(folder, args.pairs))
         run_job(jobs[0], str(folder / "warm"))  # kernels loaded, as in every worker
-        t0 = time.perf_counter()
-        plain = [run_job(j, str(folder / "plain")) for j in jobs]
-        t_plain = time.perf_counter() - t0
-        ok = sum(r.status == "ok" for r in plain)
-        rows.append(["plain loop, this process", f"{t_plain:.1f}", "1.00x", ok])
-        times = {}
+        # each run twice, in turn (plain, 1 worker, 2 workers, and again), the faster kept:
+        # on this machine the same loop's time moves by a fifth between runs
+        times: dict[int, float] = {}
+        oks: dict[int, int] = {}
+        plain: list = []
+        for _ in range(args.repeats):
+            t0 = time.perf_counter()
+            plain = [run_job(j, str(folder / "plain")) for j in jobs]
+            times[0] = min(times.get(0, float("inf")), time.perf_counter() - t0)
+            oks[0] = sum(r.status == "ok" for r in plain)
+            for workers in (1, 2):
+                with local_cluster(workers) as cl, Client(cl) as client:
+                    client.run(lambda: run_job(jobs[0], str(folder / "warm")))  # each worker loads the kernels
+                    t0 = time.perf_counter()
+                    records = run(jobs, folder / f"dask{workers}", client=client)
+                    times[workers] = min(times.get(workers, float("inf")), time.perf_counter() - t0)
+                oks[workers] = sum(r.status == "ok" for r in records)
+        t_plain = times[0]
+        rows.append(["plain loop, this process", f"{t_plain:.1f}", "1.00x", oks[0]])
         for workers in (1, 2):
-            with local_cluster(workers) as cl, Client(cl) as client:
-                client.run(lambda: run_job(jobs[0], str(folder / "warm")))  # each worker loads the kernels
-                t0 = time.perf_counter()
-                records = run(jobs, folder / f"dask{workers}", client=client)
-                times[workers] = time.perf_counter() - t0
-            ok = sum(r.status == "ok" for r in records)
             rows.append([f"vecblend.batch.run, {workers} worker(s)", f"{times[workers]:.1f}",
-                         f"{t_plain / times[workers]:.2f}x", ok])
+                         f"{t_plain / times[workers]:.2f}x", oks[workers]])
         per_job = [r.seconds for r in plain if r.status == "ok"]
         plan_ms, frames_ms, rest_ms = job_costs(jobs)
     write_table("batch", f"Batch of {len(jobs)} icon pairs x 24 frames at 256 px (GIF)",
