@@ -12,6 +12,9 @@ import sys
 import time
 import traceback
 import warnings
+from pathlib import Path
+
+import pytest
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -130,3 +133,17 @@ def test_a_rect_too_small_for_any_segment_is_left_out() -> None:
                            '<rect x="4" y="1" width="3.4298046534476305e-16" height="1e-300" rx="1" fill="red"/>'
                            '<rect x="10" y="10" width="5" height="5"/></svg>')
     assert len(d.shapes) == 1 and d.shapes[0].bounds() == (10, 10, 15, 15)
+
+
+REGRESSIONS = sorted((Path(__file__).parent / "data" / "fuzz").glob("*.svg"))
+
+
+@pytest.mark.parametrize("case", REGRESSIONS, ids=[p.stem for p in REGRESSIONS])
+def test_every_input_the_fuzzers_ever_failed_on(case: Path) -> None:
+    """The inputs kept in tests/data/fuzz/ (the harness's format: one document, or two
+    separated by a NUL byte) go through the whole API cleanly, in bounded time."""
+    a, nul, b = case.read_bytes().partition(b"\0")
+    partner = (Path(__file__).parent.parent / "svg_samples" / "heart.svg").read_text()
+    t0 = time.perf_counter()
+    through_the_api(a.decode("utf-8", "replace"), b.decode("utf-8", "replace") if nul else partner)
+    assert time.perf_counter() - t0 < 10
