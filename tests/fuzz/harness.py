@@ -29,9 +29,9 @@ ROOT = Path(__file__).resolve().parents[2]
 SEED_DIRS = [ROOT / "svg_samples", ROOT / "tests" / "data" / "icons", ROOT / "tests" / "data" / "fuzz"]
 SHARED = Path(os.environ.get("VECBLEND_SHARED", ROOT.parent / "shared"))
 
-with atheris.instrument_imports():
+with atheris.instrument_imports(include=["vecblend"]):  # coverage of our code, not numpy's
     import vecblend  # noqa: F401 - instrumented for coverage
-    from tests.test_fuzz import through_the_api
+from tests.test_fuzz import through_the_api  # noqa: E402
 
 PARTNER = (ROOT / "svg_samples" / "heart.svg").read_text()
 
