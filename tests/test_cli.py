@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -107,15 +108,17 @@ def test_the_correspondence_kernels_compile_at_their_own_level(tmp_path) -> None
         "import numba.core.dispatcher as d\n"
         "d.compiler.compile_extra = spy\n"
         "import vecblend.correspondence.cyclic\n"
-        "print(sorted(set(seen)), int(vars(c)['OPT']), k.CORRESPONDENCE_OPT)\n"
+        "import json\n"
+        "print(json.dumps([sorted(set(seen)), int(vars(c)['OPT']), k.CORRESPONDENCE_OPT]))\n"
     )
     env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
     env.pop("NUMBA_OPT", None)
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
-    levels, after, wanted = r.stdout.split("]")[0] + "]", *r.stdout.split("]")[1].split()
-    assert levels == f"[{wanted}]" and after == "3"
+    levels, after, wanted = json.loads(r.stdout.splitlines()[-1])
+    assert levels == [wanted] and after == 3
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                        env={**env, "NUMBA_OPT": "1", "NUMBA_CACHE_DIR": str(tmp_path / "cache1")})
     assert r.returncode == 0, r.stderr
-    assert r.stdout.startswith("[1]") and r.stdout.split("]")[1].split()[0] == "1"
+    levels, after, _ = json.loads(r.stdout.splitlines()[-1])
+    assert levels == [1] and after == 1

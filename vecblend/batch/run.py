@@ -56,7 +56,9 @@ def _run_job(job: Job, outdir: str) -> Record:
 #: jobs ran ~25% slower). glibc reads these once, when the process starts, so they are
 #: given to Dask's ``distributed.nanny.pre-spawn-environ`` (set before a worker is spawned);
 #: a Nanny's ``env=`` is applied inside the worker, too late for malloc. Keeping up to
-#: 256 MiB and mapping only blocks from 32 MiB gives the plain process's speed back.
+#: 256 MiB and mapping only blocks from 32 MiB: a worker's page faults fell from ~53,000 to
+#: ~1,800 per 100 jobs. (Jobs sent one task each still run ~20% slower in a worker than in
+#: a plain loop, on CPU time, not waiting: not found yet.)
 WORKER_ENV = {"MALLOC_TRIM_THRESHOLD_": str(1 << 28), "MALLOC_MMAP_THRESHOLD_": str(1 << 25)}
 
 
