@@ -88,7 +88,8 @@ def mirror_of(polys: Sequence[NDArray[np.float64]], axis: str,
     tol = config.SYMMETRY_TOLERANCE * diag
     if moments is not None:
         area, c, cov = moments
-        if area > 0 and (abs(c[k] - m.at) > 2 * tol or abs(cov[0, 1]) > 0.02 * np.sqrt(cov[0, 0] * cov[1, 1])):
+        spread = float(cov[0, 0] * cov[1, 1])  # below zero for odd regions (holes past the outline): no quick test
+        if area > 0 and spread > 0 and (abs(c[k] - m.at) > 2 * tol or abs(cov[0, 1]) > 0.02 * np.sqrt(spread)):
             return None  # most drawings are not symmetric, and are told so here
     mirrored = apply_affine(m.matrix, allp[:: max(1, len(allp) // 64)])
     pts = _dense(polys, diag / 300)
