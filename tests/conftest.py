@@ -11,6 +11,9 @@ ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data"
 SAMPLES = ROOT / "svg_samples"
 SHARED = Path(os.environ.get("VECBLEND_SHARED", ROOT.parent / "shared"))
+# the fuzz harness is a libFuzzer script (python -m tests.fuzz.harness), not tests: the
+# inputs it ever failed on run in test_fuzz.py
+collect_ignore = ["fuzz"]
 
 
 def shared_path(*parts: str) -> Path:
