@@ -49,6 +49,10 @@ from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, separate,
 from ..mesh.simplify import simplify
 from .plan import MorphPlan
 
+#: the sizes of shape (its diagonal) a mesh is built for: beyond them squared lengths and
+#: areas underflow or overflow (a circle of radius 1e-300 made GEOS divide by zero)
+MESH_SIZES = (1e-150, 1e150)
+
 if TYPE_CHECKING:  # the paths themselves need scipy's sparse solvers: loaded with the first mesh
     from ..mesh.embed import Embedding
     from ..mesh.rigid import Rigid
@@ -207,6 +211,10 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         diag = float(np.hypot(*np.ptp(box, axis=0)))
         if diag <= 0:
             choices.append(ShapePath(k, "linear", "a point", every))
+            continue
+        if not MESH_SIZES[0] < diag < MESH_SIZES[1]:  # squared lengths and areas would underflow or overflow
+            choices.append(ShapePath(k, "linear", f"no mesh for a shape {diag:g} across (outside {MESH_SIZES[0]:g} to "
+                                                  f"{MESH_SIZES[1]:g})", every))
             continue
         if path == "auto" and s.mirror is not None:
             # the straight path of a symmetric correspondence is symmetric at every t; no mesh is
