@@ -228,3 +228,16 @@ def test_transform_origin() -> None:
 def test_root_viewbox_and_size() -> None:
     d = parse_svg(svg("", 'viewBox="10 20 30 40"'))
     assert (d.width, d.height, d.view_box) == (30, 40, (10, 20, 30, 40))
+
+
+def test_an_unclosed_url_paint_ends_at_the_end_of_the_value() -> None:
+    """Found by the fuzzer (it recursed without end): ``url(#g`` names #g, as CSS reads an
+    unclosed url() at the end of its value; a name that is missing paints nothing."""
+    import vecblend
+
+    head = '<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><defs><linearGradient id="g">' \
+           '<stop offset="0" stop-color="red"/><stop offset="1" stop-color="blue"/></linearGradient></defs>'
+    d = vecblend.parse_svg(head + '<rect width="5" height="5" fill="url(#g"/></svg>')
+    assert type(d.shapes[0].paint.fill).__name__ == "LinearGradient"
+    d = vecblend.parse_svg(head + '<rect width="5" height="5" fill="url(#g!"/><rect width="1" height="1"/></svg>')
+    assert len(d.shapes) == 1 and d.shapes[0].bounds() == (0, 0, 1, 1)  # the first paints nothing

@@ -775,6 +775,8 @@ class _Reader:
             return None, None
         if text.startswith("url("):
             end = text.find(")")
+            if end < 0:  # unclosed at the end of the value: CSS ends the url() there
+                end = len(text)
             ref = text[4:end].strip().strip("'\"")
             fallback = self.paint_source(text[end + 1 :], current, None)[0] if text[end + 1 :].strip() else None
             server = self.gradient(ref[1:]) if ref.startswith("#") else None
