@@ -241,3 +241,18 @@ def test_an_unclosed_url_paint_ends_at_the_end_of_the_value() -> None:
     assert type(d.shapes[0].paint.fill).__name__ == "LinearGradient"
     d = vecblend.parse_svg(head + '<rect width="5" height="5" fill="url(#g!"/><rect width="1" height="1"/></svg>')
     assert len(d.shapes) == 1 and d.shapes[0].bounds() == (0, 0, 1, 1)  # the first paints nothing
+
+
+def test_an_invalid_focus_is_the_centre() -> None:
+    """Found by the fuzzer (a ValueError): ``fx="0z6"`` is invalid, so the focus is where
+    it is when fx is not given, at the centre; a valid fy still counts."""
+    import vecblend
+
+    for units, fx, cx in (("", '"0z6"', 0.5), (' gradientUnits="userSpaceOnUse"', '"0z6"', 40.0)):
+        c = "0.5" if not units else "40"
+        d = vecblend.parse_svg(f'<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><radialGradient '
+                               f'id="g" cx="{c}" cy="{c}" r="{c}" fx={fx} fy="{"0.6" if not units else "45"}"{units}>'
+                               '<stop offset="0" stop-color="red"/><stop offset="1" stop-color="blue"/>'
+                               '</radialGradient><rect width="80" height="80" fill="url(#g)"/></svg>')
+        g = d.shapes[0].paint.fill
+        assert g.fx == cx and g.fy == (0.6 if not units else 45.0)

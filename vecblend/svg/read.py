@@ -858,7 +858,9 @@ class _Reader:
         vw, vh = self.root_viewport()
         diag = math.hypot(vw, vh) / math.sqrt(2)
 
-        def coord(name: str, default: str, ref: float) -> float:
+        def coord(name: str, default: str, ref: float, unset: float | None = None) -> float:
+            """The attribute, or ``default`` where it is missing or invalid; with ``unset``
+            (the focus: its centre), a missing or invalid value is that instead."""
             v = attr(name, same_kind=True)
             if units == "objectBoundingBox":
                 v = v if v is not None else default
@@ -866,8 +868,10 @@ class _Reader:
                 try:
                     return float(v[:-1]) / 100 if v.endswith("%") else float(v)
                 except ValueError:
-                    return float(default.rstrip("%")) / 100
+                    return unset if unset is not None else float(default.rstrip("%")) / 100
             r = parse_length(v if v is not None else default, reference=ref, default=None)
+            if r is None and unset is not None:
+                return unset
             return r if r is not None else parse_length(default, reference=ref) or 0.0
 
         if kind == "linearGradient":
@@ -883,8 +887,8 @@ class _Reader:
             )
         cx, cy = coord("cx", "50%", vw), coord("cy", "50%", vh)
         r = coord("r", "50%", diag)
-        fx = coord("fx", "", vw) if attr("fx", True) is not None else cx
-        fy = coord("fy", "", vh) if attr("fy", True) is not None else cy
+        fx = coord("fx", "", vw, unset=cx)
+        fy = coord("fy", "", vh, unset=cy)
         fr = coord("fr", "0%", diag) if attr("fr", True) is not None else 0.0
         if r <= 0:
             return stops[-1].color
