@@ -374,10 +374,7 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
     if len(chords):
         i, j = chords[:, 0], chords[:, 1]
         ok = _in_wedge(poly, i, j) & _in_wedge(poly, j, i)
-        e0, e1 = poly, np.roll(poly, -1, axis=0)
-        for k0 in range(0, len(chords), 256):
-            sl = slice(k0, k0 + 256)
-            ok[sl] &= ~crosses_any(poly[i[sl]], poly[j[sl]], e0, e1)
+        ok &= ~crosses_any(poly[i], poly[j], poly, np.roll(poly, -1, axis=0))  # its box pairs bound the work
         # a vertex on the chord, or within rounding of it, makes a piece too thin to cut
         from ._kernels import chords_clear
 
