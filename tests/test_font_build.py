@@ -245,3 +245,20 @@ def test_referee_mends_ligatures_whose_contours_join(tmp_path) -> None:
         assert all(set(glyph_findings([cg.a, cg.b])) & set(STRUCTURAL) for cg in plain), name
     r = compatible_fonts(a_path, b_path, tmp_path, glyphs=["fl", "ffl"])
     assert r.interpolatable == {} and r.varlib == []
+
+
+@pytest.mark.skipif(not (NIMBUS_MONO / "P052-Bold.otf").exists(),
+                    reason="P052 (Debian's fonts-urw-base35, which .ci/run installs) is not installed")
+def test_referee_matches_contours_whose_equal_node_counts_mislead(tmp_path) -> None:
+    """P052's `e` counter has six nodes in Roman and in Bold, but Bold's bottom side starts
+    with a 4-unit line where Roman has none: kept node to node (as font masters usually
+    correspond), the bottom-right corner goes to the bottom middle and the counter thins
+    mid-way, whatever the correspondence method. The referee's last tries match such
+    contours like any other pair (``as_drawn=False``), and interpolatable finds nothing."""
+    a_path, b_path = NIMBUS_MONO / "P052-Roman.otf", NIMBUS_MONO / "P052-Bold.otf"
+    a, b = glyph_drawing(TTFont(a_path), "e"), glyph_drawing(TTFont(b_path), "e")
+    drawn = [compatible_glyphs(a, b, method=m) for m in ("merge", "work")]
+    assert all("underweight" in glyph_findings([cg.a, cg.b]) for cg in drawn)
+    r = compatible_fonts(a_path, b_path, tmp_path, glyphs=["e"])
+    assert r.interpolatable == {} and r.varlib == []
+    assert r.glyphs["e"].action == "rebuilt" and r.glyphs["e"].as_drawn is False

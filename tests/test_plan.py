@@ -4,6 +4,7 @@ its plain, slow counterpart."""
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
 import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
@@ -219,3 +220,39 @@ def test_shifted_copy_finds_exactly_the_moved_copies(polys, shift, pick, nudge) 
     # another count of polygons or of vertices: not one either
     assert shifted_copy(a, b[:-1]) is None or len(a) == 1 and shifted_copy(a, []) is None
     assert shifted_copy(a, b[:k] + [np.vstack([b[k], b[k][:1]])] + b[k + 1:]) is None
+
+
+
+def _circle(start_degrees: float) -> str:
+    """A circle of radius 40 about (50, 50) in four cubic quarters from ``start_degrees``."""
+    k = 4.0 / 3.0 * np.tan(np.pi / 8.0) * 40.0  # the handles' length
+    th = np.radians(start_degrees + 90.0 * np.arange(5))
+    pts = np.stack([50 + 40 * np.cos(th), 50 + 40 * np.sin(th)], axis=1)
+    tan = np.stack([-np.sin(th), np.cos(th)], axis=1)
+    d = f"M{pts[0, 0]:.6f} {pts[0, 1]:.6f}" + "".join(
+        "C" + " ".join(f"{v:.6f}" for v in (*(pts[i] + k * tan[i]), *(pts[i + 1] - k * tan[i + 1]), *pts[i + 1]))
+        for i in range(4)) + "Z"
+    return f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path d="{d}"/></svg>'
+
+
+def test_nodes_of_the_same_count_that_do_not_belong_together_are_matched_when_asked() -> None:
+    """The same circle drawn with four nodes, at 0/90/180/270 degrees in A and at 45/135/...
+    in B: the same node count, wound alike, no turn of the nodes clearly closer, so by default
+    they blend node to node — each node along a chord, and the middle frame is a smaller,
+    squarish ring (font masters so drawn thin mid-way: interpolatable's "underweight"). With
+    ``as_drawn=False`` they are matched like any pair, and the middle frame is the circle."""
+    a, b = vecblend.parse_svg(_circle(0.0)), vecblend.parse_svg(_circle(45.0))
+    ca, cb = a.shapes[0].contours[0], b.shapes[0].contours[0]
+    assert len(ca) == len(cb) == 4 and points_correspond(ca, cb)  # what the default trusts
+
+    def radii(m: vecblend.Morph) -> NDArray[np.float64]:
+        ring = flatten_all(m.at(0.5).shapes[0].contours)[0]
+        return np.hypot(*(ring - 50.0).T)
+
+    kept, matched = (vecblend.morph(a, b, path="linear", **kw) for kw in ({}, {"as_drawn": False}))
+    assert radii(kept).min() < 38.0  # the chords' middles: 40·cos 22.5° = 37.0
+    assert np.abs(radii(matched) - 40.0).max() < 0.5
+    for m in (kept, matched):  # the ends are the drawings either way
+        assert m.at(0.0) is a and m.at(1.0) is b
+        for side in m.compatible_shapes():
+            assert np.abs(np.hypot(*(flatten_all(side[0].contours)[0] - 50.0).T) - 40.0).max() < 0.1

@@ -422,6 +422,7 @@ def plan_morph(
     align: Any = None,
     alignment: Literal["auto", "match", "none"] = "auto",
     symmetry: Literal["auto", "none"] = "auto",
+    as_drawn: bool = True,
     **params: Any,
 ) -> MorphPlan:
     """Plan the morph from ``a`` to ``b`` (see :func:`vecblend.morph` for the arguments).
@@ -432,7 +433,10 @@ def plan_morph(
     matched with A's shape carried onto B's by the affine map that fits them, when one does
     (:func:`vecblend.correspondence.align.estimate_alignment`); ``"none"`` matches them
     where they are drawn. ``symmetry="auto"`` keeps shapes that are both mirror-symmetric
-    about the same axis so in every frame (:mod:`vecblend.correspondence.symmetry`)."""
+    about the same axis so in every frame (:mod:`vecblend.correspondence.symmetry`).
+    ``as_drawn``: contour pairs whose nodes already correspond
+    (:func:`~vecblend.correspondence.pairing.points_correspond`) are kept point for point;
+    ``False`` matches them like any other pair."""
     from ..options import choice
 
     choice("alignment", alignment, ALIGNMENTS)
@@ -473,7 +477,8 @@ def plan_morph(
         if i is not None and j is not None:
             shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_list, used, carried,
                                       overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j],
-                                      alignment != "none" and align is None, symmetry == "auto", union_box))
+                                      alignment != "none" and align is None, symmetry == "auto", union_box,
+                                      as_drawn))
         elif i is not None:
             shapes.append(_lone_shape(a, i, True, infos_a[i].roles))
         else:
@@ -654,11 +659,13 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 seen: Shape, flat_a: list[NDArray[np.float64]],
                 flat_b: list[NDArray[np.float64]], auto_align: bool,
                 keep_symmetry: bool,
-                union_box: Callable[[], tuple[float, float, float, float]]) -> tuple[dict[str, Any], list[_Planned]]:
+                union_box: Callable[[], tuple[float, float, float, float]],
+                trust_nodes: bool = True) -> tuple[dict[str, Any], list[_Planned]]:
     """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
     and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
     carried. With ``auto_align``, the alignment of the two shapes is estimated and A's
-    contours are carried by it too."""
+    contours are carried by it too. ``trust_nodes``: pairs whose nodes already correspond
+    are kept as drawn (else matched like any other)."""
     sa, sb = a.shapes[i], b.shapes[j]
     oa = [_oriented(c, r, f) for c, r, f in zip(sa.contours, ia.roles, flat_a)]
     ob = [_oriented(c, r, f) for c, r, f in zip(sb.contours, ib.roles, flat_b)]
@@ -703,11 +710,11 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     planned: list[_Planned] = []
     # compatible masters keep their contours as drawn (direction and start), but only all
     # together: turning some contours and not others would break the fill's winding
-    as_drawn = len(sa.contours) == len(sb.contours) == len(cpairs) and all(
+    as_drawn = trust_nodes and len(sa.contours) == len(sb.contours) == len(cpairs) and all(
         points_correspond(seen.contours[p], sb.contours[q]) for p, q in cpairs)
     matched: dict[tuple[int, int], tuple[Correspondence, Pins]] = {}
     for p, q in cpairs:
-        if not as_drawn and not points_correspond(carried(ca[p]), cb[q]):
+        if not as_drawn and not (trust_nodes and points_correspond(carried(ca[p]), cb[q])):
             kw = dict(params)
             if not ca[p].closed:
                 kw.setdefault("allow_reverse", True)

@@ -460,6 +460,7 @@ def morph(
     features: Any = None,
     alignment: Literal["auto", "match", "none"] = "auto",
     symmetry: Literal["auto", "none"] = "auto",
+    as_drawn: bool = True,
     **params: Any,
 ) -> Morph:
     """Prepare a morph from drawing ``a`` to drawing ``b``.
@@ -507,6 +508,11 @@ def morph(
         axis (the vertical or horizontal line through each one's box), their contours pair
         mirror image with mirror image and their correspondence is made symmetric, so every
         in-between is symmetric too. ``"none"``: as the search finds it.
+    as_drawn : ``True`` (default): a contour pair whose nodes already correspond — the same
+        segment count, wound the same way, the start where its partner's is and no other
+        turn of the nodes clearly closer, as font masters are drawn — blends node to node.
+        ``False``: such pairs are matched like any other (nodes of the same count that do
+        not belong together: a tiny extra segment in one master, say).
     **params : passed to :func:`vecblend.correspond` (work constants, tolerance).
 
     Examples
@@ -548,5 +554,5 @@ def morph(
             moved.append(pin)
         pin_list = feature_pins + moved
     plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
-                      align=align, alignment=alignment, symmetry=symmetry, **params)
+                      align=align, alignment=alignment, symmetry=symmetry, as_drawn=as_drawn, **params)
     return Morph(a, b, plan, path, schedule, features, turn=alignment == "auto")
