@@ -262,3 +262,23 @@ def test_referee_matches_contours_whose_equal_node_counts_mislead(tmp_path) -> N
     r = compatible_fonts(a_path, b_path, tmp_path, glyphs=["e"])
     assert r.interpolatable == {} and r.varlib == []
     assert r.glyphs["e"].action == "rebuilt" and r.glyphs["e"].as_drawn is False
+
+
+DEJAVU = Path("/usr/share/fonts/truetype/dejavu")
+
+
+@pytest.mark.skipif(not (DEJAVU / "DejaVuSans-Bold.ttf").exists(),
+                    reason="DejaVu Sans (Debian's fonts-dejavu-core) is not installed")
+def test_referee_swaps_the_contour_left_over(tmp_path) -> None:
+    """DejaVu Sans draws ∳ (uni2233) with two holes in Book and three in Bold, where the
+    arrow cuts the right hole in two. Paired by shape, one half takes the Book hole and the
+    other grows, and interpolatable finds the paired hole thinning mid-way; the referee
+    swaps the leftover with each paired contour of its master and keeps what interpolatable
+    finds nothing in."""
+    a_path, b_path = DEJAVU / "DejaVuSans.ttf", DEJAVU / "DejaVuSans-Bold.ttf"
+    a, b = glyph_drawing(TTFont(a_path), "uni2233"), glyph_drawing(TTFont(b_path), "uni2233")
+    assert [len(s.contours) for s in a.shapes] == [3] and [len(s.contours) for s in b.shapes] == [4]
+    drawn = [compatible_glyphs(a, b, method=m) for m in ("merge", "work")]
+    assert all("underweight" in glyph_findings([cg.a, cg.b]) for cg in drawn)
+    r = compatible_fonts(a_path, b_path, tmp_path, glyphs=["uni2233"])
+    assert r.interpolatable == {} and r.varlib == []

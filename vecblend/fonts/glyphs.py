@@ -205,6 +205,36 @@ def _reorder(cg: CompatibleGlyphs, found: tuple[int, int], judge: Callable[[Comp
     return cg, found
 
 
+def _swap_leftovers(cg: CompatibleGlyphs, found: tuple[int, int],
+                    judge: Callable[[CompatibleGlyphs], tuple[int, int]], da: Drawing, db: Drawing,
+                    params: dict[str, Any]) -> tuple[CompatibleGlyphs, tuple[int, int]]:
+    """Where a master has a contour more (the other master's hole cut in two, say), the
+    leftover that grows or shrinks is swapped in turn with each paired contour of its
+    master, and the pairing interpolatable finds least with kept (the pairing found is by
+    shape alone, and the one that thins mid-way is not always the one left over)."""
+    if len(da.shapes) != 1 or len(db.shapes) != 1 or not cg.contours or len(cg.contours) > 12:
+        return cg, found
+    pairs = [(p, q) for p, q in cg.contours]
+    best = None
+    for side in (0, 1):
+        leftovers = [k for k, pq in enumerate(pairs) if pq[side] is not None and pq[1 - side] is None]
+        matched = [k for k, pq in enumerate(pairs) if pq[0] is not None and pq[1] is not None]
+        for x in leftovers:
+            for m in matched:
+                alt_pairs = list(pairs)
+                keep, mine = pairs[m][1 - side], pairs[x][side]
+                alt_pairs[m] = (keep, mine) if side == 1 else (mine, keep)
+                alt_pairs[x] = (None, pairs[m][1]) if side == 1 else (pairs[m][0], None)
+                try:
+                    alt = compatible_glyphs(da, db, contour_pairing={(0, 0): alt_pairs}, **params)
+                except (VecblendError, ValueError):
+                    continue
+                score = judge(alt)
+                if score < found:
+                    best, found = alt, score
+    return (best, found) if best is not None else (cg, found)
+
+
 def _restart(cg: CompatibleGlyphs, found: tuple[int, int],
              judge: Callable[[CompatibleGlyphs], tuple[int, int]]) -> tuple[CompatibleGlyphs, tuple[int, int]]:
     """Where interpolatable still says a contour of the second master would start better
@@ -286,6 +316,9 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
         if found > (0, 0):
             cg, found = _reorder(cg, found, judge, da, db, dict(params, method=first, unpair=unpaired,
                                                                 as_drawn=as_drawn))
+        if found > (0, 0):
+            cg, found = _swap_leftovers(cg, found, judge, da, db, dict(params, method=first, unpair=unpaired,
+                                                                        as_drawn=as_drawn))
         if found > (0, 0):
             cg, found = _restart(cg, found, judge)
         # what was fixed: the correspondence's changes, or the compatible glyph's own kinks
