@@ -37,7 +37,6 @@ HOSTILE = [
     ("use bomb", f'<svg {NS}><defs><rect id="l0" width="1" height="1"/>'
      + "".join(f'<g id="l{k}">' + f'<use href="#l{k - 1}"/>' * 10 + "</g>" for k in range(1, 10))
      + '</defs><use href="#l9"/></svg>', "once <use> is expanded"),
-    ("zero size", f'<svg {NS} width="0" height="10"/>', "zero or negative"),
     ("deep nesting", f"<svg {NS}>" + "<g>" * 300 + "</g>" * 300 + "</svg>", "deeper than"),
     ("huge coordinates", f'<svg {NS}><path d="M0 0L1e308 0" transform="scale(10)"/></svg>', "too large"),
 ]

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+import vecblend
 from vecblend import Color, LinearGradient, RadialGradient, parse_svg
 
 NS = 'xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"'
@@ -256,3 +257,37 @@ def test_an_invalid_focus_is_the_centre() -> None:
                                '</radialGradient><rect width="80" height="80" fill="url(#g)"/></svg>')
         g = d.shapes[0].paint.fill
         assert g.fx == cx and g.fy == (0.6 if not units else 45.0)
+
+
+@pytest.mark.parametrize("size", ['width="0" height="10"', 'width="0" height="0"', 'width="-50" height="-100"'])
+def test_a_zero_or_negative_root_size_draws_nothing_with_a_warning(size: str) -> None:
+    """A zero size draws nothing, and a negative one is an error of the document (SVG 1.1):
+    browsers and resvg draw nothing. Read as an empty drawing (the default size), with a
+    warning naming the file."""
+    from vecblend import VecblendWarning
+
+    doc = f'<svg xmlns="http://www.w3.org/2000/svg" {size}><rect width="50" height="50"/></svg>'
+    with pytest.warns(VecblendWarning, match=r"^tiny\.svg: the root <svg> has a zero or negative"):
+        d = parse_svg(doc, source="tiny.svg")
+    assert d.shapes == () and d.width > 0 and d.height > 0
+    px = vecblend.render_array(d, 20, 20)
+    assert px.shape == (20, 20, 4) and not px.any()
+
+
+def test_the_root_css_background_color_is_painted_under_the_picture() -> None:
+    """The root's CSS background-color (style attribute or style sheet) fills the whole
+    viewport, letterboxed margins too, under the picture and inside the root's opacity; the
+    presentation attribute of that name does not exist and is ignored."""
+    doc = ('<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100" viewBox="0 0 10 10" {}>'
+           '<rect x="2" y="2" width="6" height="6" fill="#00ff00"/></svg>')
+    d = parse_svg(doc.format('style="background-color: #0000ff80"'))
+    assert len(d.shapes) == 2 and d.shapes[0].paint.fill == Color(0.0, 0.0, 1.0, 128 / 255)
+    px = vecblend.render_array(d, 200, 100)
+    assert tuple(px[50, 5]) == (0, 0, 255, 128)  # a letterboxed margin: the viewport's, not the viewBox's
+    assert tuple(px[50, 100]) == (0, 255, 0, 255)  # the picture over it
+    sheet = parse_svg(doc.format('id="r"').replace("<rect", "<style>#r { background-color: red }</style><rect"))
+    assert sheet.shapes[0].paint.fill == Color(1.0, 0.0, 0.0, 1.0)
+    faded = parse_svg(doc.format('style="background-color: red; opacity: .5"'))
+    assert faded.shapes[0].groups and faded.groups[faded.shapes[0].groups[0]].opacity == 0.5
+    assert len(parse_svg(doc.format('background-color="red"')).shapes) == 1
+    assert len(parse_svg(doc.format('style="background-color: transparent"')).shapes) == 1

@@ -19,11 +19,9 @@ from .conftest import shared_path
 
 # Cases where we knowingly differ from the reference PNG, and why.
 EXPECTED_FAILURES = {
-    "structure/svg/zero-size.svg": "a zero-sized root is an error",
-    "structure/svg/negative-size.svg": "a negative-sized root is an error",
-    "shapes/rect/rem-values.svg": "we implement CSS rem units; the reference predates them",
-    "painting/fill/rgba-0-127-0-50percent.svg": "we implement CSS 4 percentage alpha; the reference predates it",
-    "structure/svg/background-color.svg": "CSS background-color of the root is not part of the drawing",
+    "shapes/rect/rem-values.svg": "we implement CSS rem units, as browsers do; the reference predates them",
+    "painting/fill/rgba-0-127-0-50percent.svg": "we implement CSS 4 percentage alpha, as browsers do; the reference "
+                                                "predates it",
 }
 
 

@@ -320,7 +320,12 @@ class _Reader:
         if root.get("height") is None or height is None or height <= 0:
             height = vb[3] if vb else 100.0 if root.get("height") is None else None
         if width is None or height is None:
-            raise self.error("the root <svg> has a zero or negative width or height")
+            # a zero size draws nothing, and a negative one is an error of the document
+            # (SVG 1.1): browsers and resvg draw nothing; the drawing keeps the default size
+            self.warn("the root <svg> has a zero or negative width or height: nothing is drawn")
+            w, h = 100.0 if width is None else width, 100.0 if height is None else height
+            return Drawing(shapes=(), width=w, height=h, view_box=vb or (0.0, 0.0, w, h),
+                           preserve_aspect_ratio=root.get("preserveAspectRatio") or "xMidYMid meet")
         if vb is not None and (root.get("width") is None) != (root.get("height") is None):
             # one side given: the other keeps the viewBox's aspect ratio (SVG 2, CSS sizing)
             if root.get("height") is None:
@@ -328,20 +333,42 @@ class _Reader:
             else:
                 width = height * vb[2] / vb[3]
         view_box = vb or (0.0, 0.0, width, height)
+        par = root.get("preserveAspectRatio") or "xMidYMid meet"
         ctx = _Ctx(IDENTITY, style, (view_box[2], view_box[3]))
         opacity = _unit_float(style.get("opacity"), 1.0)
         if opacity < 1.0:  # the root's own opacity: the whole picture as one layer
             ctx.groups = self.new_group((), opacity, None)
         if style.get("display") != "none" and opacity > 0.0:
+            self.background(style.get("background-color", "transparent"), view_box, width, height, par, ctx.groups)
             self.children(root, ctx)
         return Drawing(
             shapes=tuple(self.shapes),
             width=width,
             height=height,
             view_box=view_box,
-            preserve_aspect_ratio=root.get("preserveAspectRatio") or "xMidYMid meet",
+            preserve_aspect_ratio=par,
             groups=tuple(self.groups),
         )
+
+    def background(self, value: str, view_box: tuple[float, float, float, float], width: float, height: float,
+                   par: str, groups: tuple[int, ...]) -> None:
+        """The root's CSS ``background-color``, as browsers paint it under the picture: a
+        first shape filling the viewport (mapped into the viewBox's units)."""
+        if value.strip().lower() in ("transparent", "initial", "inherit", "unset", ""):
+            return
+        colour = parse_color(value)
+        if colour == CURRENT_COLOR:
+            colour = parse_color(self.computed(self.root, dict(PROPERTIES)).get("color", "black"))
+        if not isinstance(colour, Color):
+            self.warn(f"background-color {value!r} is not a colour: ignored")
+            return
+        if colour.a <= 0.0:
+            return
+        back = invert(viewbox_transform(view_box, 0.0, 0.0, width, height, par))
+        if back is None:
+            return
+        corners = apply_affine(back, np.array([(0.0, 0.0), (width, 0.0), (width, height), (0.0, height)]))
+        self.shapes.append(Shape((Contour.polygon(corners),), Paint(fill=colour), IDENTITY, groups, None))
 
     def children(self, el: ET.Element, ctx: _Ctx) -> None:
         kids = [c for c in el if isinstance(c.tag, str)]

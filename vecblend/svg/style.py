@@ -51,7 +51,10 @@ PROPERTIES: dict[str, str] = {
     "marker-mid": "none",
     "marker-end": "none",
     "marker": "",  # the shorthand: sets the three above
+    "background-color": "transparent",  # CSS only (no presentation attribute): the root's is painted
 }
+#: properties CSS sets but no presentation attribute does
+CSS_ONLY = frozenset({"background-color"})
 INHERITED = frozenset(
     {
         "fill",
@@ -148,7 +151,7 @@ def specified_styles(root: ET.Element) -> dict[ET.Element, dict[str, str]]:
         ranked: list[tuple[tuple, str, str]] = []
         for attr, value in el.attrib.items():
             name = local_name(attr)
-            if name in PROPERTIES and attr == name:
+            if name in PROPERTIES and attr == name and name not in CSS_ONLY:
                 ranked.append(((0, 0, (0, 0, 0), 0), name, value.strip()))
         for spec, _order, _pseudo, (rule_order, decls) in matches_for.get(el, ()):
             for name, value, imp in decls:
