@@ -138,11 +138,19 @@ def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[ND
     local = np.concatenate([np.arange(len(r)) for r in ra])
     size = np.concatenate([np.full(len(r), len(r)) for r in ra])
     p0, p1 = np.vstack(ra), np.vstack(rb)
+    # in units of the motion's box from its corner: the times of contact do not change, and
+    # the quadratics' coefficients (coordinates to the fourth power) cannot overflow
+    both = np.vstack([p0, p1])
+    corner = both.min(axis=0)
+    extent = float(np.ptp(both, axis=0).max())
+    if not extent > 0 or not np.isfinite(extent):
+        extent = 1.0
+    p0, p1 = (p0 - corner) / extent, (p1 - corner) / extent
     q0, q1 = p0, p1
-    r0 = np.vstack([np.roll(r, -1, axis=0) for r in ra])
-    r1 = np.vstack([np.roll(r, -1, axis=0) for r in rb])
-    scale = float(max(np.ptp(np.vstack([p0, p1]), axis=0).max(), 1e-300))
-    eps = 1e-12 * scale * scale
+    r0 = np.vstack([np.roll(p0[owner == k], -1, axis=0) for k in range(len(ra))])
+    r1 = np.vstack([np.roll(p1[owner == k], -1, axis=0) for k in range(len(rb))])
+    scale = 1.0
+    eps = 1e-12
     # swept boxes: a vertex can only meet an edge whose box over the motion meets its own
     elo = np.minimum.reduce([q0, q1, r0, r1])
     ehi = np.maximum.reduce([q0, q1, r0, r1])
