@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+import warnings
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -98,7 +100,10 @@ def test_segments_cross_is_proper_crossing_only() -> None:
 @given(st.lists(st.tuples(st.floats(0, 10), st.floats(0, 10)), min_size=3, max_size=12))
 def test_ring_knots_agree_with_the_exact_count(pts) -> None:
     ring = np.array(pts)
-    if np.any(np.all(ring == np.roll(ring, 1, axis=0), axis=1)):
+    # a vertex repeating the one before, to rounding (1e-12 of the coordinates), is one
+    # vertex to ring_knots (a node computed from two segments differs in its last bits)
+    step = np.hypot(*(ring - np.roll(ring, 1, axis=0)).T)
+    if np.any(step <= 1e-12 * max(float(np.abs(ring).max()), 1e-300)):
         return
     assert bool(ring_knots([ring])) == (crossings([ring]) > 0)
 
@@ -137,6 +142,23 @@ def test_linear_contacts_find_a_vertex_passing_an_edge() -> None:
     through[2] = [-5.0, -5.0]  # vertex 2 sweeps across vertex 0 at t = 2/3
     assert not linear_contacts([sq], [sq * 2])
     assert any(abs(t - 2 / 3) < 1e-9 for t, *_ in linear_contacts([sq], [through]))
+
+
+
+@pytest.mark.parametrize("scale", [1e-120, 1e-3, 1e3, 1e100, 1e150])
+def test_linear_contacts_do_not_depend_on_scale_or_place(scale: float) -> None:
+    """The times of contact of a drawing moved and scaled (by 1e150 too: the quadratics'
+    coefficients are coordinates to the fourth power, which overflowed; found by the
+    fuzzer) are the drawing's own, without a numpy warning."""
+    sq = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
+    through = sq.copy()
+    through[2] = [-5.0, -5.0]
+    want = linear_contacts([sq], [through])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = linear_contacts([sq * scale + 7 * scale], [through * scale + 7 * scale])
+    assert [c[1:] for c in got] == [c[1:] for c in want]
+    assert np.allclose([c[0] for c in got], [c[0] for c in want], atol=1e-9)
 
 
 # ---------- compatible meshes ----------
