@@ -256,3 +256,48 @@ def test_nodes_of_the_same_count_that_do_not_belong_together_are_matched_when_as
         assert m.at(0.0) is a and m.at(1.0) is b
         for side in m.compatible_shapes():
             assert np.abs(np.hypot(*(flatten_all(side[0].contours)[0] - 50.0).T) - 40.0).max() < 0.1
+
+
+def _axis_top(ring: NDArray[np.float64], at: float) -> float:
+    """The least y where a polygon crosses the vertical line x = at (the top in SVG)."""
+    p, q = ring, np.roll(ring, -1, axis=0)
+    hit = (p[:, 0] - at) * (q[:, 0] - at) <= 0
+    f = (at - p[hit, 0]) / np.where(q[hit, 0] != p[hit, 0], q[hit, 0] - p[hit, 0], 1.0)
+    return float(np.min(p[hit, 1] + f * (q[hit, 1] - p[hit, 1])))
+
+
+def test_a_symmetric_contour_is_matched_through_its_axis() -> None:
+    """Heart and star are both mirror-symmetric about the vertical line through their boxes:
+    the heart's notch (its top crossing of the axis) goes to the star's top point, so the
+    middle frame crosses the axis halfway between them, and the frame is symmetric."""
+    a, b = _read("heart"), _read("star")
+    m = vecblend.morph(a, b)
+    assert m.plan.shapes[0].mirror == "vertical"
+    ra, rb = flatten_all(a.shapes[0].contours)[0], flatten_all(b.shapes[0].contours)[0]
+    xa, xb = (ra[:, 0].min() + ra[:, 0].max()) / 2, (rb[:, 0].min() + rb[:, 0].max()) / 2
+    mid = flatten_all(m.at(0.5).shapes[0].contours)[0]
+    xm = (xa + xb) / 2
+    want = (_axis_top(ra, xa) + _axis_top(rb, xb)) / 2
+    assert abs(_axis_top(mid, xm) - want) < 0.01 * float(np.ptp(rb[:, 1]))
+    mirrored = mid * [-1.0, 1.0] + [2 * xm, 0.0]
+    from scipy.spatial import cKDTree
+    assert cKDTree(mirrored).query(mid)[0].max() < 1e-6 * float(np.ptp(mid))
+
+
+def test_a_symmetric_correspondence_whose_straight_frames_knot_is_not_kept() -> None:
+    """Helium's and Vue's icons are both mirror-symmetric, but the symmetric correspondence's
+    straight in-betweens knot (a symmetric shape keeps the straight path): the plan takes the
+    search's own correspondence, whose path is chosen like any other's, and no in-between
+    knots."""
+    from vecblend.knots import knots
+
+    icons = SAMPLES.parent / "tests" / "data" / "icons"
+    a, b = (vecblend.read_svg(icons / f"{n}.svg") for n in ("heliumbrowser", "vuedotjs"))
+    for d in (a, b):  # mirror-symmetric about the vertical line through the box
+        ring = np.vstack(flatten_all(d.shapes[0].contours))
+        x = (ring[:, 0].min() + ring[:, 0].max()) / 2
+        from scipy.spatial import cKDTree
+        assert cKDTree(ring * [-1.0, 1.0] + [2 * x, 0.0]).query(ring)[0].max() < 0.05
+    m = vecblend.morph(a, b)
+    assert m.plan.shapes[0].mirror is None
+    assert not any(knots(m.at(t)) for t in np.linspace(0.1, 0.9, 9))

@@ -587,6 +587,31 @@ def _b_point(pin: Pin, cb: Contour, q: int, j: int) -> NDArray[np.float64]:
     return np.array(pin.b, dtype=np.float64)
 
 
+def _axis_crossings(ring: NDArray[np.float64], m: Mirror) -> NDArray[np.float64]:
+    """Where a closed polygon crosses the mirror's axis: its first and last crossing along
+    the axis, ``(2, 2)`` (empty when it does not cross)."""
+    k = 0 if m.axis == "vertical" else 1  # the coordinate the axis fixes
+    p, q = ring, np.roll(ring, -1, axis=0)
+    dp, dq = p[:, k] - m.at, q[:, k] - m.at
+    hit = (dp * dq <= 0) & (dp != dq)
+    if not hit.any():
+        return np.zeros((0, 2))
+    f = dp[hit] / (dp[hit] - dq[hit])
+    pts = p[hit] + f[:, None] * (q[hit] - p[hit])
+    along = pts[:, 1 - k]
+    return pts[[int(np.argmin(along)), int(np.argmax(along))]]
+
+
+def _axis_pins(ra: NDArray[np.float64], rb: NDArray[np.float64], ma: Mirror, mb: Mirror) -> Pins:
+    """Pins from a self-symmetric contour's axis crossings in A to its partner's in B, the
+    first along the axis to the first and the last to the last (none when either does
+    not cross it twice)."""
+    xa, xb = _axis_crossings(ra, ma), _axis_crossings(rb, mb)
+    if len(xa) != 2 or len(xb) != 2 or np.allclose(xa[0], xa[1]) or np.allclose(xb[0], xb[1]):
+        return _NO_PINS
+    return np.stack([xa, xb], axis=1)
+
+
 def _symmetry(flat_a: list[NDArray[np.float64]], flat_b: list[NDArray[np.float64]], closed_a: list[bool],
               closed_b: list[bool], moments_a: Any, moments_b: Any) -> tuple[Mirror, Mirror, list[int], list[int]] | None:
     """The mirror both shapes share (the same axis through each one's box) and, per
@@ -725,8 +750,16 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             for k, (pin, a_pt) in enumerate(mine):
                 pts[k, 0] = apply_affine(al.matrix, a_pt) if al.aligned else a_pt
                 pts[k, 1] = _b_point(pin, sb.contours[q], q, j)
-            matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, pts,
-                                                     any(pin.required for pin, _ in mine))
+            required = any(pin.required for pin, _ in mine)
+            if sym is not None and not len(pts) and sym[2][p] == p and sym[3][q] == q:
+                # a contour that is its own mirror image, on both sides: matched through
+                # its crossings of the axis, so that its two halves match as mirror images
+                # of each other (then averaged with their mirror image, they agree)
+                corr, _ = _pinned_correspondence(carried(ca[p]), cb[q], method, kw,
+                                                 _axis_pins(flat_a[p], flat_b[q], sym[0], sym[1]), False)
+                matched[(p, q)] = (corr, _NO_PINS)  # (no pins of the caller's)
+                continue
+            matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, pts, required)
     mirrored = _mirrored_pieces(matched, ca, cb, sym) if sym is not None else {}
 
     def build(mirrored: dict[tuple[int, int], tuple[list[Piece], list[Piece]]]) -> list[_Planned]:
@@ -839,9 +872,10 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     if mirrored:
         # averaging two good correspondences can make a worse one (a fold, or a contour
         # crossing its sibling, where the two disagree most): the symmetric contours are
-        # kept only when their frames knot no more often than the search's own
-        plain = with_leftovers(build({}))
-        if tangles(planned) > tangles(plain):
+        # kept only when their straight frames do not knot: a symmetric shape keeps the
+        # straight path, where the search's own contours can take a mesh that never knots
+        if tangles(planned) > 0:
+            plain = with_leftovers(build({}))
             planned, matched_planned = plain, plain[:len(matched_planned)]
             sym = None
     moved = [x for x in planned[len(matched_planned):]]
