@@ -282,3 +282,17 @@ def test_referee_swaps_the_contour_left_over(tmp_path) -> None:
     assert all("underweight" in glyph_findings([cg.a, cg.b]) for cg in drawn)
     r = compatible_fonts(a_path, b_path, tmp_path, glyphs=["uni2233"])
     assert r.interpolatable == {} and r.varlib == []
+
+
+@pytest.mark.skipif(not (DEJAVU / "DejaVuSans-Bold.ttf").exists(),
+                    reason="DejaVu Sans (Debian's fonts-dejavu-core) is not installed")
+def test_referee_gives_up_the_mirror_where_interpolatable_wants(tmp_path) -> None:
+    """DejaVu's Џ (uni040F) is mirror-symmetric in both masters; matched symmetrically
+    (through its axis) its outline starts and thins otherwise than interpolatable wants.
+    The referee's last tries rebuild it without keeping the mirror, and interpolatable
+    finds nothing."""
+    a_path, b_path = DEJAVU / "DejaVuSans.ttf", DEJAVU / "DejaVuSans-Bold.ttf"
+    a, b = glyph_drawing(TTFont(a_path), "uni040F"), glyph_drawing(TTFont(b_path), "uni040F")
+    assert glyph_findings([(cg := compatible_glyphs(a, b, method="work")).a, cg.b])
+    r = compatible_fonts(a_path, b_path, tmp_path, glyphs=["uni040F"])
+    assert r.interpolatable == {} and r.glyphs["uni040F"].symmetry == "none"

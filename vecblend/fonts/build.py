@@ -397,7 +397,7 @@ def _write_report(report: BuildReport) -> None:
     for name, r in report.glyphs.items():
         lines.append(json.dumps({"glyph": name, "action": r.action, "problems": list(r.problems),
                                  "decomposed": r.decomposed, "method": r.method, "unpaired": r.unpaired,
-                                 "as_drawn": r.as_drawn,
+                                 "as_drawn": r.as_drawn, "symmetry": r.symmetry,
                                  "interpolatable": report.interpolatable.get(name, [])}))
     lines += [json.dumps({"glyph": g, "action": "left out", "problems": [f"only in {which} master"]})
               for which, gs in (("the first", report.only_a), ("the second", report.only_b)) for g in gs]

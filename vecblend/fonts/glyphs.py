@@ -65,7 +65,8 @@ class GlyphResult:
     ``unpaired``: when smooth nodes both masters drew were re-paired with cuts, the handle
     ratio difference above which they were (``compatible_glyphs``' ``unpair``), else
     ``None``; ``as_drawn``: ``False`` when contour pairs of the same node count were
-    matched all the same rather than kept node to node (``morph``'s ``as_drawn``)."""
+    matched all the same rather than kept node to node (``morph``'s ``as_drawn``);
+    ``symmetry``: ``"none"`` when rebuilt without keeping mirror symmetry."""
 
     name: str
     action: Action
@@ -75,6 +76,7 @@ class GlyphResult:
     method: str = ""  # the correspondence that rebuilt it
     unpaired: float | None = None  # nodes both masters drew re-paired with cuts, for smoothness
     as_drawn: bool = True  # False: contours whose nodes seemed to correspond were matched all the same
+    symmetry: str = "auto"  # "none": rebuilt without keeping mirror symmetry (morph's symmetry)
 
 
 def flavour(font: Any) -> Flavour:
@@ -286,15 +288,19 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
         # agree), until one leaves nothing for interpolatable to find
         order = [first] + [m for m in METHODS if m != first]
         # unpaired nodes: first only those whose ratios differ much, then all that differ;
-        # last, contours whose nodes seem to correspond as drawn matched all the same (the
-        # same node count is not always the same nodes: a tiny extra segment in one master)
-        tries: list[tuple[str, float | None, bool]] = [(m, u, d) for d in (True, False) for u in (None, *UNPAIR)
-                                                       for m in order]
+        # then contours whose nodes seem to correspond as drawn matched all the same (the
+        # same node count is not always the same nodes: a tiny extra segment in one master);
+        # and, after all, mirror symmetry not kept (a symmetric glyph's two halves matched
+        # through its axis can start or thin otherwise than interpolatable wants)
+        syms = (str(params.pop("symmetry")),) if "symmetry" in params else ("auto", "none")
+        tries: list[tuple[str, float | None, bool, str]] = [(m, u, d, sym) for sym in syms
+                                                            for d in (True, False) for u in (None, *UNPAIR)
+                                                            for m in order]
         judge = functools.partial(_judge, kind=kind, max_err=max_err, upem=upem)
-        cg = compatible_glyphs(da, db, method=first, **params)
+        cg = compatible_glyphs(da, db, method=first, symmetry=syms[0], **params)
         found = judge(cg)
         unpaired: float | None = None
-        as_drawn = True
+        as_drawn, symmetry = True, syms[0]
         if not cg.problems and same:
             # compatible as drawn: kept, unless the designers' own nodes kink or thin
             own = [f["glyf"][name] for f in (fa, fb)] if kind == "TrueType" else [da, db]
@@ -304,21 +310,22 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
             found, kept_as_is = _score(own_kinds), True
         else:
             own_kinds, kept_as_is = [], False
-        for method, unpair, drawn in tries[1:] if not kept_as_is else tries[len(order):]:
+        for method, unpair, drawn, sym in tries[1:] if not kept_as_is else tries[len(order):]:
             if found == (0, 0):
                 break
-            alt = compatible_glyphs(da, db, method=method, unpair=unpair, as_drawn=drawn, **params)
+            alt = compatible_glyphs(da, db, method=method, unpair=unpair, as_drawn=drawn, symmetry=sym, **params)
             alt_found = judge(alt)
             if alt_found < found:
-                cg, found, first, unpaired, as_drawn, kept_as_is = alt, alt_found, method, unpair, drawn, False
+                cg, found, first, unpaired, as_drawn, symmetry, kept_as_is = (alt, alt_found, method, unpair, drawn,
+                                                                              sym, False)
         if kept_as_is:
             return GlyphResult(name, "kept")
         if found > (0, 0):
             cg, found = _reorder(cg, found, judge, da, db, dict(params, method=first, unpair=unpaired,
-                                                                as_drawn=as_drawn))
+                                                                as_drawn=as_drawn, symmetry=symmetry))
         if found > (0, 0):
             cg, found = _swap_leftovers(cg, found, judge, da, db, dict(params, method=first, unpair=unpaired,
-                                                                        as_drawn=as_drawn))
+                                                                        as_drawn=as_drawn, symmetry=symmetry))
         if found > (0, 0):
             cg, found = _restart(cg, found, judge)
         # what was fixed: the correspondence's changes, or the compatible glyph's own kinks
@@ -334,4 +341,4 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
         return GlyphResult(name, "left out", (str(e).splitlines()[0],), decomposed)
     # a glyph whose flags differ (a curve straight in one master) needs no other change
     return GlyphResult(name, "rebuilt", problems or ("node_incompatibility",), decomposed, pair, first, unpaired,
-                       as_drawn)
+                       as_drawn, symmetry)
