@@ -196,15 +196,22 @@ def _reorder(cg: CompatibleGlyphs, found: tuple[int, int], judge: Callable[[Comp
         order = list(p["value_2"])
         pairs = [(cg.contours[k][0], cg.contours[order[k]][1]) for k in range(len(order))]
         pairs = [(x, y) for x, y in pairs if x is not None or y is not None]
-        try:
-            alt = compatible_glyphs(da, db, contour_pairing={(0, 0): pairs}, **params)
-        except (VecblendError, ValueError):
-            break
-        score = judge(alt)
-        if score < found:
-            return alt, score
+        tried = _paired(da, db, pairs, params, judge)
+        if tried is not None and tried[1] < found:
+            return tried
         break
     return cg, found
+
+
+def _paired(da: Drawing, db: Drawing, pairs: list[tuple[int | None, int | None]], params: dict[str, Any],
+            judge: Callable[[CompatibleGlyphs], tuple[int, int]]) -> tuple[CompatibleGlyphs, tuple[int, int]] | None:
+    """The glyph rebuilt with its one shape's contours paired as ``pairs``, and
+    interpolatable's verdict on it; None when the morph refuses that pairing."""
+    try:
+        alt = compatible_glyphs(da, db, contour_pairing={(0, 0): pairs}, **params)
+    except (VecblendError, ValueError):
+        return None
+    return alt, judge(alt)
 
 
 def _swap_leftovers(cg: CompatibleGlyphs, found: tuple[int, int],
@@ -227,13 +234,9 @@ def _swap_leftovers(cg: CompatibleGlyphs, found: tuple[int, int],
                 keep, mine = pairs[m][1 - side], pairs[x][side]
                 alt_pairs[m] = (keep, mine) if side == 1 else (mine, keep)
                 alt_pairs[x] = (None, pairs[m][1]) if side == 1 else (pairs[m][0], None)
-                try:
-                    alt = compatible_glyphs(da, db, contour_pairing={(0, 0): alt_pairs}, **params)
-                except (VecblendError, ValueError):
-                    continue
-                score = judge(alt)
-                if score < found:
-                    best, found = alt, score
+                tried = _paired(da, db, alt_pairs, params, judge)
+                if tried is not None and tried[1] < found:
+                    best, found = tried
     return (best, found) if best is not None else (cg, found)
 
 
