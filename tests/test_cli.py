@@ -122,3 +122,23 @@ def test_the_correspondence_kernels_compile_at_their_own_level(tmp_path) -> None
     assert r.returncode == 0, r.stderr
     levels, after, _ = json.loads(r.stdout.splitlines()[-1])
     assert levels == [1] and after == 1
+
+
+def test_warnings_are_capped_per_file_and_strict_makes_them_errors(tmp_path, capsys) -> None:
+    """Recoverable problems are one line each, at most WARNINGS_PER_FILE per file and then a
+    count; --strict makes the first an error (exit 1, one line, no output written)."""
+    from vecblend.cli import WARNINGS_PER_FILE, main
+
+    bad = tmp_path / "bad.svg"
+    bad.write_text('<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
+                   + '<path d="M10 10 L 90 10 L 9O 90 Z"/>' * (WARNINGS_PER_FILE + 2) + "</svg>")
+    assert main(["info", str(bad)]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == WARNINGS_PER_FILE + 1
+    assert all(line.startswith(f"vecblend: warning: {bad}: <path>: expected a number") for line in err[:-1])
+    assert err[-1] == f"vecblend: warning: {bad}: 2 more warnings"
+    out = tmp_path / "x.png"
+    assert main(["render", str(bad), "-o", str(out), "--strict"]) == 1
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith(f"vecblend: error: {bad}: <path>: expected a number")
+    assert not out.exists()

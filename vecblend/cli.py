@@ -130,33 +130,59 @@ def _parser() -> argparse.ArgumentParser:
         "contours, segments, bounds and paint.",
     )
     i.add_argument("input", metavar="IN.svg")
+    for command in sub.choices.values():
+        command.add_argument("--strict", action="store_true",
+                             help="treat warnings (a path-data error, a cyclic <use>, ...) as errors: exit 1")
     return p
 
 
-def report_errors(call: Callable[[], int | None], prog: str | None = "vecblend") -> int:
+#: warnings printed per file before the rest are only counted
+WARNINGS_PER_FILE = 3
+
+
+def report_errors(call: Callable[[], int | None], prog: str | None = "vecblend", strict: bool = False) -> int:
     """Run ``call``; a :class:`VecblendError` or a bad value (``ValueError``) becomes one line
-    on stderr (``PROG: error: ...``) and exit status 1, never a traceback. The one place
-    that does so, for this command and the ``fonts_demo`` scripts."""
+    on stderr (``PROG: error: ...``) and exit status 1, never a traceback. Our warnings
+    (:class:`~vecblend.errors.VecblendWarning`, ``FILE: what``) are one line each, at most
+    ``WARNINGS_PER_FILE`` per file and then a count; with ``strict`` the first is an error
+    instead. The one place that does so, for this command and the ``fonts_demo`` scripts."""
     import warnings
 
     from .errors import VecblendWarning
 
+    head = f"{prog + ': ' if prog else ''}"
+    seen: dict[str, int] = {}
+
     def one_line(message: Warning | str, category: type[Warning], *_args: object, **_kw: object) -> None:
-        print(f"{prog + ': ' if prog else ''}warning: {message}", file=sys.stderr)
+        text = str(message)
+        where = text.split(": ", 1)[0] if ": " in text else ""
+        seen[where] = seen.get(where, 0) + 1
+        if seen[where] <= WARNINGS_PER_FILE:
+            print(f"{head}warning: {text}", file=sys.stderr)
+
+    def counts() -> None:
+        for where, n in seen.items():
+            if n > WARNINGS_PER_FILE:
+                more = n - WARNINGS_PER_FILE
+                print(f"{head}warning: {where + ': ' if where else ''}{more} more warning{'s' * (more > 1)}",
+                      file=sys.stderr)
 
     try:
         with warnings.catch_warnings():
-            warnings.simplefilter("always", VecblendWarning)
+            warnings.simplefilter("error" if strict else "always", VecblendWarning)
             warnings.showwarning = one_line
-            return call() or 0
-    except (VecblendError, ValueError) as e:
-        print(f"{prog + ': ' if prog else ''}error: {e}", file=sys.stderr)
+            try:
+                return call() or 0
+            finally:
+                counts()
+    except (VecblendError, ValueError, VecblendWarning) as e:
+        print(f"{head}error: {e}", file=sys.stderr)
         return 1
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    return report_errors(lambda: _run(args))
+    return report_errors(lambda: _run(args), strict=args.strict)
 
 
 COMPILING = "vecblend: compiling the correspondence kernels, once per install (a few seconds)..."
