@@ -529,7 +529,13 @@ def morph(
     choice("method", method, METHODS)
     choice("vertex path", path, ALL_PATHS)
     if not isinstance(a, Drawing) or not isinstance(b, Drawing):
-        raise TypeError("morph takes two Drawings (see vecblend.read_svg)")
+        from ..interop import as_drawing
+
+        a_, b_ = as_drawing(a), as_drawing(b)
+        if a_ is None or b_ is None:
+            raise TypeError("morph takes two Drawings (see vecblend.read_svg), svgpathtools Paths or shapely "
+                            "polygons (vecblend.interop)")
+        a, b = a_, b_
     if "pins" in params or "_pins" in params:
         raise TypeError("pins are morph's own argument")
     align = None
