@@ -738,6 +738,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     as_drawn = trust_nodes and len(sa.contours) == len(sb.contours) == len(cpairs) and all(
         points_correspond(seen.contours[p], sb.contours[q]) for p, q in cpairs)
     matched: dict[tuple[int, int], tuple[Correspondence, Pins]] = {}
+    axis_matched: dict[tuple[int, int], dict[str, Any]] = {}  # matched through the axis: their options
     for p, q in cpairs:
         if not as_drawn and not (trust_nodes and points_correspond(carried(ca[p]), cb[q])):
             kw = dict(params)
@@ -758,6 +759,7 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 corr, _ = _pinned_correspondence(carried(ca[p]), cb[q], method, kw,
                                                  _axis_pins(flat_a[p], flat_b[q], sym[0], sym[1]), False)
                 matched[(p, q)] = (corr, _NO_PINS)  # (no pins of the caller's)
+                axis_matched[(p, q)] = kw
                 continue
             matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, pts, required)
     mirrored = _mirrored_pieces(matched, ca, cb, sym) if sym is not None else {}
@@ -875,6 +877,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         # kept only when their straight frames do not knot: a symmetric shape keeps the
         # straight path, where the search's own contours can take a mesh that never knots
         if tangles(planned) > 0:
+            for (p, q), kw in axis_matched.items():  # the search's own correspondence, unpinned
+                matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, _NO_PINS, False)
             plain = with_leftovers(build({}))
             planned, matched_planned = plain, plain[:len(matched_planned)]
             sym = None
