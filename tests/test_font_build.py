@@ -289,8 +289,8 @@ def test_referee_swaps_the_contour_left_over(tmp_path) -> None:
 def test_referee_gives_up_the_mirror_where_interpolatable_wants(tmp_path) -> None:
     """DejaVu's Џ (uni040F) is mirror-symmetric in both masters; matched symmetrically
     (through its axis) its outline starts and thins otherwise than interpolatable wants.
-    The referee's last tries rebuild it without keeping the mirror, and interpolatable
-    finds nothing."""
+    The referee rebuilds glyphs without keeping the mirror first, and interpolatable finds
+    nothing."""
     a_path, b_path = DEJAVU / "DejaVuSans.ttf", DEJAVU / "DejaVuSans-Bold.ttf"
     a, b = glyph_drawing(TTFont(a_path), "uni040F"), glyph_drawing(TTFont(b_path), "uni040F")
     assert glyph_findings([(cg := compatible_glyphs(a, b, method="work")).a, cg.b])

@@ -248,8 +248,9 @@ def test_variable_font_instances_match_our_blend(built, t: float) -> None:
         # the blend of the compatible masters: the morph's correspondence, its cuts moved
         # along the outlines where that keeps smooth nodes smooth
         name = fa.getBestCmap()[ord(char)]
-        cg = compatible_glyphs(glyph_drawing(fa, char), glyph_drawing(fb, char),
-                               method=built.glyphs[name].method or "work", unpair=built.glyphs[name].unpaired)
+        r = built.glyphs[name]
+        cg = compatible_glyphs(glyph_drawing(fa, char), glyph_drawing(fb, char), method=r.method or "work",
+                               unpair=r.unpaired, as_drawn=r.as_drawn, symmetry=r.symmetry)
         want = blend_masters([cg.a, cg.b], [{}, {"wght": 1}], {"wght": t})
         got = glyph_drawing(inst, char)
         # quadratic conversion within 1 unit, coordinates rounded to whole units

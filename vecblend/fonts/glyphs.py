@@ -66,7 +66,8 @@ class GlyphResult:
     ratio difference above which they were (``compatible_glyphs``' ``unpair``), else
     ``None``; ``as_drawn``: ``False`` when contour pairs of the same node count were
     matched all the same rather than kept node to node (``morph``'s ``as_drawn``);
-    ``symmetry``: ``"none"`` when rebuilt without keeping mirror symmetry."""
+    ``symmetry``: ``"auto"`` when rebuilt keeping mirror symmetry (tried where nothing
+    else leaves interpolatable nothing to find), else ``"none"``."""
 
     name: str
     action: Action
@@ -76,7 +77,7 @@ class GlyphResult:
     method: str = ""  # the correspondence that rebuilt it
     unpaired: float | None = None  # nodes both masters drew re-paired with cuts, for smoothness
     as_drawn: bool = True  # False: contours whose nodes seemed to correspond were matched all the same
-    symmetry: str = "auto"  # "none": rebuilt without keeping mirror symmetry (morph's symmetry)
+    symmetry: str = "none"  # "auto": rebuilt keeping mirror symmetry (morph's symmetry), where that helped
 
 
 def flavour(font: Any) -> Flavour:
@@ -293,9 +294,11 @@ def glyph_pair(paths: tuple[str, str], name: str, same: bool, kind: Flavour, max
         # unpaired nodes: first only those whose ratios differ much, then all that differ;
         # then contours whose nodes seem to correspond as drawn matched all the same (the
         # same node count is not always the same nodes: a tiny extra segment in one master);
-        # and, after all, mirror symmetry not kept (a symmetric glyph's two halves matched
-        # through its axis can start or thin otherwise than interpolatable wants)
-        syms = (str(params.pop("symmetry")),) if "symmetry" in params else ("auto", "none")
+        # and all of it first without, then with mirror symmetry kept (masters of one design
+        # are drawn in one frame: a symmetric glyph's halves matched through its axis can
+        # start or thin otherwise than interpolatable wants, and that search costs a
+        # quarter of a whole font's build)
+        syms = (str(params.pop("symmetry")),) if "symmetry" in params else ("none", "auto")
         tries: list[tuple[str, float | None, bool, str]] = [(m, u, d, sym) for sym in syms
                                                             for d in (True, False) for u in (None, *UNPAIR)
                                                             for m in order]
