@@ -147,10 +147,9 @@ def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[ND
         extent = 1.0
     p0, p1 = (p0 - corner) / extent, (p1 - corner) / extent
     q0, q1 = p0, p1
-    r0 = np.vstack([np.roll(p0[owner == k], -1, axis=0) for k in range(len(ra))])
-    r1 = np.vstack([np.roll(p1[owner == k], -1, axis=0) for k in range(len(rb))])
-    scale = 1.0
-    eps = 1e-12
+    r0 = (np.vstack([np.roll(r, -1, axis=0) for r in ra]) - corner) / extent
+    r1 = (np.vstack([np.roll(r, -1, axis=0) for r in rb]) - corner) / extent
+    eps = 1e-12  # the box is 1 across
     # swept boxes: a vertex can only meet an edge whose box over the motion meets its own
     elo = np.minimum.reduce([q0, q1, r0, r1])
     ehi = np.maximum.reduce([q0, q1, r0, r1])
@@ -159,7 +158,7 @@ def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[ND
     n = len(p0)
     for v0 in range(0, n, chunk):
         v = np.arange(v0, min(n, v0 + chunk))
-        near = np.all((vlo[v, None] <= ehi[None] + 1e-9 * scale) & (vhi[v, None] >= elo[None] - 1e-9 * scale), axis=2)
+        near = np.all((vlo[v, None] <= ehi[None] + 1e-9) & (vhi[v, None] >= elo[None] - 1e-9), axis=2)
         vi, ei = np.nonzero(near)
         vi = v[vi]
         same = owner[vi] == owner[ei]
@@ -196,7 +195,7 @@ def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[ND
             e = e0[hit] + th[:, None] * de[hit]
             w = w0[hit] + th[:, None] * dw[hit]
             ee = (e * e).sum(axis=1)
-            s = np.where(ee > 0, (e * w).sum(axis=1) / np.where(ee > 0, ee, 1.0), np.hypot(w[:, 0], w[:, 1]) <= 1e-9 * scale)
+            s = np.where(ee > 0, (e * w).sum(axis=1) / np.where(ee > 0, ee, 1.0), np.hypot(w[:, 0], w[:, 1]) <= 1e-9)
             inside = (s >= -1e-9) & (s <= 1 + 1e-9)
             for tt, a_, b_ in zip(th[inside].tolist(), vi[hit][inside].tolist(), ei[hit][inside].tolist()):
                 out.append((tt, int(owner[a_]), int(local[a_]), int(owner[b_]), int(local[b_])))

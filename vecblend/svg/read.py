@@ -319,13 +319,13 @@ class _Reader:
             width = vb[2] if vb else 100.0 if root.get("width") is None else None
         if root.get("height") is None or height is None or height <= 0:
             height = vb[3] if vb else 100.0 if root.get("height") is None else None
+        par = root.get("preserveAspectRatio") or "xMidYMid meet"
         if width is None or height is None:
             # a zero size draws nothing, and a negative one is an error of the document
             # (SVG 1.1): browsers and resvg draw nothing; the drawing keeps the default size
             self.warn("the root <svg> has a zero or negative width or height: nothing is drawn")
             w, h = 100.0 if width is None else width, 100.0 if height is None else height
-            return Drawing(shapes=(), width=w, height=h, view_box=vb or (0.0, 0.0, w, h),
-                           preserve_aspect_ratio=root.get("preserveAspectRatio") or "xMidYMid meet")
+            return Drawing(shapes=(), width=w, height=h, view_box=vb or (0.0, 0.0, w, h), preserve_aspect_ratio=par)
         if vb is not None and (root.get("width") is None) != (root.get("height") is None):
             # one side given: the other keeps the viewBox's aspect ratio (SVG 2, CSS sizing)
             if root.get("height") is None:
@@ -333,7 +333,6 @@ class _Reader:
             else:
                 width = height * vb[2] / vb[3]
         view_box = vb or (0.0, 0.0, width, height)
-        par = root.get("preserveAspectRatio") or "xMidYMid meet"
         ctx = _Ctx(IDENTITY, style, (view_box[2], view_box[3]))
         opacity = _unit_float(style.get("opacity"), 1.0)
         if opacity < 1.0:  # the root's own opacity: the whole picture as one layer
