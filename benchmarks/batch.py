@@ -1,17 +1,25 @@
 """Batch throughput on Dask: 200 shared icon pairs x 24 frames at 256 px (GIF), as a plain
 loop in this process, then through `vecblend.batch.run` on a LocalCluster of 1 and of 2
-worker processes, in the same run, each twice in turn (the faster of the two kept). Each
-job runs single-threaded inside (the correspondence's table threads off, frames compressed
-in the job's own thread), so the figures measure the engine, not our threads.
+worker processes and on a cluster started from the command line (`dask scheduler` and two
+`dask worker` processes, as one is deployed), in the same run, the runs taking turns a
+chunk of jobs at a time. Each job runs single-threaded inside (the correspondence's table
+threads off, frames compressed in the job's own thread), so the figures measure the engine,
+not our threads.
 
-usage: python benchmarks/batch.py [--pairs N] [--repeats R]
+usage: python benchmarks/batch.py [--pairs N] [--repeats R] [--chunk C]
 Writes benchmarks/results/batch.md.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -28,6 +36,36 @@ def jobs_file(folder: Path, n: int) -> Path:
     path = folder / "jobs.jsonl"
     path.write_text("\n".join(lines) + "\n")
     return path
+
+
+@contextlib.contextmanager
+def real_cluster(workers: int):
+    """The address of a running cluster as one is deployed: a ``dask scheduler`` process and
+    ``workers`` ``dask worker`` processes of one thread each, started from the command line
+    with the environment the README asks of remote workers, stopped after the block."""
+    from vecblend.batch.run import WORKER_ENV
+
+    dask = shutil.which("dask") or str(Path(sys.executable).parent / "dask")
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    address = f"tcp://127.0.0.1:{port}"
+    env = {**os.environ, **WORKER_ENV, "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False"}
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL, "env": env}
+    procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                              **quiet)]
+    try:
+        procs += [subprocess.Popen([dask, "worker", address, "--nthreads", "1", "--nworkers", "1", "--no-dashboard"],
+                                   **quiet) for _ in range(workers)]
+        yield address
+    finally:
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.kill()
 
 
 def job_costs(jobs: list, sample: int = 50) -> tuple[float, float, float]:
@@ -64,7 +102,8 @@ def job_costs(jobs: list, sample: int = 50) -> tuple[float, float, float]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--pairs", type=int, default=200)
-    ap.add_argument("--repeats", type=int, default=2, help="runs of each, in turn; the fastest is kept")
+    ap.add_argument("--repeats", type=int, default=2, help="passes over the jobs")
+    ap.add_argument("--chunk", type=int, default=50, help="jobs each run takes in its turn")
     args = ap.parse_args()
     from distributed import Client
 
@@ -72,32 +111,45 @@ def main() -> None:
     from vecblend.batch.run import local_cluster, run_job
 
     rows = []
-    with tempfile.TemporaryDirectory() as d, StealMeter() as steal:
+    with tempfile.TemporaryDirectory() as d, StealMeter() as steal, contextlib.ExitStack() as stack:
         folder = Path(d)
         jobs = read_jobs(jobs_file(folder, args.pairs))
         run_job(jobs[0], str(folder / "warm"))  # kernels loaded, as in every worker
-        # each run twice, in turn (plain, 1 worker, 2 workers, and again), the faster kept:
-        # on this machine the same loop's time moves by a fifth between runs
-        times: dict[int, float] = {}
-        oks: dict[int, int] = {}
+        clients = {}
+        for workers in (1, 2):
+            clients[workers] = stack.enter_context(Client(stack.enter_context(local_cluster(workers))))
+        clients[3] = stack.enter_context(Client(stack.enter_context(real_cluster(2)), timeout="30s"))
+        clients[3].wait_for_workers(2, timeout=60)
+        for c in clients.values():
+            c.run(lambda: run_job(jobs[0], str(folder / "warm")))  # each worker loads the kernels
+        # the runs take turns a chunk of jobs at a time (plain, 1 worker, 2 workers, the
+        # deployed cluster, then the next chunk): on this machine the same loop's time moves
+        # by a fifth from one minute to the next, and every run sees the same minutes
+        times = dict.fromkeys((0, 1, 2, 3), 0.0)
+        oks = dict.fromkeys((0, 1, 2, 3), 0)
         plain: list = []
         for _ in range(args.repeats):
-            t0 = time.perf_counter()
-            plain = [run_job(j, str(folder / "plain")) for j in jobs]
-            times[0] = min(times.get(0, float("inf")), time.perf_counter() - t0)
-            oks[0] = sum(r.status == "ok" for r in plain)
-            for workers in (1, 2):
-                with local_cluster(workers) as cl, Client(cl) as client:
-                    client.run(lambda: run_job(jobs[0], str(folder / "warm")))  # each worker loads the kernels
+            for k in range(0, len(jobs), args.chunk):
+                chunk = jobs[k:k + args.chunk]
+                t0 = time.perf_counter()
+                records = [run_job(j, str(folder / "plain")) for j in chunk]
+                times[0] += time.perf_counter() - t0
+                plain += records
+                oks[0] += sum(r.status == "ok" for r in records)
+                for key, client in clients.items():
                     t0 = time.perf_counter()
-                    records = run(jobs, folder / f"dask{workers}", client=client)
-                    times[workers] = min(times.get(workers, float("inf")), time.perf_counter() - t0)
-                oks[workers] = sum(r.status == "ok" for r in records)
+                    records = run(chunk, folder / f"dask{key}", client=client)
+                    times[key] += time.perf_counter() - t0
+                    oks[key] += sum(r.status == "ok" for r in records)
+        times = {k: v / args.repeats for k, v in times.items()}
+        oks = {k: v // args.repeats for k, v in oks.items()}
         t_plain = times[0]
         rows.append(["plain loop, this process", f"{t_plain:.1f}", "1.00x", oks[0]])
         for workers in (1, 2):
             rows.append([f"vecblend.batch.run, {workers} worker(s)", f"{times[workers]:.1f}",
                          f"{t_plain / times[workers]:.2f}x", oks[workers]])
+        rows.append(["vecblend.batch.run on `dask scheduler` + 2 `dask worker` processes", f"{times[3]:.1f}",
+                     f"{t_plain / times[3]:.2f}x", oks[3]])
         per_job = [r.seconds for r in plain if r.status == "ok"]
         plan_ms, frames_ms, rest_ms = job_costs(jobs)
     write_table("batch", f"Batch of {len(jobs)} icon pairs x 24 frames at 256 px (GIF)",

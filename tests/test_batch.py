@@ -98,6 +98,22 @@ def test_a_batch_on_a_local_cluster(tmp_path, client) -> None:
     assert [r.line for r in read_manifest(out)].count(1) == 2
 
 
+def test_a_batch_waits_on_the_client_it_is_given(tmp_path, client, monkeypatch) -> None:
+    """Design tooling may hold several clients; the default one (the last made) is not the
+    one given: waiting on its event loop left the workers idle between tasks (a batch three
+    times as long). With no default client at all, a batch still runs on the one given."""
+    import distributed.client
+
+    def no_default(*_a: object) -> None:
+        raise AssertionError("the batch asked for the default client")
+
+    monkeypatch.setattr(distributed.client, "default_client", no_default)
+    p = _jobs(tmp_path, [{"a": "heart.svg", "b": "star.svg", "out": f"j{k}.gif", "frames": 3, "size": 32}
+                         for k in range(3)])
+    records = run_file(p, tmp_path / "out", client=client)
+    assert [r.status for r in records] == ["ok"] * 3
+
+
 def test_the_command(tmp_path, capsys) -> None:
     p = _jobs(tmp_path, [{"a": "heart.svg", "b": "star.svg", "out": "hs.png", "frames": 3, "size": 32}, "oops"])
     assert main(["batch", str(p), "-o", str(tmp_path / "out"), "--workers", "1"]) == 1

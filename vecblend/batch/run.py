@@ -170,7 +170,10 @@ def _gather(client: Any, todo: list[Job], outdir: str, results: dict[int, Record
 
     futures = client.map(run_job, todo, outdir=outdir, pure=False)
     job_of = {f.key: j for f, j in zip(futures, todo)}
-    for fut in as_completed(futures):
+    # as_completed waits on the default client's event loop unless told: with another
+    # client made later in this process (the default then), tasks here ran three times
+    # as long, the workers idle between them
+    for fut in as_completed(futures, loop=client.loop):
         j = job_of[fut.key]
         try:
             rec = fut.result()
