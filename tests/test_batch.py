@@ -142,15 +142,23 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def test_a_real_scheduler_and_workers_and_one_dies(tmp_path) -> None:
+@pytest.mark.parametrize("group", [1, 2])
+def test_a_real_scheduler_and_workers_and_one_dies(tmp_path, monkeypatch, group) -> None:
     """`dask scheduler` and two `dask worker` processes; one worker is killed half-way: its
-    jobs go to the other, every job ends ok or as a clear error, no file is half-written."""
+    jobs go to the other, every job ends ok or as a clear error, no file is half-written.
+    With jobs two a task and a scheduler that gives a task no second chance, the killed
+    worker's group is run again a job a task: no job fails for its group-mate."""
+    from vecblend import config
+
+    monkeypatch.setattr(config, "BATCH_GROUP", group)
+    monkeypatch.setattr(config, "BATCH_TASKS_PER_THREAD", 1)
     dask = shutil.which("dask") or str(Path(sys.executable).parent / "dask")
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
     env = dict(os.environ, DASK_DISTRIBUTED__WORKER__DAEMON="False")
+    scheduler_env = dict(env, DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES="0") if group > 1 else env
     procs = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)]
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=scheduler_env)]
     try:
         for _ in range(2):
             procs.append(subprocess.Popen([dask, "worker", address, "--nthreads", "1", "--nworkers", "1",
@@ -160,7 +168,8 @@ def test_a_real_scheduler_and_workers_and_one_dies(tmp_path) -> None:
 
         with Client(address, timeout="30s") as c:
             c.wait_for_workers(2, timeout=60)
-            jobs = [{"a": "heart.svg", "b": "star.svg", "out": f"j{k}.gif", "frames": 40, "size": 160} for k in range(8)]
+            n = 8 * group
+            jobs = [{"a": "heart.svg", "b": "star.svg", "out": f"j{k}.gif", "frames": 40, "size": 160} for k in range(n)]
             p = _jobs(tmp_path, jobs)
             out = tmp_path / "out"
             result: dict[str, object] = {}
@@ -172,13 +181,14 @@ def test_a_real_scheduler_and_workers_and_one_dies(tmp_path) -> None:
             procs[1].kill()  # a worker dies half-way
             t.join(timeout=300)
             records = result["records"]
-        assert len(records) == 8  # type: ignore[arg-type]
+        assert len(records) == n  # type: ignore[arg-type]
         for r in records:  # type: ignore[attr-defined]
             assert r.status == "ok" or (r.error and "died" in r.error), r
             if r.status == "ok":
                 assert (out / r.out).stat().st_size > 0
         assert not list(out.rglob(".vecblend-*"))
-        assert sum(r.status == "ok" for r in records) >= 6  # type: ignore[attr-defined]
+        oks = sum(r.status == "ok" for r in records)  # type: ignore[attr-defined]
+        assert oks == n if group > 1 else oks >= 6
     finally:
         for pr in procs:
             pr.kill()

@@ -23,6 +23,11 @@ MAX_ENTITY_EXPANSION = 1_000_000
 MAX_COORDINATE = 1e100
 #: How long ``vecblend batch --scheduler`` tries to reach the scheduler before it gives up.
 BATCH_CONNECT_SECONDS = 10
+#: a batch's jobs go to the workers up to this many a task (Dask's own cost, a few ms of
+#: scheduler and client time a task, is shared by them) ...
+BATCH_GROUP = 4
+#: ... while every worker thread has at least this many tasks (the last ones leave workers idle)
+BATCH_TASKS_PER_THREAD = 8
 #: Most path segments in one document (after ``use`` expansion).
 MAX_SEGMENTS = 5_000_000
 

@@ -1,8 +1,10 @@
 """Running jobs on Dask: a local cluster of worker processes by default, or any running
-cluster by its scheduler's address. Each job is one task; its output is written by the
-worker under a temporary name and renamed (never half-written); the manifest is written
-here, a record as each job finishes. A job whose worker dies is given to another worker up
-to Dask's ``distributed.scheduler.allowed-failures`` times, then ends as an error."""
+cluster by its scheduler's address. Jobs go to the workers a few a task (``config.BATCH_GROUP``,
+fewer when there are few jobs a worker); each output is written by the worker under a
+temporary name and renamed (never half-written); the manifest is written here, a record
+as each job finishes. A task whose worker dies is given to another worker up to Dask's
+``distributed.scheduler.allowed-failures`` times; then its jobs are tried again one a
+task, and a job whose worker dies that often ends as an error."""
 
 from __future__ import annotations
 
@@ -16,7 +18,7 @@ from ..errors import VecblendError
 from .jobs import Job, JobError, read_jobs
 from .manifest import MANIFEST, Record, append, read_manifest
 
-__all__ = ["run", "run_file", "run_job", "local_cluster", "connect", "WORKER_ENV"]
+__all__ = ["run", "run_file", "run_job", "run_jobs", "local_cluster", "connect", "WORKER_ENV"]
 
 
 def run_job(job: Job, outdir: str) -> Record:
@@ -57,8 +59,8 @@ def _run_job(job: Job, outdir: str) -> Record:
 #: given to Dask's ``distributed.nanny.pre-spawn-environ`` (set before a worker is spawned);
 #: a Nanny's ``env=`` is applied inside the worker, too late for malloc. Keeping up to
 #: 256 MiB and mapping only blocks from 32 MiB: a worker's page faults fell from ~53,000 to
-#: ~1,800 per 100 jobs. (Jobs sent one task each still run ~20% slower in a worker than in
-#: a plain loop, on CPU time, not waiting: not found yet.)
+#: ~1,800 per 100 jobs. (A job then takes as long in a worker as in a plain loop; what was
+#: left is Dask's own cost a task, shared by grouping jobs.)
 WORKER_ENV = {"MALLOC_TRIM_THRESHOLD_": str(1 << 28), "MALLOC_MMAP_THRESHOLD_": str(1 << 25)}
 
 
@@ -165,27 +167,56 @@ def run(jobs: Sequence[Job | JobError], outdir: str | os.PathLike[str], *, clien
     return [results[k] for k in sorted(results)]
 
 
+def run_jobs(jobs: Sequence[Job], outdir: str) -> list[Record]:
+    """:func:`run_job` for each of ``jobs`` in turn (one task on a worker)."""
+    return [run_job(j, outdir) for j in jobs]
+
+
+def _groups(todo: list[Job], threads: int) -> list[list[Job]]:
+    """The jobs in tasks of up to ``config.BATCH_GROUP`` consecutive jobs, small enough to
+    leave every worker thread at least ``config.BATCH_TASKS_PER_THREAD`` tasks (so that the
+    last tasks do not leave workers idle for long)."""
+    from .. import config
+
+    size = max(1, min(config.BATCH_GROUP, len(todo) // max(1, threads * config.BATCH_TASKS_PER_THREAD)))
+    return [todo[k:k + size] for k in range(0, len(todo), size)]
+
+
 def _gather(client: Any, todo: list[Job], outdir: str, results: dict[int, Record], manifest: Any, bar: Any) -> None:
+    """Run ``todo`` a group of jobs a task (Dask's own cost, a few milliseconds of the
+    scheduler's and the client's time a task, is then shared by the group's jobs); a
+    group whose workers died too many times is run again a job a task, so that a job that
+    kills its worker fails alone."""
     from distributed import as_completed
 
-    futures = client.map(run_job, todo, outdir=outdir, pure=False)
-    job_of = {f.key: j for f, j in zip(futures, todo)}
+    threads = sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()) or 1
+    groups = _groups(todo, threads)
+    futures = client.map(run_jobs, groups, outdir=outdir, pure=False)
+    group_of = {f.key: g for f, g in zip(futures, groups)}
     # as_completed waits on the default client's event loop unless told: with another
     # client made later in this process (the default then), tasks here ran three times
     # as long, the workers idle between them
-    for fut in as_completed(futures, loop=client.loop):
-        j = job_of[fut.key]
+    pending = as_completed(futures, loop=client.loop)
+    for fut in pending:
+        group = group_of.pop(fut.key)
         try:
-            rec = fut.result()
-        except Exception as e:  # noqa: BLE001 - a worker that died, or Dask itself: this job fails, not the batch
+            records = fut.result()
+        except Exception as e:  # noqa: BLE001 - a worker that died, or Dask itself: these jobs fail, not the batch
             name = type(e).__name__
+            if name == "KilledWorker" and len(group) > 1:
+                again = client.map(run_jobs, [[j] for j in group], outdir=outdir, pure=False)
+                group_of.update({f.key: [j] for f, j in zip(again, group)})
+                pending.update(again)
+                fut.release()
+                continue
             why = "its workers died, too many times" if name == "KilledWorker" else f"{name}: {e}"
-            rec = Record(j.line, j.out, "error", f"{j.a}: {why}", 0.0, j.text)
-        results[j.line] = rec
-        append(manifest, rec)
+            records = [Record(j.line, j.out, "error", f"{j.a}: {why}", 0.0, j.text) for j in group]
+        for rec in records:
+            results[rec.line] = rec
+            append(manifest, rec)
         fut.release()
         if bar is not None:
-            bar.update(1)
+            bar.update(len(records))
 
 
 def _remove_orphans(outdir: str, jobs: list[Job], since: float) -> None:
