@@ -520,3 +520,36 @@ def overlay_edges_naive(n, tri_a, tri_b):
                  if i < k < j < m or k < i < m < j]
     edges = {(v, (v + 1) % n) for v in range(n)} | (ca & cb)
     return edges, a_only, b_only, crossings
+
+
+def intrinsic_star_naive(a, b, tris, v, t):
+    """The star of vertex ``v`` interpolated intrinsically, built explicitly: walking
+    around ``v`` through its triangles, each neighbour placed at the angle reached by
+    adding the corner angles at ``v`` blended in t and at the distance from ``v`` blended
+    in t, ``v`` at the origin. Returns ``{neighbour: (x, y)}``."""
+    import math
+
+    def angle(pos, tri):
+        p, q, r = (pos[k] for k in tri)
+        return math.atan2((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]),
+                          (q[0] - p[0]) * (r[0] - p[0]) + (q[1] - p[1]) * (r[1] - p[1]))
+
+    link = {}
+    for tri in tris:
+        tri = [int(k) for k in tri]
+        if v in tri:
+            k = tri.index(v)
+            rot = tri[k:] + tri[:k]
+            link[rot[1]] = (rot[2], (1 - t) * angle(a, rot) + t * angle(b, rot))
+
+    def radius(n):
+        return (1 - t) * math.dist(a[v], a[n]) + t * math.dist(b[v], b[n])
+
+    start = next(iter(link))
+    out, phi, n = {}, 0.0, start
+    while True:
+        out[n] = (radius(n) * math.cos(phi), radius(n) * math.sin(phi))
+        n, turn = link[n]
+        phi += turn
+        if n == start:
+            return out

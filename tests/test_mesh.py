@@ -349,8 +349,47 @@ def test_frame_weights_match_the_oracle(r, seed) -> None:
     ref[mesh.frame] = mesh.a[mesh.frame]
     fixed = np.isin(np.arange(len(mesh.a)), mesh.frame)
     fast = emb.weights(t, ref)
-    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.interpolated(t))
+    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.intrinsic(t))
     np.testing.assert_allclose(fast, slow, rtol=1e-9, atol=1e-12)
+    # a reference tangled for sure: a contour vertex thrown far out of its star
+    ref[0] += 10 * np.ptp(mesh.a, axis=0)
+    fast = emb.weights(t, ref)
+    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.intrinsic(t))
+    np.testing.assert_allclose(fast, slow, rtol=1e-9, atol=1e-12)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31))
+def test_intrinsic_weights_are_the_interpolated_stars_and_embed_validly(r, seed) -> None:
+    """The fallback weights (Surazhsky & Gotsman's intrinsic stars): the ends' mean-value
+    weights at 0 and 1; in between positive, reproducing each vertex from its star built
+    explicitly of the blended corner angles and edge lengths (mean-value coordinates'
+    linear precision); and the embedding they solve is valid."""
+    from vecblend.mesh.embed import mean_value_weights
+
+    from .naive import intrinsic_star_naive
+
+    rng, mesh, emb = _star_embedding(r, seed)
+    if mesh is None:
+        return
+    np.testing.assert_allclose(emb.intrinsic(0.0), emb.weights(0.0, mesh.a), rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(emb.intrinsic(1.0), emb.weights(1.0, mesh.b), rtol=1e-9, atol=1e-12)
+    t = float(rng.uniform(0.05, 0.95))
+    w = emb.intrinsic(t)
+    assert np.all(w > 0)
+    i, j, _ = mean_value_weights(mesh.a, mesh.triangles)
+    keep = ~np.isin(i, mesh.frame)
+    i, j = i[keep], j[keep]
+    for v in rng.choice(np.unique(i), size=min(5, len(np.unique(i))), replace=False):
+        star_pos = intrinsic_star_naive(mesh.a, mesh.b, mesh.triangles, int(v), t)
+        mine = i == v
+        assert abs(w[mine].sum() - 1) < 1e-9
+        centre = sum(wk * np.array(star_pos[int(jk)]) for wk, jk in zip(w[mine], j[mine]))
+        scale = max(np.hypot(*p) for p in star_pos.values())
+        assert np.hypot(*centre) < 1e-9 * scale
+    pos = emb.solve(w)
+    tri = mesh.triangles
+    assert np.all(orient(pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]) > 0)
 
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])

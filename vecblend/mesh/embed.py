@@ -13,8 +13,17 @@ edges, so no contour crosses itself or another contour of its shape, at any t.
 Interpolated weights alone blend mushily (concave parts fill in, shapes shrink, motion
 bunches at the ends). So the weights at t are taken from a *reference frame* at t for every
 vertex whose star is valid there (all its triangles counterclockwise, so its mean-value
-weights are positive), and interpolated for the others: any positive weights keep the
-guarantee, and where the reference is valid the embedding reproduces it exactly. The
+weights are positive), and for the others from the star *interpolated intrinsically*
+(Surazhsky & Gotsman 2001): each corner's angle at the vertex and each edge's length
+blended in t, the mean-value weights of that star taken (:meth:`Embedding.intrinsic`). A
+corner's angle stays strictly between 0 and π and a vertex's angles still sum to 2π, so
+these weights are positive too: any positive weights keep the guarantee, and where the
+reference is valid the embedding reproduces it exactly. (Falling back on the ends'
+weights blended, ``(1 - t)·λ_A + t·λ_B``, as before, the frames jumped where a vertex
+switched between the two: over 151 times on the embedded groups of 30 icon pairs a
+contour vertex moved by up to a median 38 times the straight blend's step, some 6.7 times
+the distance between their ends; with the intrinsic stars 19 and 3.3, and the frames
+scored as well or better on every figure of ``blend_quality.py``.) The
 reference (``reference="linear"``, the default) puts the contour vertices where straight
 lines put them and re-embeds the rest of the mesh around them with the interpolated
 weights, so the embedding is the straight-line blend wherever that blend is untangled and
@@ -22,8 +31,8 @@ departs from it only around the knots. With ``reference="rigid"`` the contour ve
 from the as-rigid-as-possible frame (:class:`~vecblend.mesh.rigid.Rigid`) instead; on icon
 pairs that came out worse (more underweight frames), so it is not the default.
 
-Where the reference is tangled the interpolated weights still shrink the shape and bunch
-its motion at the ends. So the embedding is then moved towards the reference as far as
+Where the reference is tangled the fallback weights still shrink the shape and bunch its
+motion at the ends. So the embedding is then moved towards the reference as far as
 validity allows (:meth:`Embedding.toward`): sweeps over classes of vertices no two of which
 share a triangle, each vertex stepping as far as its triangles keep half their area. Every
 step keeps every triangle counterclockwise, so the guarantee stands; on the 160
@@ -43,7 +52,7 @@ from ..geometry.predicates import orient
 from .compatible import CompatibleMesh
 from .rigid import Rigid
 
-__all__ = ["Embedding", "mean_value_weights", "colour_classes"]
+__all__ = ["Embedding", "mean_value_weights", "corner_terms", "colour_classes"]
 
 _Classes = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]
 
@@ -70,6 +79,24 @@ def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tup
     return np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
 
 
+def corner_terms(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
+        NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Per triangle corner ``i`` (of ``i, j, o`` counterclockwise), in the order of
+    :func:`mean_value_weights`'s entries (corner ``k`` of every triangle, then ``k + 1``):
+    the angle at ``i`` (in ``(0, π)`` for a counterclockwise triangle) and the lengths of
+    ``ij`` and ``io``, each ``(3T,)``."""
+    angle, lu, lv = [], [], []
+    for k in range(3):
+        i, j, o = tris[:, k], tris[:, (k + 1) % 3], tris[:, (k + 2) % 3]
+        u, v = pos[j] - pos[i], pos[o] - pos[i]
+        cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+        dot = u[:, 0] * v[:, 0] + u[:, 1] * v[:, 1]
+        angle.append(np.arctan2(cross, dot))
+        lu.append(np.hypot(u[:, 0], u[:, 1]))
+        lv.append(np.hypot(v[:, 0], v[:, 1]))
+    return np.concatenate(angle), np.concatenate(lu), np.concatenate(lv)
+
+
 class Embedding:
     """Vertex positions of a :class:`CompatibleMesh` at any t, valid at every t."""
 
@@ -93,6 +120,7 @@ class Embedding:
         self._keep = np.nonzero(keep)[0].astype(np.int64)
         self._lam_a = self._normalised(mesh.a)
         self._lam_b = self._normalised(mesh.b)
+        self._corners = (corner_terms(mesh.a, mesh.triangles), corner_terms(mesh.b, mesh.triangles))
         # the vertices that are not the contours' (Steiner vertices), re-embedded in a reference
         self._systems: dict[bytes, _System] = {}
         self._steiner = np.zeros(nv, dtype=bool)
@@ -116,17 +144,33 @@ class Embedding:
         frames came out underweight and knotted where the curves bulge: measured, not kept.)"""
         return (1.0 - t) * self._lam_a + t * self._lam_b
 
+    def intrinsic(self, t: float) -> NDArray[np.float64]:
+        """Normalised weights per directed edge from the stars interpolated intrinsically:
+        the mean-value weights of a vertex whose corner angles and edge lengths are the
+        ends' blended in t, ``w_ij = (tan(α/2) + tan(β/2)) / |ij|``. Each angle stays in
+        ``(0, π)``, so every weight is positive; exactly the ends' weights at 0 and 1."""
+        (ang_a, lu_a, lv_a), (ang_b, lu_b, lv_b) = self._corners
+        half = np.tan(0.5 * ((1.0 - t) * ang_a + t * ang_b))
+        n = len(self.mesh.triangles)
+        half = half.reshape(3, 1, n)
+        lengths = np.stack([((1.0 - t) * lu_a + t * lu_b).reshape(3, n), ((1.0 - t) * lv_a + t * lv_b).reshape(3, n)],
+                           axis=1)
+        w = (half / lengths).reshape(-1)[self._keep]  # mean_value_weights' layout: per corner, ij then io
+        total = np.bincount(self._i, weights=w, minlength=len(self.mesh.a))
+        return w / total[self._i]
+
     def weights(self, t: float, frame: NDArray[np.float64]) -> NDArray[np.float64]:
         """Normalised weights per directed edge at t: from ``frame``'s mean-value weights
         where every triangle around the vertex is counterclockwise in it (and so all its
-        weights are positive), else interpolated. (The kernel,
+        weights are positive), else from the star interpolated intrinsically
+        (:meth:`intrinsic`). (The kernel,
         :func:`vecblend.mesh._kernels.blend_weights`; :func:`mean_value_weights` is the
         same in numpy.)"""
         from ._kernels import blend_weights
 
         out = np.empty(len(self._i))
         blend_weights(np.ascontiguousarray(frame, dtype=np.float64), self.mesh.triangles, self._keep, self._i,
-                      self.interpolated(t), out)
+                      self.intrinsic(t), out)
         return out
 
     def at(self, t: float) -> NDArray[np.float64]:
