@@ -347,11 +347,13 @@ def fill_rows_naive(n, edges):
     return [sorted(r) for r in rows]
 
 
-def embedding_weights_naive(frame, tris, fixed, lam):
+def embedding_weights_naive(frame, tris, fixed, lam, soft):
     """An embedded frame's weights per directed edge of a free vertex, in the order
-    :func:`vecblend.mesh.embed.mean_value_weights` lists them: the frame's normalised
-    mean-value weights for a vertex whose triangles are all counterclockwise in the frame
-    and whose weights all come out positive, the interpolated ``lam`` for any other."""
+    :func:`vecblend.mesh.embed.mean_value_weights` lists them: per vertex, ``lam`` where a
+    triangle around it is not counterclockwise in the frame or a normalised mean-value
+    weight of the frame is not positive; else ``s·mv + (1 - s)·lam`` with ``s`` the
+    smoothstep of ``q / soft`` (clipped to [0, 1]) for the flattest of its triangles, ``q``
+    twice its area over its longest edge squared."""
     from vecblend.mesh.embed import mean_value_weights
 
     i, j, w = mean_value_weights(np.asarray(frame, dtype=float), tris)
@@ -360,16 +362,20 @@ def embedding_weights_naive(frame, tris, fixed, lam):
     out = np.array(lam, dtype=float)
     for v in np.unique(i):
         mine = np.nonzero(i == v)[0]
-        ok = True
+        flattest = np.inf
         for t in tris:
             if v in t:
-                p, q, r = (frame[k] for k in t)
-                ok &= (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) > 0
+                p, q, r = (np.asarray(frame[k], dtype=float) for k in t)
+                twice = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+                longest = max(np.sum((q - p) ** 2), np.sum((r - q) ** 2), np.sum((p - r) ** 2))
+                flattest = min(flattest, twice / longest if twice > 0 else -1.0)
         total = w[mine].sum()
         with np.errstate(divide="ignore", invalid="ignore"):
             mv = w[mine] / total
-        if ok and np.all(np.isfinite(mv)) and np.all(mv > 0):
-            out[mine] = mv
+        if flattest > 0 and np.all(np.isfinite(mv)) and np.all(mv > 0):
+            x = min(max(flattest / soft, 0.0), 1.0)
+            s = x * x * (3 - 2 * x)
+            out[mine] = s * mv + (1 - s) * out[mine]
     return out
 
 

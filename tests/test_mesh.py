@@ -14,6 +14,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import vecblend
+from vecblend import config
 from vecblend.geometry.predicates import orient, segments_cross
 from vecblend.knots import knots, linear_contacts, ring_knots
 from vecblend.mesh import MeshError, compatible_mesh
@@ -349,12 +350,12 @@ def test_frame_weights_match_the_oracle(r, seed) -> None:
     ref[mesh.frame] = mesh.a[mesh.frame]
     fixed = np.isin(np.arange(len(mesh.a)), mesh.frame)
     fast = emb.weights(t, ref)
-    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.intrinsic(t))
+    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.intrinsic(t), config.EMBED_TRUST)
     np.testing.assert_allclose(fast, slow, rtol=1e-9, atol=1e-12)
     # a reference tangled for sure: a contour vertex thrown far out of its star
     ref[0] += 10 * np.ptp(mesh.a, axis=0)
     fast = emb.weights(t, ref)
-    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.intrinsic(t))
+    slow = embedding_weights_naive(ref, mesh.triangles, fixed, emb.intrinsic(t), config.EMBED_TRUST)
     np.testing.assert_allclose(fast, slow, rtol=1e-9, atol=1e-12)
 
 

@@ -134,6 +134,12 @@ MESH_UNTIE = 0.01
 #: convex-combination embedding), and the part of its area a triangle keeps at least in a step
 EMBED_ROUNDS = 50
 EMBED_KEEP = 0.5
+#: an embedded frame trusts its reference's weights at a vertex fully when the flattest
+#: triangle around it has doubled area at least this times its longest edge squared, and
+#: less, down to the intrinsic stars', as it flattens to nothing (``Embedding.weights``):
+#: over 151 times on 30 icon pairs a contour vertex's largest step fell from a median 19 to
+#: 10 times the straight blend's with 0.05 (0.2: 8, but a pair stalled; 0.01: 11.5)
+EMBED_TRUST = 0.05
 #: how far a meshed frame's curve piece may stray from its mesh edge: this part of the way
 #: to the centroid of the mesh triangle beside it (below 1, so that two pieces meet only at
 #: their common ends)

@@ -379,47 +379,54 @@ def lu_solve(a_ptr: np.ndarray, a_col: np.ndarray, a_val: np.ndarray, l_ptr: np.
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def blend_weights(frame: np.ndarray, tris: np.ndarray, keep: np.ndarray, ent_i: np.ndarray, lam: np.ndarray,
-                  out: np.ndarray) -> int:  # pragma: no cover - numba
+                  soft: float, out: np.ndarray) -> int:  # pragma: no cover - numba
     """An embedded frame's weights (as :meth:`vecblend.mesh.embed.Embedding.weights`): per
     kept directed edge ``e`` (``keep[e]``, an index into the ``6T`` mean-value entries laid
     out as :func:`vecblend.mesh.embed.mean_value_weights` lays them out; ``ent_i[e]``, the
-    vertex it belongs to) the normalised mean-value weight of ``frame`` where every
-    triangle around that vertex is counterclockwise in ``frame`` and all its weights are
-    positive, else ``lam[e]``; into ``out``. Returns 0."""
+    vertex it belongs to) ``s·w + (1 - s)·lam[e]``, into ``out``: ``w`` the normalised
+    mean-value weight of ``frame``, ``s`` the vertex's trust in it — 0 where a triangle
+    around the vertex is not counterclockwise in ``frame`` or a weight is not positive,
+    else ``smoothstep(q / soft)`` of the flattest triangle around it, ``q`` its area
+    doubled over its longest edge squared (1 from ``q = soft`` on). Returns 0."""
     nt = tris.shape[0]
     nv = frame.shape[0]
     raw = np.empty(6 * nt)
-    bad = np.zeros(nv, np.bool_)
+    flat = np.full(nv, np.inf)
     for t in range(nt):
         i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
         area = ((frame[i1, 0] - frame[i0, 0]) * (frame[i2, 1] - frame[i0, 1])
                 - (frame[i1, 1] - frame[i0, 1]) * (frame[i2, 0] - frame[i0, 0]))
-        if area <= 0.0:
-            bad[i0] = True
-            bad[i1] = True
-            bad[i2] = True
+        longest = 0.0
         for k in range(3):
             i, j, o = tris[t, k], tris[t, (k + 1) % 3], tris[t, (k + 2) % 3]
             ux, uy = frame[j, 0] - frame[i, 0], frame[j, 1] - frame[i, 1]
             vx, vy = frame[o, 0] - frame[i, 0], frame[o, 1] - frame[i, 1]
+            longest = max(longest, ux * ux + uy * uy)
             lu, lv = np.hypot(ux, uy), np.hypot(vx, vy)
             cross = ux * vy - uy * vx
             dot = ux * vx + uy * vy
             half = cross / (lu * lv + dot) if dot >= 0 else (lu * lv - dot) / cross
             raw[2 * k * nt + t] = half / lu
             raw[(2 * k + 1) * nt + t] = half / lv
+        q = area / longest if area > 0.0 and longest > 0.0 else -1.0
+        for k in range(3):
+            if q < flat[tris[t, k]]:
+                flat[tris[t, k]] = q
     total = np.zeros(nv)
     for e in range(keep.shape[0]):
         total[ent_i[e]] += raw[keep[e]]
-    mixed = bad.copy()
+    trust = np.empty(nv)
+    for v in range(nv):
+        x = min(max(flat[v] / soft, 0.0), 1.0) if soft > 0.0 else (1.0 if flat[v] > 0.0 else 0.0)
+        trust[v] = x * x * (3.0 - 2.0 * x)
     for e in range(keep.shape[0]):
         w = raw[keep[e]] / total[ent_i[e]]
         out[e] = w
         if not (np.isfinite(w) and w > 0.0):
-            mixed[ent_i[e]] = True
+            trust[ent_i[e]] = 0.0
     for e in range(keep.shape[0]):
-        if mixed[ent_i[e]]:
-            out[e] = lam[e]
+        s_v = trust[ent_i[e]]
+        out[e] = lam[e] if s_v <= 0.0 else s_v * out[e] + (1.0 - s_v) * lam[e]
     return 0
 
 

@@ -160,17 +160,21 @@ class Embedding:
         return w / total[self._i]
 
     def weights(self, t: float, frame: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Normalised weights per directed edge at t: from ``frame``'s mean-value weights
-        where every triangle around the vertex is counterclockwise in it (and so all its
-        weights are positive), else from the star interpolated intrinsically
-        (:meth:`intrinsic`). (The kernel,
+        """Normalised weights per directed edge at t: ``frame``'s mean-value weights where
+        every triangle around the vertex is counterclockwise in it and none is flat, the
+        star interpolated intrinsically (:meth:`intrinsic`) where one is folded, and
+        between the two, smoothly, where the flattest triangle around the vertex has its
+        doubled area under ``config.EMBED_TRUST`` times its longest edge squared: a sliver's
+        mean-value weights change fastest as it flattens (its angle near 180° makes
+        ``tan(α/2)`` steep), and switching between weight sets at once made the frames
+        jump. (The kernel,
         :func:`vecblend.mesh._kernels.blend_weights`; :func:`mean_value_weights` is the
         same in numpy.)"""
         from ._kernels import blend_weights
 
         out = np.empty(len(self._i))
         blend_weights(np.ascontiguousarray(frame, dtype=np.float64), self.mesh.triangles, self._keep, self._i,
-                      self.intrinsic(t), out)
+                      self.intrinsic(t), float(config.EMBED_TRUST), out)
         return out
 
     def at(self, t: float) -> NDArray[np.float64]:
