@@ -17,13 +17,15 @@ weights are positive), and for the others from the star *interpolated intrinsica
 (Surazhsky & Gotsman 2001): each corner's angle at the vertex and each edge's length
 blended in t, the mean-value weights of that star taken (:meth:`Embedding.intrinsic`). A
 corner's angle stays strictly between 0 and π and a vertex's angles still sum to 2π, so
-these weights are positive too: any positive weights keep the guarantee, and where the
-reference is valid the embedding reproduces it exactly. (Falling back on the ends'
-weights blended, ``(1 - t)·λ_A + t·λ_B``, as before, the frames jumped where a vertex
-switched between the two: over 151 times on the embedded groups of 30 icon pairs a
-contour vertex moved by up to a median 38 times the straight blend's step, some 6.7 times
-the distance between their ends; with the intrinsic stars 19 and 3.3, and the frames
-scored as well or better on every figure of ``blend_quality.py``.) The
+these weights are positive too: any positive weights keep the guarantee. Between the two,
+a vertex trusts the reference's weights less as the flattest of its triangles there
+flattens (:meth:`Embedding.weights`), so that no weight set is switched for another at
+once; where the reference is valid and none of its triangles near flat, the embedding
+reproduces it exactly. (Falling back at once on the ends' weights blended, ``(1 - t)·λ_A
++ t·λ_B``, as before, the frames jumped: over 151 frames of 40 icon pairs a node's largest
+step between frames was a median 53 times the straight blend's, and some nodes' paths 9.5
+times the distance between their ends (95th percentile); with the intrinsic stars 26, and
+trusted smoothly 19 and 6.2, ``blend_quality.py`` level: ``benchmarks/motion.py``.) The
 reference (``reference="linear"``, the default) puts the contour vertices where straight
 lines put them and re-embeds the rest of the mesh around them with the interpolated
 weights, so the embedding is the straight-line blend wherever that blend is untangled and
