@@ -150,16 +150,14 @@ class Embedding:
         """Normalised weights per directed edge from the stars interpolated intrinsically:
         the mean-value weights of a vertex whose corner angles and edge lengths are the
         ends' blended in t, ``w_ij = (tan(α/2) + tan(β/2)) / |ij|``. Each angle stays in
-        ``(0, π)``, so every weight is positive; exactly the ends' weights at 0 and 1."""
+        ``(0, π)``, so every weight is positive; exactly the ends' weights at 0 and 1. (The
+        kernel, :func:`vecblend.mesh._kernels.intrinsic_weights`.)"""
+        from ._kernels import intrinsic_weights
+
         (ang_a, lu_a, lv_a), (ang_b, lu_b, lv_b) = self._corners
-        half = np.tan(0.5 * ((1.0 - t) * ang_a + t * ang_b))
-        n = len(self.mesh.triangles)
-        half = half.reshape(3, 1, n)
-        lengths = np.stack([((1.0 - t) * lu_a + t * lu_b).reshape(3, n), ((1.0 - t) * lv_a + t * lv_b).reshape(3, n)],
-                           axis=1)
-        w = (half / lengths).reshape(-1)[self._keep]  # mean_value_weights' layout: per corner, ij then io
-        total = np.bincount(self._i, weights=w, minlength=len(self.mesh.a))
-        return w / total[self._i]
+        out = np.empty(len(self._i))
+        intrinsic_weights(ang_a, ang_b, lu_a, lu_b, lv_a, lv_b, self._keep, self._i, float(t), out)
+        return out
 
     def weights(self, t: float, frame: NDArray[np.float64]) -> NDArray[np.float64]:
         """Normalised weights per directed edge at t: ``frame``'s mean-value weights where
