@@ -71,6 +71,7 @@ def real_cluster(workers: int):
 
 
 def nothing(k: int) -> int:
+    """An empty task."""
     return k
 
 
@@ -153,8 +154,8 @@ def main() -> None:
         list(pool.map(run_job, [jobs[0]] * 2, [str(folder / "warm")] * 2))
         for c in clients.values():
             c.run(lambda: run_job(jobs[0], str(folder / "warm")))  # each worker loads the kernels
-        # the runs take turns a chunk of jobs at a time (plain, 1 worker, 2 workers, the
-        # deployed cluster, then the next chunk): on this machine the same loop's time moves
+        # the runs take turns a chunk of jobs at a time (plain, two plain processes, 1 worker,
+        # 2 workers, the deployed cluster, then the next chunk): on this machine the same loop's time moves
         # by a fifth from one minute to the next, and every run sees the same minutes
         times = dict.fromkeys((0, 1, 2, 3, 4), 0.0)
         oks = dict.fromkeys((0, 1, 2, 3, 4), 0)
