@@ -44,6 +44,8 @@ motion bunched in one step from 44 to 3, and the clean pairs from 84% to 96%.
 
 from __future__ import annotations
 
+from typing import Any, Iterator
+
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -58,18 +60,26 @@ __all__ = ["Embedding", "mean_value_weights", "corner_terms", "colour_classes"]
 
 _Classes = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]
 
-def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
-        NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
-    """Mean-value weights ``w_ij = (tan(α/2) + tan(β/2)) / |x_j - x_i|`` over the directed
-    edges of a triangulation (α, β the angles at i of the two triangles beside edge ij), as
-    ``(i, j, w)`` with one entry per triangle corner and neighbour (sum duplicates)."""
-    rows, cols, vals = [], [], []
+def _corners(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> Iterator[tuple[NDArray[Any], ...]]:
+    """Per corner ``k`` of every triangle ``i, j, o`` (counterclockwise), in turn: ``i``,
+    ``j``, ``o``, the lengths of ``ij`` and ``io``, and the cross and dot products of
+    those edges at ``i``."""
     for k in range(3):
         i, j, o = tris[:, k], tris[:, (k + 1) % 3], tris[:, (k + 2) % 3]
         u, v = pos[j] - pos[i], pos[o] - pos[i]
         lu, lv = np.hypot(u[:, 0], u[:, 1]), np.hypot(v[:, 0], v[:, 1])
         cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
         dot = u[:, 0] * v[:, 0] + u[:, 1] * v[:, 1]
+        yield i, j, o, lu, lv, cross, dot
+
+
+def mean_value_weights(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
+        NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
+    """Mean-value weights ``w_ij = (tan(α/2) + tan(β/2)) / |x_j - x_i|`` over the directed
+    edges of a triangulation (α, β the angles at i of the two triangles beside edge ij), as
+    ``(i, j, w)`` with one entry per triangle corner and neighbour (sum duplicates)."""
+    rows, cols, vals = [], [], []
+    for i, j, o, lu, lv, cross, dot in _corners(pos, tris):
         # tan(θ/2) = sin θ / (1 + cos θ) = (1 - cos θ) / sin θ for the signed angle θ at i
         # (positive when valid): the first form for acute angles, the second for obtuse
         # ones, where the first is 0/0 as θ nears 180° (a sliver triangle)
@@ -87,15 +97,8 @@ def corner_terms(pos: NDArray[np.float64], tris: NDArray[np.int64]) -> tuple[
     :func:`mean_value_weights`'s entries (corner ``k`` of every triangle, then ``k + 1``):
     the angle at ``i`` (in ``(0, π)`` for a counterclockwise triangle) and the lengths of
     ``ij`` and ``io``, each ``(3T,)``."""
-    angle, lu, lv = [], [], []
-    for k in range(3):
-        i, j, o = tris[:, k], tris[:, (k + 1) % 3], tris[:, (k + 2) % 3]
-        u, v = pos[j] - pos[i], pos[o] - pos[i]
-        cross = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
-        dot = u[:, 0] * v[:, 0] + u[:, 1] * v[:, 1]
-        angle.append(np.arctan2(cross, dot))
-        lu.append(np.hypot(u[:, 0], u[:, 1]))
-        lv.append(np.hypot(v[:, 0], v[:, 1]))
+    terms = [(np.arctan2(cross, dot), lu, lv) for _, _, _, lu, lv, cross, dot in _corners(pos, tris)]
+    angle, lu, lv = zip(*terms)
     return np.concatenate(angle), np.concatenate(lu), np.concatenate(lv)
 
 
