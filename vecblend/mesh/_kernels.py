@@ -432,13 +432,14 @@ def blend_weights(frame: np.ndarray, tris: np.ndarray, keep: np.ndarray, ent_i: 
 
 @numba.njit(cache=True, nogil=True)
 def intrinsic_weights(ang_a: np.ndarray, ang_b: np.ndarray, lu_a: np.ndarray, lu_b: np.ndarray, lv_a: np.ndarray,
-                      lv_b: np.ndarray, keep: np.ndarray, ent_i: np.ndarray, t: float, out: np.ndarray) -> int:
+                      lv_b: np.ndarray, keep: np.ndarray, ent_i: np.ndarray, nv: int, t: float,
+                      out: np.ndarray) -> int:
     """The stars interpolated intrinsically (as :meth:`vecblend.mesh.embed.Embedding.intrinsic`):
     per triangle corner (``3T`` entries, as :func:`vecblend.mesh.embed.corner_terms` lays
     them out) the angle and the two edge lengths blended in t, the mean-value entries
     ``tan(α/2) / |ij|`` and ``tan(α/2) / |io|`` (``6T``, in
     :func:`vecblend.mesh.embed.mean_value_weights`' layout); the kept ones (``keep``)
-    normalised per vertex (``ent_i``) into ``out``. Returns 0."""
+    normalised per vertex (``ent_i``, of ``nv``) into ``out``. Returns 0."""
     n3 = ang_a.shape[0]
     nt = n3 // 3
     raw = np.empty(2 * n3)
@@ -447,9 +448,6 @@ def intrinsic_weights(ang_a: np.ndarray, ang_b: np.ndarray, lu_a: np.ndarray, lu
         half = math.tan(0.5 * ((1.0 - t) * ang_a[c] + t * ang_b[c]))
         raw[2 * k * nt + tri] = half / ((1.0 - t) * lu_a[c] + t * lu_b[c])
         raw[(2 * k + 1) * nt + tri] = half / ((1.0 - t) * lv_a[c] + t * lv_b[c])
-    nv = 0
-    for e in range(keep.shape[0]):
-        nv = max(nv, ent_i[e] + 1)
     total = np.zeros(nv)
     for e in range(keep.shape[0]):
         total[ent_i[e]] += raw[keep[e]]

@@ -159,7 +159,7 @@ class Embedding:
 
         (ang_a, lu_a, lv_a), (ang_b, lu_b, lv_b) = self._corners
         out = np.empty(len(self._i))
-        intrinsic_weights(ang_a, ang_b, lu_a, lu_b, lv_a, lv_b, self._keep, self._i, float(t), out)
+        intrinsic_weights(ang_a, ang_b, lu_a, lu_b, lv_a, lv_b, self._keep, self._i, len(self.mesh.a), float(t), out)
         return out
 
     def weights(self, t: float, frame: NDArray[np.float64]) -> NDArray[np.float64]:
