@@ -10,6 +10,7 @@ import warnings
 
 import numpy as np
 import pytest
+import shapely
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -847,3 +848,34 @@ def test_overlay_is_made_of_the_chords_and_crossings_of_both_sides(seed) -> None
     sides_and_shared = {tuple(sorted(e)) for e in edges}
     assert sides_and_shared <= got  # every side and shared chord is an overlay edge
     assert len(tri) == n - 2 + 2 * len(crossings)  # Euler: each crossing adds two triangles
+
+
+def _fraction_area(poly) -> Fraction:
+    pts = [(Fraction(float(x)), Fraction(float(y))) for x, y in poly]
+    return sum((pts[i][0] * pts[(i + 1) % len(pts)][1] - pts[(i + 1) % len(pts)][0] * pts[i][1]
+                for i in range(len(pts))), Fraction(0)) / 2
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(5, 40), st.integers(0, 2 ** 32 - 1), st.sampled_from([1.0, 1e-4, 1e-7]),
+       st.sampled_from([0.0, 14.0, 3000.0]))
+def test_ear_clip_triangulates_faces_of_any_size_anywhere(n, seed, size, offset) -> None:
+    """Ear clipping a star-shaped polygon, however small against its coordinates (a detail
+    1e-7 across at 14 units stalled it, its margin being relative to the coordinates), and
+    with three corners on one line: n - 2 triangles of its own vertices, each
+    counterclockwise under exact predicates, their areas summing exactly to the polygon's."""
+    from vecblend.mesh._kernels import ear_clip
+
+    rng = np.random.default_rng(seed)
+    phi = np.sort(rng.uniform(0, 2 * np.pi, n))
+    r = rng.uniform(0.3, 1.0, n)
+    poly = np.column_stack([r * np.cos(phi), r * np.sin(phi)])
+    k = int(rng.integers(n))  # a corner put on the line of its neighbours: a flat corner
+    poly[k] = 0.5 * (poly[k - 1] + poly[(k + 1) % n])
+    poly = offset + size * poly
+    if _fraction_area(poly) <= 0 or not shapely.Polygon(poly).is_valid:
+        return
+    out = np.empty((n - 2, 3), dtype=np.int64)
+    assert ear_clip(np.ascontiguousarray(poly[:, 0]), np.ascontiguousarray(poly[:, 1]), out) == n - 2
+    assert np.all(orient(poly[out[:, 0]], poly[out[:, 1]], poly[out[:, 2]]) > 0)
+    assert sum((_fraction_area(poly[t]) for t in out), Fraction(0)) == _fraction_area(poly)

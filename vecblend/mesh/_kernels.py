@@ -24,13 +24,62 @@ def _orient(ax: float, ay: float, bx: float, by: float, cx: float, cy: float) ->
 
 
 @numba.njit(cache=True, nogil=True)
+def _orient_sure(ax: float, ay: float, bx: float, by: float, cx: float, cy: float) -> int:  # pragma: no cover
+    """The sign of the orientation of ``a, b, c`` where floating point is sure of it (1
+    counterclockwise, -1 clockwise), else 0: Shewchuk's first filter, whose bound scales
+    with the triangle's own products, not the coordinates' size."""
+    left = (ax - cx) * (by - cy)
+    right = (ay - cy) * (bx - cx)
+    det = left - right
+    bound = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53 * (abs(left) + abs(right))
+    if det > bound:
+        return 1
+    if -det > bound:
+        return -1
+    return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def _is_ear(x: np.ndarray, y: np.ndarray, nxt: np.ndarray, a: int, i: int, c: int, eps: float) -> bool:  # pragma: no cover
+    """Whether corner ``i`` (between ``a`` and ``c``) is an ear. With ``eps > 0``: convex by
+    more than ``eps`` and no other vertex within ``eps`` of its triangle; with ``eps = 0``:
+    surely convex by the floating-point filter and no other vertex that may lie in it or on
+    its boundary (:func:`_orient_sure`). Copies of its own corners (a slit's other side) do
+    not count."""
+    ax, ay, bx, by, cx, cy = x[a], y[a], x[i], y[i], x[c], y[c]
+    if eps > 0.0:
+        if not _orient(ax, ay, bx, by, cx, cy) > eps:
+            return False
+    elif _orient_sure(ax, ay, bx, by, cx, cy) <= 0:
+        return False
+    j = nxt[c]
+    while j != a:
+        px, py = x[j], y[j]
+        if not ((px == ax and py == ay) or (px == bx and py == by) or (px == cx and py == cy)):
+            if eps > 0.0:
+                if (_orient(ax, ay, bx, by, px, py) >= -eps and _orient(bx, by, cx, cy, px, py) >= -eps
+                        and _orient(cx, cy, ax, ay, px, py) >= -eps):
+                    return False
+            elif (_orient_sure(ax, ay, bx, by, px, py) >= 0 and _orient_sure(bx, by, cx, cy, px, py) >= 0
+                    and _orient_sure(cx, cy, ax, ay, px, py) >= 0):
+                return False
+        j = nxt[j]
+    return True
+
+
+@numba.njit(cache=True, nogil=True)
 def ear_clip(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> int:  # pragma: no cover - numba
     """Triangulate the counterclockwise polygon ``x, y`` (``n ≥ 3`` vertices; a vertex may
     repeat where the polygon is cut along a slit) into ``out`` (``(n - 2, 3)`` vertex
     indices, each triangle counterclockwise). An ear is a strictly convex corner whose
     triangle holds no other remaining vertex, on its boundary included, except copies of
-    its own corners (the other side of a slit). Returns the triangle count, or ``-1`` when
-    no ear is left (a polygon that is not simple)."""
+    its own corners (the other side of a slit) (:func:`_is_ear`). Ears are first judged
+    with a margin of ``1e-14`` times the coordinates' size squared, which keeps slivers
+    out; when a whole turn round the polygon finds none by it, one ear is taken by the
+    floating-point filter, whose bound is relative to each triangle (three corners on one
+    line within the margin, a face far smaller than its coordinates, two vertices a
+    rounding apart), and the margin holds again after it. Returns the triangle count, or
+    ``-1`` when no ear is left (a polygon that is not simple)."""
     n = x.shape[0]
     prv = np.empty(n, np.int64)
     nxt = np.empty(n, np.int64)
@@ -40,7 +89,8 @@ def ear_clip(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> int:  # pragma: n
     scale = 0.0
     for i in range(n):
         scale = max(scale, abs(x[i]), abs(y[i]))
-    eps = 1e-14 * scale * scale
+    margin = 1e-14 * scale * scale
+    eps = margin
     remaining = n
     count = 0
     i = 0
@@ -48,20 +98,7 @@ def ear_clip(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> int:  # pragma: n
     while remaining > 3:
         a = prv[i]
         c = nxt[i]
-        ax, ay, bx, by, cx, cy = x[a], y[a], x[i], y[i], x[c], y[c]
-        ear = _orient(ax, ay, bx, by, cx, cy) > eps
-        if ear:
-            j = nxt[c]
-            while j != a:
-                px, py = x[j], y[j]
-                corner = (px == ax and py == ay) or (px == bx and py == by) or (px == cx and py == cy)
-                if not corner:
-                    if (_orient(ax, ay, bx, by, px, py) >= -eps and _orient(bx, by, cx, cy, px, py) >= -eps
-                            and _orient(cx, cy, ax, ay, px, py) >= -eps):
-                        ear = False
-                        break
-                j = nxt[j]
-        if ear:
+        if _is_ear(x, y, nxt, a, i, c, eps):
             out[count, 0] = a
             out[count, 1] = i
             out[count, 2] = c
@@ -71,14 +108,18 @@ def ear_clip(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> int:  # pragma: n
             remaining -= 1
             i = a if remaining > 3 else c
             stall = 0
+            eps = margin
         else:
             i = c
             stall += 1
             if stall > remaining:
-                return -1
+                if eps == 0.0:
+                    return -1
+                eps = 0.0
+                stall = 0
     a = prv[i]
     c = nxt[i]
-    if _orient(x[a], y[a], x[i], y[i], x[c], y[c]) <= eps:
+    if _orient_sure(x[a], y[a], x[i], y[i], x[c], y[c]) <= 0:
         return -1
     out[count, 0] = a
     out[count, 1] = i
