@@ -879,3 +879,46 @@ def test_ear_clip_triangulates_faces_of_any_size_anywhere(n, seed, size, offset)
     assert ear_clip(np.ascontiguousarray(poly[:, 0]), np.ascontiguousarray(poly[:, 1]), out) == n - 2
     assert np.all(orient(poly[out[:, 0]], poly[out[:, 1]], poly[out[:, 2]]) > 0)
     assert sum((_fraction_area(poly[t]) for t in out), Fraction(0)) == _fraction_area(poly)
+
+
+def test_a_hole_no_straight_cut_frees_is_cut_along_a_bent_path() -> None:
+    """producthunt → airplayaudio (CC0): a contour that grows sits where, on one side or
+    the other, every straight cut to the face's boundary crosses something; the cut bends
+    through the face's triangles instead, at Steiner vertices of its own. The mesh is valid
+    on both sides (exactly), and every embedded frame is free of knots."""
+    from vecblend.mesh import compatible
+
+    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("producthunt.svg", "airplayaudio.svg"))
+    bent = []
+    original = compatible._bent_bridge
+
+    def spy(*args):
+        got = original(*args)
+        bent.append(got)
+        return got
+
+    compatible._bent_bridge = spy
+    try:
+        m = vecblend.morph(a, b, path="embedded")
+    finally:
+        compatible._bent_bridge = original
+    assert bent and all(len(at_a) == len(at_b) >= 1 for _, _, at_a, at_b in bent)
+    assert [p.path for p in m.paths] and {p.path for p in m.paths} == {"embedded"}, m.paths
+    for mesh in m.meshes:
+        tri = mesh.triangles
+        for pos in (mesh.a, mesh.b):
+            assert np.all(orient(pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]) > 0)
+        assert len(mesh.a) > mesh.contour_vertices + 4  # the bends are Steiner vertices
+    for t in np.linspace(0, 1, 12)[1:-1]:
+        assert knots(m.at(float(t)), per_segment=16) == [], t
+
+
+def test_the_cuts_of_a_face_are_bounded(monkeypatch) -> None:
+    """A face whose holes need more cut tries than ``MAX_CUTS_TRIED`` gets no mesh, said
+    why, instead of minutes of tries (a face of 119 holes took 3.7 minutes)."""
+    from vecblend.mesh import compatible
+
+    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("producthunt.svg", "airplayaudio.svg"))
+    monkeypatch.setattr(compatible, "MAX_CUTS_TRIED", 10)
+    m = vecblend.morph(a, b, path="embedded")
+    assert any("took more than 10 tries" in p.reason for p in m.paths), m.paths

@@ -52,6 +52,12 @@ __all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is
 FRAME_MARGIN = 0.2
 #: bridge candidates tried per hole (nearest first) before giving up
 BRIDGE_CANDIDATES = 2048
+#: for a hole no straight cut frees: cut ends tried (nearest first), and per pair of ends
+#: the places for the bend tried on each side
+BENT_CANDIDATES = 256
+#: most cuts tried (pairs of ends, each on both sides) for the holes of one face (on 320 icon
+#: pairs a face took 6,000 at most; one of 119 holes took 3.7 minutes before this bound)
+MAX_CUTS_TRIED = 20_000
 #: most Steiner vertices one face's overlay may make (past it: no mesh, said why)
 MAX_STEINER = 100_000
 
@@ -67,7 +73,12 @@ class MeshError(Exception):
 
 
 class BridgeError(MeshError):
-    """No straight cut joins a hole to its face's boundary on both sides at once."""
+    """No cut joins a hole to its face's boundary on both sides at once. ``hole``: which of
+    the face's holes (its index among them), when known."""
+
+    def __init__(self, message: str, contours: tuple[int, ...] = (), hole: int | None = None):
+        super().__init__(message, contours)
+        self.hole = hole
 
 
 class NestingError(MeshError):
@@ -251,11 +262,31 @@ def _parents(rings: list[NDArray[np.float64]]) -> list[int]:
     return out
 
 
-def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.int64],
-            sides: tuple[NDArray[np.float64], NDArray[np.float64]], face_edges: NDArray[np.int64]) -> tuple[int, int]:
-    """A cut from a vertex of ``hole`` to a vertex of ``walk`` crossing nothing on either side."""
+def _clear(p: NDArray[np.float64], q: NDArray[np.float64], end_p: NDArray[np.int64], end_q: NDArray[np.int64],
+           pos: NDArray[np.float64], edges: NDArray[np.int64], verts: NDArray[np.int64],
+           face_edges: NDArray[np.int64]) -> NDArray[np.bool_]:
+    """Per segment ``p[i]q[i]`` (its ends vertices ``end_p[i]``, ``end_q[i]``, or -1 for a
+    point that is no vertex): whether, at positions ``pos``, it crosses none of ``edges``,
+    holds no vertex of ``verts`` but its own ends, and runs inside the face (``face_edges``:
+    its boundary and holes)."""
+    ok = ~crosses_any(p, q, pos[edges[:, 0]], pos[edges[:, 1]])
+    if not ok.any():
+        return ok
+    pv = pos[verts]
+    i, j = box_pairs(np.minimum(p, q), np.maximum(p, q), pv, pv)
+    keep = (verts[j] != end_p[i]) & (verts[j] != end_q[i])
+    i, j = i[keep], j[keep]
+    ok[i[point_on_segment(pv[j], p[i], q[i])]] = False
+    return ok & _even_odd(0.5 * (p + q), pos[face_edges[:, 0]], pos[face_edges[:, 1]])
+
+
+def _candidates(hole: list[int], walk: list[int], used: set[int],
+                sides: tuple[NDArray[np.float64], NDArray[np.float64]],
+                tried: set[int] | frozenset[int] = frozenset()) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Cut ends ``(hole vertex, walk vertex)`` to try, nearest (summed over both sides)
+    first; none to a walk vertex of ``tried``."""
     h = np.array([v for v in hole if v not in used], dtype=np.int64)
-    o = np.array(sorted({v for v in walk if v not in used}), dtype=np.int64)
+    o = np.array(sorted({v for v in walk if v not in used and v not in tried}), dtype=np.int64)
     if not len(h) or not len(o):
         raise MeshError("no vertex left to cut a hole free")
     cost = np.zeros((len(h), len(o)))
@@ -269,27 +300,39 @@ def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.
     hi, oi = np.unravel_index(order, cost.shape)
     best = np.argmin(cost, axis=0)
     spread = np.argsort(cost[best, np.arange(len(o))], kind="stable")[:BRIDGE_CANDIDATES]
-    ch, co = np.concatenate([h[hi], h[best[spread]]]), np.concatenate([o[oi], o[spread]])
+    return np.concatenate([h[hi], h[best[spread]]]), np.concatenate([o[oi], o[spread]])
+
+
+def _spend(spent: list[int], n: int) -> None:
+    """Count ``n`` more cuts tried for one face (``spent[0]``); past ``MAX_CUTS_TRIED`` no
+    mesh is made (a face of a hundred holes, most of which no straight cut frees, tried
+    every pair of ends for minutes)."""
+    spent[0] += n
+    if spent[0] > MAX_CUTS_TRIED:
+        raise MeshError(f"the cuts that free the holes took more than {MAX_CUTS_TRIED} tries")
+
+
+def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.int64],
+            sides: tuple[NDArray[np.float64], NDArray[np.float64]], face_edges: NDArray[np.int64],
+            spent: list[int], tried: set[int] | frozenset[int] = frozenset()) -> tuple[int, int]:
+    """A cut from a vertex of ``hole`` to a vertex of ``walk`` crossing nothing on either
+    side; not to the walk vertices of ``tried`` (a cut that failed stays failed: later cuts
+    only add obstacles). ``spent``: the face's count of cuts tried (:func:`_spend`)."""
+    try:
+        ch, co = _candidates(hole, walk, used, sides, tried)
+    except MeshError:
+        if not tried:
+            raise
+        raise BridgeError("no straight cut frees a hole on both sides") from None
     verts = np.unique(edges)
     k0, batch = 0, 64  # the nearest first; batches growing, so that a hole no cut frees costs a few passes
     while k0 < len(ch):
         bh, bo = ch[k0:k0 + batch], co[k0:k0 + batch]
         k0, batch = k0 + batch, 4 * batch
+        _spend(spent, len(bh))
         ok = np.ones(len(bh), dtype=bool)
         for pos in sides:
-            p, q = pos[bh], pos[bo]
-            ep, eq = pos[edges[:, 0]], pos[edges[:, 1]]
-            ok &= ~crosses_any(p, q, ep, eq)
-            if not ok.any():
-                break
-            # no vertex but the cut's own ends on it
-            pv = pos[verts]
-            i, j = box_pairs(np.minimum(p, q), np.maximum(p, q), pv, pv)
-            keep = (verts[j] != bh[i]) & (verts[j] != bo[i])
-            i, j = i[keep], j[keep]
-            ok[i[point_on_segment(pv[j], p[i], q[i])]] = False
-            mid = 0.5 * (p + q)
-            ok &= _even_odd(mid, pos[face_edges[:, 0]], pos[face_edges[:, 1]])
+            ok &= _clear(pos[bh], pos[bo], bh, bo, pos, edges, verts, face_edges)
             if not ok.any():
                 break
         if ok.any():
@@ -298,35 +341,174 @@ def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.
     raise BridgeError("no straight cut frees a hole on both sides")
 
 
-def _walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]]) -> list[int]:
+def _face_triangles(pos: NDArray[np.float64], rings: list[list[int]]) -> NDArray[np.int64]:
+    """A constrained Delaunay triangulation (GEOS, through shapely) of the face bounded by
+    ``rings[0]`` with holes ``rings[1:]`` (vertex indices into ``pos``), as ``(T, 3)``
+    vertex indices."""
+    face = shapely.Polygon(pos[rings[0]], [pos[r] for r in rings[1:]])
+    corners = shapely.get_coordinates(shapely.get_parts(shapely.constrained_delaunay_triangles(face)))
+    if not len(corners):
+        return np.empty((0, 3), dtype=np.int64)
+    index = {(float(x), float(y)): v for r in rings for v, (x, y) in zip(r, pos[r].tolist())}
+    try:
+        ids = np.array([index[(float(x), float(y))] for x, y in corners.tolist()], dtype=np.int64)
+    except KeyError:  # a corner that is no vertex of the face
+        return np.empty((0, 3), dtype=np.int64)
+    return ids.reshape(-1, 4)[:, :3]
+
+
+def _way_through(pos: NDArray[np.float64], tris: NDArray[np.int64], rings: list[list[int]], h: int,
+                 o: int) -> NDArray[np.float64] | None:
+    """The places of a path inside the face from vertex ``h`` to vertex ``o`` (both left
+    out): through the triangles of ``tris`` (the face's triangulation), from one with a
+    corner at ``h`` to one with a corner at ``o``, across their shared sides that are no
+    side of ``rings``: each triangle's centroid and each crossed side's midpoint. Every
+    piece lies in one triangle, so the path crosses nothing; the fewest triangles (then the
+    shortest way) are taken. None when no such path exists."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    n = len(tris)
+    if not n:
+        return None
+    boundary = {(min(r[i], r[(i + 1) % len(r)]), max(r[i], r[(i + 1) % len(r)])) for r in rings for i in range(len(r))}
+    side_of: dict[tuple[int, int], list[int]] = {}
+    for t, (x, y, z) in enumerate(tris.tolist()):
+        for u, v in ((x, y), (y, z), (z, x)):
+            side_of.setdefault((min(u, v), max(u, v)), []).append(t)
+    cen = pos[tris].mean(axis=1)
+    rows, cols, cost, mids = [], [], [], {}
+    for e, ts in side_of.items():
+        if len(ts) == 2 and e not in boundary:
+            t0, t1 = ts
+            rows += [t0, t1]
+            cols += [t1, t0]
+            step = 1.0 + 1e-6 * float(np.hypot(*(cen[t0] - cen[t1])))  # fewest triangles, then shortest
+            cost += [step, step]
+            mids[(t0, t1)] = mids[(t1, t0)] = 0.5 * (pos[e[0]] + pos[e[1]])
+    start = np.nonzero(np.any(tris == h, axis=1))[0]
+    goal = np.nonzero(np.any(tris == o, axis=1))[0]
+    if not len(start) or not len(goal):
+        return None
+    graph = coo_matrix((cost, (rows, cols)), shape=(n, n)).tocsr()
+    dist, pred, _ = dijkstra(graph, indices=start, return_predecessors=True, min_only=True)
+    end = goal[np.argmin(dist[goal])]
+    if not np.isfinite(dist[end]):
+        return None
+    chain = [int(end)]
+    while chain[-1] not in set(start.tolist()):
+        chain.append(int(pred[chain[-1]]))
+    chain.reverse()
+    out = [cen[chain[0]]]
+    for t0, t1 in zip(chain[:-1], chain[1:]):
+        out += [mids[(t0, t1)], cen[t1]]
+    return np.array(out)
+
+
+def _even_out(path: NDArray[np.float64], start: NDArray[np.float64], end: NDArray[np.float64],
+              k: int) -> NDArray[np.float64]:
+    """``path`` (places between ``start`` and ``end``) with places added, each at the middle
+    of the longest piece, until it has ``k``: the same polyline."""
+    pts = [start, *path, end]
+    while len(pts) - 2 < k:
+        steps = [float(np.hypot(*(q - p))) for p, q in zip(pts[:-1], pts[1:])]
+        i = int(np.argmax(steps))
+        pts.insert(i + 1, 0.5 * (pts[i] + pts[i + 1]))
+    return np.array(pts[1:-1])
+
+
+def _bent_bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.int64],
+                 sides: tuple[NDArray[np.float64], NDArray[np.float64]], face_edges: NDArray[np.int64],
+                 rings: list[list[int]], spent: list[int]) -> tuple[int, int, NDArray[np.float64], NDArray[np.float64]]:
+    """A cut that bends, for a hole no straight cut frees: from a vertex ``h`` of ``hole``
+    to a vertex ``o`` of ``walk`` through new vertices (Steiner vertices of the mesh, each
+    with a place of its own on each side), on each side a path through the triangles of a
+    constrained Delaunay triangulation of the face (:func:`_way_through`), the shorter path
+    given more places along it so that both have as many. The nearest ends are tried first;
+    a path that crosses a cut already made (or comes within a rounding of a vertex) is not
+    taken. Returns ``(h, o)`` and the new vertices' places on side A and B, from ``h``'s
+    end."""
+    ch, co = _candidates(hole, walk, used, sides)
+    tris = [_face_triangles(pos, rings) for pos in sides]
+    verts = np.unique(edges)
+    for h, o in list(zip(ch.tolist(), co.tolist()))[:BENT_CANDIDATES]:
+        _spend(spent, 1)
+        way_a, way_b = (_way_through(pos, t, rings, h, o) for pos, t in zip(sides, tris))
+        if way_a is None or way_b is None:
+            continue
+        k = max(len(way_a), len(way_b))
+        ways = [_even_out(w, pos[h], pos[o], k) for w, pos in zip((way_a, way_b), sides)]
+        ok = True
+        for w, pos in zip(ways, sides):
+            line = np.vstack([pos[h], w, pos[o]])
+            ends = np.full(len(line) - 1, -1, dtype=np.int64)
+            first, last = ends.copy(), ends.copy()
+            first[0], last[-1] = h, o
+            ok &= bool(_clear(line[:-1], line[1:], first, last, pos, edges, verts, face_edges).all())
+        if ok:
+            return h, o, ways[0], ways[1]
+    raise BridgeError("no straight or bent cut frees a hole on both sides")
+
+
+def _walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]],
+          bend: bool = False) -> tuple[list[int], tuple[NDArray[np.float64], NDArray[np.float64]]]:
     """The face's boundary as one weakly simple polygon: ``outer`` with each hole spliced in
-    along a bridge (the hole's vertices in its own order, starting and ending at the cut)."""
+    along a cut (the hole's vertices in its own order, starting and ending at the cut); and
+    the sides' positions, with new vertices at the end for the cuts that had to bend (with
+    ``bend``, for a hole no straight cut frees: :func:`_bent_bridge`; those holes are cut
+    first, and the walk made again, so that the straight cuts go round their paths)."""
+    first: list[int] = []
+    spent = [0]
+    while True:
+        try:
+            return _walk_once(outer, holes, sides, first, spent)
+        except BridgeError as e:
+            if not bend or e.hole is None or e.hole in first:
+                raise
+            first.append(e.hole)
+
+
+def _walk_once(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]],
+               bent: list[int], spent: list[int]) -> tuple[list[int], tuple[NDArray[np.float64], NDArray[np.float64]]]:
     walk = list(outer)
     used: set[int] = set()
     rings = [outer] + holes
     face_edges = np.array([(r[i], r[(i + 1) % len(r)]) for r in rings for i in range(len(r))], dtype=np.int64)
     edges = face_edges
-    # the holes nearest the boundary first: each later one may be cut to an earlier one
-    remaining = list(holes)
+    # the holes that need a bent cut first (in the order found); then the holes nearest the
+    # boundary first: each later one may be cut to an earlier one
+    remaining = [holes[i] for i in bent] + [h for i, h in enumerate(holes) if i not in bent]
+    to_bend = len(bent)
     stuck = 0
+    tried: dict[int, set[int]] = {}  # per hole, the walk vertices its cuts were tried to
     while remaining:
         hole = remaining.pop(0)
-        try:
-            h, o = _bridge(hole, walk, used, edges, sides, face_edges)
-        except MeshError:  # perhaps once another hole is in: it may be cut to that one
-            if stuck >= len(remaining):
-                raise
-            remaining.append(hole)
-            stuck += 1
-            continue
+        if to_bend:
+            to_bend -= 1
+            h, o, at_a, at_b = _bent_bridge(hole, walk, used, edges, sides, face_edges, rings, spent)
+            new = list(range(len(sides[0]), len(sides[0]) + len(at_a)))
+            sides = (np.vstack([sides[0], at_a]), np.vstack([sides[1], at_b]))
+        else:
+            key = id(hole)
+            try:
+                h, o = _bridge(hole, walk, used, edges, sides, face_edges, spent, tried.get(key, set()))
+            except BridgeError as e:  # perhaps once another hole is in: it may be cut to that one
+                tried[key] = set(walk)
+                if stuck >= len(remaining):
+                    raise BridgeError(str(e), hole=holes.index(hole)) from None
+                remaining.append(hole)
+                stuck += 1
+                continue
+            new = []
         stuck = 0
         used.update((h, o))
         k = hole.index(h)
         loop = hole[k:] + hole[:k] + [h]
         at = walk.index(o)
-        walk = walk[:at + 1] + loop + walk[at:]
-        edges = np.vstack([edges, [[h, o]]])
-    return walk
+        walk = walk[:at + 1] + new[::-1] + loop + new + walk[at:]
+        chain = [h, *new, o]
+        edges = np.vstack([edges, np.column_stack([chain[:-1], chain[1:]])])
+    return walk, sides
 
 
 def _triangulate(poly: NDArray[np.float64]) -> NDArray[np.int64]:
@@ -505,17 +687,23 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     reaches first on the other side (:func:`_beside`: the cut is then short), and the mesh
     is tried once more. (Beside a vertex is the fallback only: the copies there are
     smaller and the mesh around them finer, which makes the embedded frames grow the
-    contour later: more underweight frames on icon pairs.)"""
+    contour later: more underweight frames on icon pairs.) When no straight cut frees a
+    hole at all, the cuts that must may bend once, at a vertex of their own
+    (:func:`_bent_bridge`)."""
     try:
-        return _compatible_mesh(rings_a, rings_b, margin, beside=False)
+        return _compatible_mesh(rings_a, rings_b, margin, beside=False, bend=False)
     except BridgeError:
-        if not any(is_point(r) for r in list(rings_a) + list(rings_b)):
-            raise
-        return _compatible_mesh(rings_a, rings_b, margin, beside=True)
+        pass
+    if any(is_point(r) for r in list(rings_a) + list(rings_b)):
+        try:
+            return _compatible_mesh(rings_a, rings_b, margin, beside=True, bend=False)
+        except BridgeError:
+            pass
+    return _compatible_mesh(rings_a, rings_b, margin, beside=False, bend=True)
 
 
 def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]], margin: float,
-                     beside: bool) -> CompatibleMesh:
+                     beside: bool, bend: bool) -> CompatibleMesh:
     if len(rings_a) != len(rings_b) or not rings_a:
         raise MeshError("the two sides need the same contours, at least one")
     ra, rb = [np.asarray(r, np.float64) for r in rings_a], [np.asarray(r, np.float64) for r in rings_b]
@@ -585,10 +773,13 @@ def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[n
 
     faces = [(frame.tolist(), [ids(k, False) for k, p in enumerate(parents) if p == -1])]
     faces += [(ids(c, True), [ids(k, False) for k, p in enumerate(parents) if p == c]) for c in range(len(ra))]
+    walks = []
+    for outer, holes in faces:  # (a cut that bends adds a vertex to both sides)
+        walk, (pa, pb) = _walk(outer, holes, (pa, pb), bend)
+        walks.append(walk)
     all_a, all_b, all_t, all_in = [pa], [pb], [], []
     count = len(pa)
-    for f, (outer, holes) in enumerate(faces):
-        walk = _walk(outer, holes, (pa, pb))
+    for f, walk in enumerate(walks):
         w = np.array(walk, dtype=np.int64)
         ta, tb = _triangulate(pa[w]), _triangulate(pb[w])
         if _valid(pb[w], ta):  # one side's triangulation fits the other: no overlay needed
