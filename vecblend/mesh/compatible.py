@@ -52,8 +52,7 @@ __all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is
 FRAME_MARGIN = 0.2
 #: bridge candidates tried per hole (nearest first) before giving up
 BRIDGE_CANDIDATES = 2048
-#: for a hole no straight cut frees: cut ends tried (nearest first), and per pair of ends
-#: the places for the bend tried on each side
+#: for a hole no straight cut frees: pairs of cut ends tried (nearest first) for a bent cut
 BENT_CANDIDATES = 256
 #: most cuts tried (pairs of ends, each on both sides) for the holes of one face (on 320 icon
 #: pairs a face took 6,000 at most; one of 119 holes took 3.7 minutes before this bound)
@@ -477,26 +476,26 @@ def _walk_once(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np
     edges = face_edges
     # the holes that need a bent cut first (in the order found); then the holes nearest the
     # boundary first: each later one may be cut to an earlier one
-    remaining = [holes[i] for i in bent] + [h for i, h in enumerate(holes) if i not in bent]
+    remaining = list(bent) + [i for i in range(len(holes)) if i not in bent]
     to_bend = len(bent)
     stuck = 0
     tried: dict[int, set[int]] = {}  # per hole, the walk vertices its cuts were tried to
     while remaining:
-        hole = remaining.pop(0)
+        index = remaining.pop(0)
+        hole = holes[index]
         if to_bend:
             to_bend -= 1
             h, o, at_a, at_b = _bent_bridge(hole, walk, used, edges, sides, face_edges, rings, spent)
             new = list(range(len(sides[0]), len(sides[0]) + len(at_a)))
             sides = (np.vstack([sides[0], at_a]), np.vstack([sides[1], at_b]))
         else:
-            key = id(hole)
             try:
-                h, o = _bridge(hole, walk, used, edges, sides, face_edges, spent, tried.get(key, set()))
+                h, o = _bridge(hole, walk, used, edges, sides, face_edges, spent, tried.get(index, set()))
             except BridgeError as e:  # perhaps once another hole is in: it may be cut to that one
-                tried[key] = set(walk)
+                tried[index] = set(walk)
                 if stuck >= len(remaining):
-                    raise BridgeError(str(e), hole=holes.index(hole)) from None
-                remaining.append(hole)
+                    raise BridgeError(str(e), hole=index) from None
+                remaining.append(index)
                 stuck += 1
                 continue
             new = []
@@ -688,8 +687,8 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     is tried once more. (Beside a vertex is the fallback only: the copies there are
     smaller and the mesh around them finer, which makes the embedded frames grow the
     contour later: more underweight frames on icon pairs.) When no straight cut frees a
-    hole at all, the cuts that must may bend once, at a vertex of their own
-    (:func:`_bent_bridge`)."""
+    hole at all, its cut bends, through the face's triangles, at Steiner vertices of its
+    own (:func:`_bent_bridge`)."""
     try:
         return _compatible_mesh(rings_a, rings_b, margin, beside=False, bend=False)
     except BridgeError:
