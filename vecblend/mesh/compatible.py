@@ -38,6 +38,7 @@ that is where the other side lies), so both endpoints stay valid embeddings.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import shapely
@@ -53,7 +54,7 @@ FRAME_MARGIN = 0.2
 #: bridge candidates tried per hole (nearest first) before giving up
 BRIDGE_CANDIDATES = 2048
 #: for a hole no straight cut frees: pairs of cut ends tried (nearest first) for a bent cut
-BENT_CANDIDATES = 256
+BENT_CANDIDATES = 64
 #: most cuts tried (pairs of ends, each on both sides) for the holes of one face (on 320 icon
 #: pairs a face took 6,000 at most; one of 119 holes took 3.7 minutes before this bound)
 MAX_CUTS_TRIED = 20_000
@@ -356,46 +357,55 @@ def _face_triangles(pos: NDArray[np.float64], rings: list[list[int]]) -> NDArray
     return ids.reshape(-1, 4)[:, :3]
 
 
-def _way_through(pos: NDArray[np.float64], tris: NDArray[np.int64], rings: list[list[int]], h: int,
-                 o: int) -> NDArray[np.float64] | None:
-    """The places of a path inside the face from vertex ``h`` to vertex ``o`` (both left
-    out): through the triangles of ``tris`` (the face's triangulation), from one with a
-    corner at ``h`` to one with a corner at ``o``, across their shared sides that are no
-    side of ``rings``: each triangle's centroid and each crossed side's midpoint. Every
-    piece lies in one triangle, so the path crosses nothing; the fewest triangles (then the
-    shortest way) are taken. None when no such path exists."""
+def _dual(pos: NDArray[np.float64], tris: NDArray[np.int64], rings: list[list[int]]) -> tuple[
+        Any, NDArray[np.float64], dict[tuple[int, int], NDArray[np.float64]]]:
+    """The graph of the face's triangles ``tris``, two joined where they share a side that
+    is no side of ``rings`` (each step costing one, and a millionth of the way between their
+    centroids: the fewest triangles, then the shortest way), their centroids, and the
+    midpoints of those shared sides (by the pair of triangles)."""
     from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import dijkstra
 
     n = len(tris)
-    if not n:
-        return None
     boundary = {(min(r[i], r[(i + 1) % len(r)]), max(r[i], r[(i + 1) % len(r)])) for r in rings for i in range(len(r))}
     side_of: dict[tuple[int, int], list[int]] = {}
     for t, (x, y, z) in enumerate(tris.tolist()):
         for u, v in ((x, y), (y, z), (z, x)):
             side_of.setdefault((min(u, v), max(u, v)), []).append(t)
-    cen = pos[tris].mean(axis=1)
+    cen = pos[tris].mean(axis=1) if n else np.empty((0, 2))
     rows, cols, cost, mids = [], [], [], {}
     for e, ts in side_of.items():
         if len(ts) == 2 and e not in boundary:
             t0, t1 = ts
             rows += [t0, t1]
             cols += [t1, t0]
-            step = 1.0 + 1e-6 * float(np.hypot(*(cen[t0] - cen[t1])))  # fewest triangles, then shortest
+            step = 1.0 + 1e-6 * float(np.hypot(*(cen[t0] - cen[t1])))
             cost += [step, step]
             mids[(t0, t1)] = mids[(t1, t0)] = 0.5 * (pos[e[0]] + pos[e[1]])
+    return coo_matrix((cost, (rows, cols)), shape=(n, n)).tocsr(), cen, mids
+
+
+def _way_through(tris: NDArray[np.int64], dual: tuple[Any, NDArray[np.float64], dict[tuple[int, int], NDArray[np.float64]]],
+                 h: int, o: int) -> NDArray[np.float64] | None:
+    """The places of a path inside the face from vertex ``h`` to vertex ``o`` (both left
+    out): through the triangles of ``tris`` (the face's triangulation; ``dual``: their graph,
+    :func:`_dual`), from one with a corner at ``h`` to one with a corner at ``o``, across
+    their shared sides that are no side of the face: each triangle's centroid and each
+    crossed side's midpoint. Every piece lies in one triangle, so the path crosses nothing;
+    the fewest triangles (then the shortest way) are taken. None when no such path exists."""
+    from scipy.sparse.csgraph import dijkstra
+
+    graph, cen, mids = dual
     start = np.nonzero(np.any(tris == h, axis=1))[0]
     goal = np.nonzero(np.any(tris == o, axis=1))[0]
     if not len(start) or not len(goal):
         return None
-    graph = coo_matrix((cost, (rows, cols)), shape=(n, n)).tocsr()
     dist, pred, _ = dijkstra(graph, indices=start, return_predecessors=True, min_only=True)
     end = goal[np.argmin(dist[goal])]
     if not np.isfinite(dist[end]):
         return None
     chain = [int(end)]
-    while chain[-1] not in set(start.tolist()):
+    first = set(start.tolist())
+    while chain[-1] not in first:
         chain.append(int(pred[chain[-1]]))
     chain.reverse()
     out = [cen[chain[0]]]
@@ -429,10 +439,11 @@ def _bent_bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArra
     end."""
     ch, co = _candidates(hole, walk, used, sides)
     tris = [_face_triangles(pos, rings) for pos in sides]
+    duals = [_dual(pos, t, rings) for pos, t in zip(sides, tris)]
     verts = np.unique(edges)
     for h, o in list(zip(ch.tolist(), co.tolist()))[:BENT_CANDIDATES]:
         _spend(spent, 1)
-        way_a, way_b = (_way_through(pos, t, rings, h, o) for pos, t in zip(sides, tris))
+        way_a, way_b = (_way_through(t, d, h, o) for t, d in zip(tris, duals))
         if way_a is None or way_b is None:
             continue
         k = max(len(way_a), len(way_b))
