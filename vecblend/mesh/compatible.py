@@ -502,10 +502,14 @@ def _walk_once(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np
         else:
             try:
                 h, o = _bridge(hole, walk, used, edges, sides, face_edges, spent, tried.get(index, set()))
-            except BridgeError as e:  # perhaps once another hole is in: it may be cut to that one
+            except MeshError as e:  # perhaps once another hole is in: it may be cut to that one
+                if spent[0] > MAX_CUTS_TRIED:  # the face's tries are spent: no retry
+                    raise
                 tried[index] = set(walk)
                 if stuck >= len(remaining):
-                    raise BridgeError(str(e), hole=index) from None
+                    if isinstance(e, BridgeError):
+                        raise BridgeError(str(e), hole=index) from None
+                    raise
                 remaining.append(index)
                 stuck += 1
                 continue
