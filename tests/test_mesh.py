@@ -646,7 +646,7 @@ def test_embedded_bezier_frames_never_knot(r, seed) -> None:
 
 def test_auto_proves_easy_pairs_and_meshes_knotted_ones() -> None:
     a, b = _pair("heart.svg", "star.svg")  # both symmetric: the straight path keeps the mirror
-    assert [(p.path, p.reason) for p in vecblend.morph(a, b).paths] == [("linear", "straight lines keep the mirror, a mesh would not")]
+    assert [(p.path, p.reason) for p in vecblend.morph(a, b).paths] == [("linear", "straight lines keep the mirror and check clean")]
     bar_a, bar_b = _pair("bar_a.svg", "bar_b.svg")
     assert [p.reason for p in vecblend.morph(bar_a, bar_b, symmetry="none").paths] == ["proved knot-free"]
     # two simple-icons (CC0) whose straight-line blend knots

@@ -90,6 +90,10 @@ ALIGN_MAX_TURN = 95.0
 #: Largest distance, over the shape's diagonal, between a shape and its mirror image for it
 #: to count as mirror-symmetric (its correspondence and in-betweens are then kept so).
 SYMMETRY_TOLERANCE = 0.003
+#: Largest distance, over the shape's diagonal, between a compatible segment's nodes
+#: reflected and its mirror-image segment's, for a mesh path's frames to be made symmetric
+#: row by row (:mod:`vecblend.morph.mirror`; the drawings' own tolerance, twice: both nodes).
+MIRROR_ROW_TOLERANCE = 2 * SYMMETRY_TOLERANCE
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.
 SAMPLE_TOLERANCE = 0.01
 

@@ -40,7 +40,7 @@ from ..geometry.polygon import even_points, nearest_on_edges
 from ..model import Affine, Contour, apply_affine
 from .pairing import BIG, assign
 
-__all__ = ["Mirror", "mirror_of", "mirror_partners", "symmetric_pairs", "ArcTable", "symmetric_locations"]
+__all__ = ["Mirror", "mirror_of", "mirror_partners", "symmetric_pairs", "ArcTable", "symmetric_locations", "mirror_cuts"]
 
 Loc = tuple[int, float]
 
@@ -360,3 +360,45 @@ def _monotone(places: list[Loc], nseg: int) -> list[Loc]:
         last = x
         out.append((seg, t))
     return out
+
+
+def mirror_cuts(c: Contour, partner: Contour, m: Mirror, tol: float) -> list[tuple[int, float, float]]:
+    """Pieces (``(segment, t0, t1)``, for :func:`~vecblend.correspondence.compatible.cut`)
+    of the closed contour ``c`` cut at its nodes and at the mirror images under ``m`` of
+    ``partner``'s nodes (``partner``: its mirror image, or ``c`` itself on the axis) that
+    are no node's mirror image already. Cut so, the two (each cut at the other's) are
+    mirror images node for node, as far as the drawings are: a contour that grows or
+    shrinks with no partner to match keeps the mirror in a mesh's frames too
+    (:mod:`vecblend.morph.mirror`).
+
+    A node and a mirrored node within ``tol`` of each other are one (nearest first, each
+    once): the distance is the same seen from either contour, so the two are cut alike, to
+    the same segment count. A mirrored node that is none but falls on a node cuts a piece
+    of no length there (the counts stay equal)."""
+    table = ArcTable(c)
+    nodes = c.segments[:, 0]
+    reflected = apply_affine(m.matrix, partner.segments[:, 0])
+    far = np.hypot(*(nodes[:, None] - reflected[None]).transpose(2, 0, 1))
+    same = partner is c
+    taken_row = np.zeros(len(nodes), dtype=bool)
+    taken_col = np.zeros(len(reflected), dtype=bool)
+    for flat in np.argsort(far, axis=None, kind="stable"):
+        i, j = divmod(int(flat), len(reflected))
+        if far[i, j] > tol:
+            break
+        if taken_row[i] or taken_col[j] or (same and (taken_row[j] or taken_col[i])):
+            continue
+        taken_row[i] = taken_col[j] = True
+        if same:  # the mirror is an involution: j's image is i
+            taken_row[j] = taken_col[i] = True
+    cuts: dict[int, list[float]] = {k: [0.0] for k in range(len(c))}
+    for u in table.locate(reflected[~taken_col]):
+        seg, t = table.place(float(u))
+        if t >= 1.0:  # a segment's end is the next one's start
+            seg, t = (seg + 1) % len(c), 0.0
+        cuts[seg].append(t)
+    pieces: list[tuple[int, float, float]] = []
+    for k in range(len(c)):
+        ts = sorted(cuts[k]) + [1.0]
+        pieces.extend((k, float(t0), float(t1)) for t0, t1 in zip(ts[:-1], ts[1:]))
+    return pieces

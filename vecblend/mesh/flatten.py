@@ -77,12 +77,15 @@ def _needs(seg: NDArray[np.float64], tol: float) -> NDArray[np.int64]:
 
 
 def flatten_pair(sa: NDArray[np.float64], sb: NDArray[np.float64], offsets: NDArray[np.int64],
-                 tol: float, max_vertices: int) -> Flattening:
+                 tol: float, max_vertices: int, partner: NDArray[np.int64] | None = None) -> Flattening:
     """Flatten compatible closed contours (segment rows ``offsets[c]:offsets[c+1]`` of the
     ``(S, 4, 2)`` arrays ``sa``, ``sb``) within ``tol``; the tolerance is raised until the
-    polygons hold at most ``max_vertices`` vertices in all."""
+    polygons hold at most ``max_vertices`` vertices in all. ``partner``: per row (counted
+    from ``offsets[0]``) a row flattened with as many pieces (its mirror image)."""
     rows = np.arange(offsets[0], offsets[-1])
     need = np.maximum(_needs(sa[rows], tol), _needs(sb[rows], tol))
+    if partner is not None:
+        need = np.maximum(need, need[partner])
     while need.sum() > max_vertices and need.max() > 1:
         need = np.maximum(1, need // 2)
     counts = need

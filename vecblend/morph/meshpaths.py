@@ -26,9 +26,13 @@ curves written, and to any flattening of them.
 :func:`vecblend.knots.linear_contacts` proves it meets no knot; else the rigid path when
 its frames at ``config.RIGID_CHECKS`` times check clean (:func:`vecblend.knots.ring_knots`);
 else the embedded path. Groups a mesh cannot take (open contours, endpoints that knot,
-contours touching each other) keep the straight-line path, and so do shapes whose
-correspondence was made mirror-symmetric (their straight-line in-betweens are symmetric; a
-mesh's are not): the report says why. A matched contour nested differently on the two
+contours touching each other) keep the straight-line path: the report says why. A shape
+whose correspondence was made mirror-symmetric keeps the straight-line path when its
+straight frames check clean (they are symmetric); else (and under ``rigid``) it is meshed,
+its segments flattened alike on mirror images, and its frames' moves off the straight
+lines made symmetric (:mod:`vecblend.morph.mirror`; ``embedded`` keeps its guarantee
+instead, and :func:`vecblend.morph` takes the search's own correspondence where the
+symmetric moves would knot). A matched contour nested differently on the two
 sides is made a contour that shrinks and one that grows (:func:`choose_paths` names them,
 :func:`~vecblend.morph.plan.unpaired` splits them, and the paths are chosen again).
 """
@@ -47,6 +51,7 @@ from ..knots import linear_contacts, relevant_pairs, ring_knots
 from ..mesh.compatible import FRAME_MARGIN, MeshError, NestingError, compatible_mesh, is_point
 from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, separate, untie
 from ..mesh.simplify import simplify
+from .mirror import mirror_rows, split_mirror
 from .plan import MorphPlan
 
 #: the sizes of shape (its diagonal) a mesh is built for: beyond them squared lengths and
@@ -57,10 +62,14 @@ if TYPE_CHECKING:  # the paths themselves need scipy's sparse solvers: loaded wi
     from ..mesh.embed import Embedding
     from ..mesh.rigid import Rigid
 
-__all__ = ["ShapePath", "MeshPath", "Meshed", "choose_paths", "contour_groups", "MESH_PATHS"]
+__all__ = ["ShapePath", "MeshPath", "Meshed", "Mirrored", "choose_paths", "contour_groups", "MESH_PATHS",
+           "MIRRORED_PATHS"]
 
 #: the path models that need a mesh
 MESH_PATHS = ("rigid", "embedded", "auto")
+#: the mesh paths whose frames are made mirror-symmetric where the correspondence is (the
+#: embedded path keeps its guarantee instead: an average of two embeddings need not embed)
+MIRRORED_PATHS = ("rigid", "auto")
 
 
 @dataclass(frozen=True)
@@ -119,6 +128,19 @@ class MeshPath:
 
         place_pieces(out, self.rows, self.mover.at(t), self._next, self._left, self._right,
                      float(config.MESH_CURVE_ROOM))
+
+
+@dataclass(frozen=True, eq=False)
+class Mirrored:
+    """A shape whose correspondence commutes with a mirror about ``axis``, on a mesh:
+    ``sigma``, per row of the shape (counted from its first, after its segments were cut at
+    the flattening's vertices), the row that is its mirror image
+    (:func:`~vecblend.morph.mirror.split_mirror`); None when the rows do not pair so (a
+    contour whose correspondence was not made symmetric)."""
+
+    shape: int
+    sigma: NDArray[np.int64] | None
+    axis: str
 
 
 @dataclass(frozen=True, eq=False)
@@ -183,19 +205,22 @@ def contour_groups(ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]],
 
 def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float64],
                  path: str, memo: dict[tuple[object, ...], object] | None = None
-                 ) -> tuple[list[ShapePath], list[Meshed], list[int]]:
+                 ) -> tuple[list[ShapePath], list[Meshed], list[int], list[Mirrored]]:
     """Per shape of ``plan`` (sides ``sa``, ``sb`` as the frames blend them), per group of
     its contours (:func:`contour_groups`), the path it gets under ``path`` (``"rigid"``,
     ``"embedded"`` or ``"auto"``); for the groups on a mesh, their :class:`Meshed` record;
-    and the matched contours (indices in ``plan.contours``) that no mesh took because they
+    the matched contours (indices in ``plan.contours``) that no mesh took because they
     nest differently on the two sides (:func:`~vecblend.morph.plan.unpaired` makes each a
-    contour that shrinks and one that grows, which a mesh can hold). ``memo``: a dict kept
+    contour that shrinks and one that grows, which a mesh can hold); and the mirrored
+    shapes on a mesh under ``MIRRORED_PATHS``, with their rows' mirror images once cut at
+    the flattening's vertices (:class:`Mirrored`). ``memo``: a dict kept
     between calls on plans that differ in a few contours (the plan made again with those
     unpaired): a group of the very same polygons gets the path it got before, unmeshed
     again."""
     choices: list[ShapePath] = []
     meshes: list[Meshed] = []
     unpair: list[int] = []
+    mirrors: list[Mirrored] = []
     coff = plan.contour_offsets
     for k, s in enumerate(plan.shapes):
         cs = range(s.start, s.stop)
@@ -216,12 +241,16 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
             choices.append(ShapePath(k, "linear", f"no mesh for a shape {diag:g} across (outside {MESH_SIZES[0]:g} to "
                                                   f"{MESH_SIZES[1]:g})", every))
             continue
-        if path == "auto" and s.mirror is not None:
-            # the straight path of a symmetric correspondence is symmetric at every t; no mesh is
-            choices.append(ShapePath(k, "linear", "straight lines keep the mirror, a mesh would not", every))
-            continue
         offsets = np.asarray(coff[s.start:s.stop + 1])
-        flat = flatten_pair(sa, sb, offsets, config.MESH_TOLERANCE * diag, config.MESH_MAX_VERTICES)
+        sigma = None
+        if s.mirror is not None and path in MIRRORED_PATHS:
+            if path == "auto" and not s.mirror_knots:
+                # the straight path of a symmetric correspondence is symmetric at every t
+                choices.append(ShapePath(k, "linear", "straight lines keep the mirror and check clean", every))
+                continue
+            sigma = mirror_rows(sa[r0:r1], sb[r0:r1], offsets - offsets[0], s.mirror,
+                                config.MIRROR_ROW_TOLERANCE * diag)
+        flat = flatten_pair(sa, sb, offsets, config.MESH_TOLERANCE * diag, config.MESH_MAX_VERTICES, sigma)
         rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
         size = CHAMFER * diag  # coincident vertices (collapsed segments) spread apart, on both sides
         limit = config.MESH_UNTIE * diag  # tiny loops (where a contour closes, at cusps): collapsed
@@ -250,7 +279,9 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
                 verts = np.concatenate([np.arange(flat.offsets[c], flat.offsets[c + 1]) for c in group])
                 goff = np.concatenate([[0], np.cumsum([flat.offsets[c + 1] - flat.offsets[c] for c in group])])
                 meshes.append(Meshed(k, verts.astype(np.int64), goff.astype(np.int64), flat, got.mover))
-    return choices, meshes, sorted(set(unpair))
+        if s.mirror is not None and path in MIRRORED_PATHS and meshes and meshes[-1].shape == k:
+            mirrors.append(Mirrored(k, None if sigma is None else split_mirror(sigma, flat.counts), str(s.mirror)))
+    return choices, meshes, sorted(set(unpair)), mirrors
 
 
 @dataclass(frozen=True)

@@ -32,7 +32,7 @@ other masters by its recipes; renderers, font tools and reports read it.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any, Callable, Iterable, Literal, Mapping, Sequence, Union
+from typing import Any, Callable, Collection, Iterable, Literal, Mapping, Sequence, Union
 
 import numpy as np
 from numpy.typing import NDArray
@@ -43,7 +43,8 @@ from ..correspondence.compatible import Piece, compatible_pieces, cut, matched_l
 from ..correspondence.pairing import (ShapeInfo, contour_costs, pair_contours, pair_shapes, points_correspond,
                                       shape_info)
 from ..correspondence.result import Correspondence
-from ..correspondence.symmetry import Mirror, mirror_of, mirror_partners, symmetric_locations, symmetric_pairs
+from ..correspondence.symmetry import (Mirror, mirror_cuts, mirror_of, mirror_partners, symmetric_locations,
+                                       symmetric_pairs)
 from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.bezier import straightened
 from ..geometry.polygon import area_moments, centroid, fit_affine, flatten, flatten_all, signed_area, winding_numbers
@@ -130,7 +131,9 @@ class ShapePlan:
     ``alignment``: the map carrying A's shape onto B's that its contours were paired and
     matched under (:mod:`vecblend.correspondence.align`). ``mirror``: the axis
     (``"vertical"``, ``"horizontal"``) both shapes are mirror-symmetric about, when their
-    correspondence was made symmetric (:mod:`vecblend.correspondence.symmetry`)."""
+    correspondence was made symmetric (:mod:`vecblend.correspondence.symmetry`);
+    ``mirror_knots``: its straight-line frames knot (kept for a mesh path, whose frames are
+    made symmetric: :mod:`vecblend.morph.mirror`)."""
 
     a: int | None
     b: int | None
@@ -145,6 +148,7 @@ class ShapePlan:
     stop: int
     alignment: Alignment = NO_ALIGNMENT
     mirror: str | None = None
+    mirror_knots: bool = False
 
 
 def _frozen(x: NDArray[Any]) -> NDArray[Any]:
@@ -423,6 +427,8 @@ def plan_morph(
     alignment: Literal["auto", "match", "none"] = "auto",
     symmetry: Literal["auto", "none"] = "auto",
     as_drawn: bool = True,
+    meshes: bool = False,
+    plain_mirrors: Collection[tuple[int, int]] = (),
     **params: Any,
 ) -> MorphPlan:
     """Plan the morph from ``a`` to ``b`` (see :func:`vecblend.morph` for the arguments).
@@ -436,7 +442,12 @@ def plan_morph(
     about the same axis so in every frame (:mod:`vecblend.correspondence.symmetry`).
     ``as_drawn``: contour pairs whose nodes already correspond
     (:func:`~vecblend.correspondence.pairing.points_correspond`) are kept point for point;
-    ``False`` matches them like any other pair."""
+    ``False`` matches them like any other pair. ``meshes``: the frames will move on meshes
+    (a mesh path): a symmetric correspondence whose straight-line frames knot is kept, and
+    marked (``ShapePlan.mirror_knots``), for its mesh's frames to be made symmetric
+    (:mod:`vecblend.morph.mirror`); otherwise, and for the shape pairs ``(a, b)`` in
+    ``plain_mirrors`` (whose symmetric frames knot more), the search's own correspondence
+    replaces it."""
     from ..options import choice
 
     choice("alignment", alignment, ALIGNMENTS)
@@ -478,7 +489,7 @@ def plan_morph(
             shapes.append(_pair_shape(a, b, i, j, infos_a[i], infos_b[j], method, params, pin_list, used, carried,
                                       overrides.get((i, j)), a_seen.shapes[i], flat_a[i], flat_b[j],
                                       alignment != "none" and align is None, symmetry == "auto", union_box,
-                                      as_drawn))
+                                      as_drawn, meshes and (i, j) not in plain_mirrors))
         elif i is not None:
             shapes.append(_lone_shape(a, i, True, infos_a[i].roles))
         else:
@@ -685,12 +696,13 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 flat_b: list[NDArray[np.float64]], auto_align: bool,
                 keep_symmetry: bool,
                 union_box: Callable[[], tuple[float, float, float, float]],
-                trust_nodes: bool = True) -> tuple[dict[str, Any], list[_Planned]]:
+                trust_nodes: bool = True, keep_knotted_mirror: bool = False) -> tuple[dict[str, Any], list[_Planned]]:
     """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
     and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
     carried. With ``auto_align``, the alignment of the two shapes is estimated and A's
     contours are carried by it too. ``trust_nodes``: pairs whose nodes already correspond
-    are kept as drawn (else matched like any other)."""
+    are kept as drawn (else matched like any other). ``keep_knotted_mirror``: a symmetric
+    correspondence whose straight-line frames knot is kept (a mesh path follows)."""
     sa, sb = a.shapes[i], b.shapes[j]
     oa = [_oriented(c, r, f) for c, r, f in zip(sa.contours, ia.roles, flat_a)]
     ob = [_oriented(c, r, f) for c, r, f in zip(sb.contours, ib.roles, flat_b)]
@@ -839,6 +851,9 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 return place(target, outlines, inside, m_other)
             return place(target, outlines, inside)
 
+        # mirror images' nodes within the drawings' symmetry are one node (mirror_cuts)
+        mirror_tol = config.SYMMETRY_TOLERANCE * max(
+            float(np.hypot(*np.ptp(np.vstack(f), axis=0))) for f in (flat_a, flat_b)) if mirror is not None else 0.0
         # A's leftovers shrink to a point of B's shape, B's grow from a point of A's
         for side, (cs, done, fit, outlines, info, paint, rev) in enumerate((
                 (ca, done_a, fwd, outlines_b, ia, sa.paint, rev_a), (cb, done_b, back, outlines_a, ib, sb.paint, rev_b))):
@@ -848,7 +863,12 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                     continue
                 at = point(fit, c, k, outlines, placed, side)
                 placed[k] = at
-                own, dot = FromContour(k, rev[k], None), AtPoint(_point(at))
+                pieces = None
+                if mirror is not None and c.closed:  # cut at its mirror image's nodes too
+                    perm, m_side = (mirror[2], mirror[0]) if side == 0 else (mirror[3], mirror[1])
+                    pieces = tuple(mirror_cuts(c, cs[perm[k]], m_side, mirror_tol))
+                    c = cut(c, list(pieces))
+                own, dot = FromContour(k, rev[k], pieces), AtPoint(_point(at))
                 rec = dict(closed=c.closed, cost=0.0, role=info.roles[k], pins=_NO_PINS,
                            early=_leaves_early(info.roles[k], paint.fill_rule))
                 if side == 0:
@@ -871,12 +891,15 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
 
     matched_planned = build(mirrored)
     planned = with_leftovers(matched_planned, mirror=sym if mirrored else None)
+    mirror_knots = False
     if mirrored:
         # averaging two good correspondences can make a worse one (a fold, or a contour
         # crossing its sibling, where the two disagree most): the symmetric contours are
         # kept only when their straight frames do not knot: a symmetric shape keeps the
-        # straight path, where the search's own contours can take a mesh that never knots
-        if tangles(planned) > 0:
+        # straight path, where the search's own contours can take a mesh that never knots —
+        # unless a mesh path follows, whose frames are then made symmetric themselves
+        mirror_knots = tangles(planned) > 0
+        if mirror_knots and not keep_knotted_mirror:
             for (p, q), kw in axis_matched.items():  # the search's own correspondence, unpinned
                 matched[(p, q)] = _pinned_correspondence(carried(ca[p]), cb[q], method, kw, _NO_PINS, False)
             plain = with_leftovers(build({}))
@@ -895,7 +918,8 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
             planned = free
     shape = dict(a=i, b=j, paint_a=flat_opacity(a, sa), paint_b=flat_opacity(b, sb), transform_a=sa.transform,
                  transform_b=sb.transform, fade=None, id=sa.id or sb.id, alignment=al,
-                 mirror=sym[0].axis if sym is not None and mirrored else None)
+                 mirror=sym[0].axis if sym is not None and mirrored else None,
+                 mirror_knots=sym is not None and bool(mirrored) and mirror_knots)
     return shape, planned
 
 

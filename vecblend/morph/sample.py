@@ -19,7 +19,7 @@ views into the frame's one array (no copies); ``Morph.sample(t)`` returns that r
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any, Callable, Iterator, Literal, Mapping, Sequence
+from typing import Any, Callable, Collection, Iterator, Literal, Mapping, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -30,7 +30,8 @@ from ..interpolate.paths import PATHS, intrinsic
 from ..interpolate.schedule import Schedule
 from ..model import Affine, Color, Contour, Drawing, Paint, Shape
 from ..options import choice
-from .meshpaths import MESH_PATHS, MeshPath, ShapePath, choose_paths
+from .meshpaths import MESH_PATHS, MIRRORED_PATHS, MeshPath, ShapePath, choose_paths
+from .mirror import asymmetry, symmetrize
 from .pins import Pin, as_pins
 from .report import MorphReport, report_of
 from .plan import MorphPlan, plan_morph, subdivided, unpaired
@@ -54,6 +55,8 @@ class Frame:
 
 
 _NO_COLOUR = Color(0.0, 0.0, 0.0, 0.0)
+#: points per segment where a mirrored shape's frames are checked for knots
+_CHECK_POINTS = 8
 
 
 def _solid(src: object) -> Color:
@@ -189,6 +192,9 @@ class Morph:
         self._still = [s.transform_a == s.transform_b for s in shapes]
         self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
         self._meshes: list[MeshPath] = []
+        self._mirrors: list[tuple[int, int, int, NDArray[np.int64], str]] = []
+        #: mirrored shapes on a mesh whose symmetric moves were dropped (their frames knot more)
+        self.unmirrored: tuple[int, ...] = ()
         self._meshed_shapes: set[int] = set()
         self.paths: tuple[ShapePath, ...]
         if path in MESH_PATHS:
@@ -197,12 +203,14 @@ class Morph:
                                    for k in range(len(shapes)))
             else:
                 memo: dict[tuple[object, ...], object] = {}
-                chosen, meshed_shapes, unpair = choose_paths(plan, plan.segments_a, self._segments_b, path, memo)
+                chosen, meshed_shapes, unpair, mirrored = choose_paths(plan, plan.segments_a, self._segments_b,
+                                                                       path, memo)
                 if unpair:  # contours nested differently on the two sides: each shrinks and grows
                     plan = self.plan = self._reported = unpaired(plan, unpair)
                     shapes = plan.shapes  # the same shapes, their contours numbered anew
                     self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
-                    chosen, meshed_shapes, _ = choose_paths(plan, plan.segments_a, self._segments_b, path, memo)
+                    chosen, meshed_shapes, _, mirrored = choose_paths(plan, plan.segments_a, self._segments_b,
+                                                                      path, memo)
                 self.paths = tuple(chosen)
                 if meshed_shapes:  # their shapes' segments split at the flattening's vertices
                     counts = np.ones(len(plan.segments_a), dtype=np.int64)
@@ -217,6 +225,12 @@ class Morph:
                         first = int(off[shapes[ms.shape].start])
                         self._meshes.append(MeshPath(first + ms.vertices, ms.offsets, ms.mover))
                         self._meshed_shapes.add(ms.shape)
+                    for mi in mirrored:
+                        r0 = int(off[shapes[mi.shape].start])
+                        if mi.sigma is None:  # its rows do not pair: no symmetric moves
+                            self.unmirrored += (mi.shape,)
+                        else:
+                            self._mirrors.append((mi.shape, r0, r0 + len(mi.sigma), mi.sigma, mi.axis))
             self._groups = {"linear": np.arange(len(plan.contours), dtype=np.int64)}
         else:
             self.paths = tuple(ShapePath(k, path, "asked for") for k in range(len(shapes)))
@@ -241,6 +255,53 @@ class Morph:
         self._collapse_rows = (np.array([r for sp in spans for r in sp], dtype=np.intp),
                                np.array([sp.start for sp in spans for _ in sp], dtype=np.intp),
                                np.cumsum([0] + [len(sp) for sp in spans[:-1]]).astype(np.intp))
+        if self._mirrors:
+            self.paths = tuple(self._keep_mirrors(plan))
+
+    def _keep_mirrors(self, plan: MorphPlan) -> list[ShapePath]:
+        """Keep the mirrored shapes' symmetric moves (:mod:`vecblend.morph.mirror`) where
+        their frames at ``config.RIGID_CHECKS`` times knot no more often than without
+        (:func:`vecblend.knots.ring_knots`), and say so in the paths' reasons; drop them
+        elsewhere."""
+        from ..knots import ring_knots
+        from ..mesh.flatten import bezier_points
+
+        ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
+        off = plan.contour_offsets
+        rings: dict[int, tuple[str, list[tuple[int, int]]]] = {}
+        for k, r0, _, _, _ in self._mirrors:
+            s = plan.shapes[k]
+            rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
+            rows = [(int(off[c]) - r0, int(off[c + 1]) - r0) for c in range(s.start, s.stop) if plan.closed[c]]
+            rings[k] = (rule, rows)
+
+        def knotted(frames: list[NDArray[np.float64]], k: int) -> list[int]:
+            rule, rows = rings[k]
+            per = np.arange(_CHECK_POINTS) / _CHECK_POINTS
+            out = []
+            for seg in frames:
+                rs = []
+                for c0, c1 in rows:
+                    which = np.repeat(np.arange(c0, c1), _CHECK_POINTS)
+                    rs.append(bezier_points(seg, which, np.tile(per, c1 - c0)))
+                out.append(len(ring_knots(rs, rule)))
+            return out
+
+        kept: set[int] = set()
+        mirrors = self._mirrors
+        self._mirrors = []
+        plain = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _ in mirrors}
+        self._mirrors = mirrors
+        made = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _ in mirrors}
+        for k, _, _, _, _ in mirrors:
+            if all(x <= y for x, y in zip(knotted(made[k], k), knotted(plain[k], k))):
+                kept.add(k)
+        self._mirrors = [m for m in mirrors if m[0] in kept]
+        self.unmirrored += tuple(k for k, _, _, _, _ in mirrors if k not in kept)
+        note = (f"; moves made mirror-symmetric (frames at {config.RIGID_CHECKS} times knot no more than without)",
+                "; moves not made mirror-symmetric (their frames would knot more)")
+        return [replace(p, reason=p.reason + note[0 if p.shape in kept else 1])
+                if p.shape in rings and p.path != "linear" else p for p in self.paths]
 
     @staticmethod
     def _turning(plan: MorphPlan) -> tuple[list[tuple[int, int, int, NDArray[np.float64], float,
@@ -329,8 +390,11 @@ class Morph:
         for name, group in self._groups.items():
             PATH_MODELS[name](plan, sa, sb, group, tc, out)
         if 0.0 < ts < 1.0:
+            straight = [out[r0:r1].copy() for _, r0, r1, _, _ in self._mirrors]
             for mp in self._meshes:  # the meshed groups: moved onto their meshes
                 mp.place(ts, out)
+            for (_, r0, r1, sigma, axis), line in zip(self._mirrors, straight):  # their moves made symmetric
+                symmetrize(out[r0:r1], line, sigma, axis)
         for _, r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
             c, s_ = np.cos(ts * theta), np.sin(ts * theta)
             pose = np.array([[c, -s_], [s_, c]]) @ ((1.0 - ts) * np.eye(2) + ts * stretch)
@@ -559,6 +623,31 @@ def morph(
                 pin = replace(pin, a=(float(q[0]), float(q[1])))
             moved.append(pin)
         pin_list = feature_pins + moved
-    plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
-                      align=align, alignment=alignment, symmetry=symmetry, as_drawn=as_drawn, **params)
-    return Morph(a, b, plan, path, schedule, features, turn=alignment == "auto")
+    def made(plain: Collection[tuple[int, int]]) -> Morph:
+        plan = plan_morph(a, b, method=method, pairing=pairing, contour_pairing=contour_pairing, pins=pin_list,
+                          align=align, alignment=alignment, symmetry=symmetry, as_drawn=as_drawn,
+                          meshes=path in MIRRORED_PATHS and features is None, plain_mirrors=plain, **params)
+        return Morph(a, b, plan, path, schedule, features, turn=alignment == "auto")
+
+    m = made(())
+    if m.unmirrored:
+        # symmetric shapes whose moves could not be made symmetric: planned again with the
+        # search's own correspondence, and the morph whose frames lean less kept
+        pairs = {(m.plan.shapes[k].a, m.plan.shapes[k].b) for k in m.unmirrored}
+        other = made({(int(x), int(y)) for x, y in pairs if x is not None and y is not None})
+        axes = {k: str(m.plan.shapes[k].mirror) for k in m.unmirrored}
+        if _lean(other, axes) < _lean(m, axes):
+            return other
+    return m
+
+
+def _lean(m: Morph, axes: dict[int, str]) -> float:
+    """How far the shapes ``axes`` (index: mirror axis) of ``m``'s frames at a quarter, half
+    and three quarters are from symmetric, at worst (:func:`vecblend.morph.mirror.asymmetry`)."""
+    off, shapes = m.plan.contour_offsets, m.plan.shapes
+    worst = 0.0
+    for t in (0.25, 0.5, 0.75):
+        seg = m.sample(t).segments
+        for k, axis in axes.items():
+            worst = max(worst, asymmetry(seg[int(off[shapes[k].start]):int(off[shapes[k].stop])], axis))
+    return worst

@@ -1,0 +1,139 @@
+"""Mesh paths kept mirror-symmetric (vecblend.morph.mirror, mirror_cuts): rows paired with
+their mirror images, moves averaged with their mirror image, leftovers cut alike."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import vecblend
+from vecblend.correspondence.compatible import cut
+from vecblend.correspondence.symmetry import Mirror, mirror_cuts
+from vecblend.knots import knots
+from vecblend.model import Contour
+from vecblend.morph.mirror import asymmetry, mirror_rows, split_mirror, symmetrize
+from vecblend.morph.plan import plan_morph, subdivided
+
+ROOT = Path(__file__).resolve().parent.parent
+ICONS = ROOT / "tests" / "data" / "icons"
+
+
+def _heart_star():
+    a, b = (vecblend.read_svg(ROOT / "svg_samples" / n) for n in ("heart.svg", "star.svg"))
+    return plan_morph(a, b)
+
+
+def _reflected_back(seg: np.ndarray) -> np.ndarray:
+    """Rows reflected about the vertical line through their box's centre, backwards."""
+    pts = seg.reshape(-1, 2)
+    out = seg[:, ::-1].copy()
+    out[..., 0] = pts[:, 0].min() + pts[:, 0].max() - out[..., 0]
+    return out
+
+
+def test_a_symmetric_plan_pairs_its_rows_with_their_mirror_images() -> None:
+    plan = _heart_star()
+    assert plan.shapes[0].mirror == "vertical"
+    sa, sb, off = plan.segments_a, plan.segments_b, plan.contour_offsets
+    sigma = mirror_rows(sa, sb, off, "vertical", 1e-3)
+    assert sigma is not None
+    assert np.array_equal(sigma[sigma], np.arange(len(sigma)))  # an involution
+    for side in (sa, sb):  # each row reflected and reversed is its partner, ends within the tolerance
+        far = np.hypot(*(_reflected_back(side)[:, [0, 3]] - side[sigma][:, [0, 3]]).T)
+        assert far.max() < 1e-3
+    # a drawing that is not symmetric has no such pairing
+    lop = sa.copy()
+    lop[0, 3] += 0.3 * float(np.ptp(sa[..., 0]))
+    lop[1, 0] = lop[0, 3]
+    assert mirror_rows(lop, sb, off, "vertical", 1e-3) is None
+
+
+def test_rows_cut_alike_pair_as_split_mirror_says() -> None:
+    """The oracle: rows found anew on the subdivided plan, by geometry."""
+    plan = _heart_star()
+    sigma = mirror_rows(plan.segments_a, plan.segments_b, plan.contour_offsets, "vertical", 1e-3)
+    assert sigma is not None
+    rng = np.random.default_rng(3)
+    counts = rng.integers(1, 5, len(sigma))
+    counts = np.maximum(counts, counts[sigma])  # mirror images cut alike
+    sub = subdivided(plan, counts)
+    found = mirror_rows(sub.segments_a, sub.segments_b, sub.contour_offsets, "vertical", 1e-3)
+    assert found is not None
+    assert np.array_equal(split_mirror(sigma, counts), found)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(2, 12), st.integers(0, 2**31 - 1))
+def test_symmetrize_makes_any_move_commute_with_the_mirror(half: int, seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    # a symmetric closed polygon as straight cubic rows: half the nodes and their mirror images
+    x = rng.uniform(0.2, 3.0, half)
+    y = np.sort(rng.uniform(-2.0, 2.0, half))
+    nodes = np.vstack([np.column_stack([x, y]), np.column_stack([-x[::-1], y[::-1]])])
+    c = Contour.polygon(nodes)
+    straight = c.segments.copy()
+    sigma = mirror_rows(straight, straight, np.array([0, len(straight)]), "vertical", 1e-9)
+    assert sigma is not None
+    # a move that keeps the contour joined: each node moved once, handles their own way
+    nodes_move, handles = rng.normal(0.0, 0.3, (len(straight), 2)), rng.normal(0.0, 0.3, (len(straight), 2, 2))
+    out = straight + np.concatenate([nodes_move[:, None], handles, np.roll(nodes_move, -1, axis=0)[:, None]], axis=1)
+    symmetrize(out, straight, sigma, "vertical")
+    move = out - straight
+    assert np.allclose(move, move[sigma][:, ::-1] * [-1.0, 1.0], atol=1e-12)
+    again = out.copy()
+    symmetrize(again, straight, sigma, "vertical")  # a symmetric move is left as it is
+    assert np.allclose(again, out, atol=1e-12)
+    assert asymmetry(out, "vertical") < 1e-9
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(3, 14), st.integers(0, 2**31 - 1))
+def test_mirror_images_drawn_apart_are_cut_alike(n: int, seed: int) -> None:
+    """A star and its mirror image drawn another way (start moved, nodes a little off, a
+    segment split on one only): each cut at the other's mirrored nodes, the two have as many
+    segments and pair row for row."""
+    rng = np.random.default_rng(seed)
+    ang = np.sort(rng.uniform(0, 2 * np.pi, n)) + 0.1
+    r = rng.uniform(1.0, 3.0, n)
+    pts = np.column_stack([r * np.cos(ang), r * np.sin(ang)]) + [10.0, 0.0]
+    m = Mirror("vertical", 0.0)
+    mirrored = pts[::-1] * [-1.0, 1.0] + rng.normal(0.0, 1e-4, pts.shape)
+    mirrored = np.roll(mirrored, int(rng.integers(n)), axis=0)
+    p, q = Contour.polygon(pts), Contour.polygon(mirrored)
+    k = int(rng.integers(n))  # one segment of q split in two
+    seg = q.segments
+    mid = 0.5 * (seg[k, 0] + seg[k, 3])
+    first = np.array([seg[k, 0], seg[k, 0] + (mid - seg[k, 0]) / 3, seg[k, 0] + 2 * (mid - seg[k, 0]) / 3, mid])
+    second = np.array([mid, mid + (seg[k, 3] - mid) / 3, mid + 2 * (seg[k, 3] - mid) / 3, seg[k, 3]])
+    q = Contour(np.concatenate([seg[:k], first[None], second[None], seg[k + 1:]]), True)
+    tol = 1e-3
+    cp, cq = cut(p, mirror_cuts(p, q, m, tol)), cut(q, mirror_cuts(q, p, m, tol))
+    assert len(cp) == len(cq) == n + 1
+    both = np.concatenate([cp.segments, cq.segments])
+    # (the pair's box is centred on the axis: the two are mirror images about x = 0)
+    assert mirror_rows(both, both, np.array([0, len(cp), 2 * len(cp)]), "vertical", 1e-2) is not None
+
+
+def test_a_symmetric_pair_whose_straight_frames_knot_keeps_the_mirror_on_a_mesh() -> None:
+    """Binance's and ARK's icons (CC0) are both mirror-symmetric and their symmetric
+    correspondence's straight in-betweens knot. The default path meshes the group and
+    makes its moves symmetric: every in-between keeps the mirror, and the meshed contours
+    never knot; the embedded path (which keeps its guarantee instead) leans."""
+    a, b = (vecblend.read_svg(ICONS / f"{n}.svg") for n in ("binance", "arkecosystem"))
+    m = vecblend.morph(a, b)
+    assert m.plan.shapes[0].mirror == "vertical" and m.plan.shapes[0].mirror_knots
+    meshed = [p for p in m.paths if p.path in ("rigid", "embedded")]
+    assert meshed and all("made mirror-symmetric" in p.reason for p in meshed)
+    assert "made mirror-symmetric" in str(m.report())
+    for t in (0.25, 0.5, 0.75):
+        assert asymmetry(m.sample(t).segments, "vertical") < 0.005, t
+    group = {c for p in meshed for c in p.contours}
+    for t in np.linspace(0.05, 0.95, 19):
+        assert not [k for k in knots(m.at(float(t))) if set(k.contours) <= group], t
+    assert np.array_equal(m.sample(0.0).segments, m.plan.segments_a)
+    assert np.array_equal(m.sample(1.0).segments, m.plan.segments_b)
+    lean = vecblend.morph(a, b, path="embedded")
+    assert max(asymmetry(lean.sample(t).segments, "vertical") for t in (0.25, 0.5, 0.75)) > 0.05
