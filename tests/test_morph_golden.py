@@ -53,3 +53,23 @@ def test_frames_unchanged(name: str, saved: dict, now: dict) -> None:
         assert_drawings_equal(_shapes(new["compatible"][side]), _shapes(old["compatible"][side]), atol=ATOL)
     for x, y in zip(old.get("masters", ()), new.get("masters", ())):
         assert_drawings_equal(y, x, atol=ATOL)
+
+
+def test_gradients_compare_within_rounding_and_no_further() -> None:
+    """The golden frames' gradients are compared field by field: colours within a step of
+    8 bits (the last bits of an OKLab conversion differ between builds of libm), offsets
+    within the tolerance; a real change still fails."""
+    import dataclasses
+
+    from vecblend.model import Color, Contour, GradientStop, LinearGradient, Paint, Shape
+
+    def drawing(r: float, offset: float) -> Drawing:
+        grad = LinearGradient(0.0, 0.0, 0.0, 1.0, (GradientStop(0.0, Color(r, 0.3, 0.2, 1.0)),
+                                                   GradientStop(offset, Color(0.9, 0.2, 0.1, 1.0))))
+        sq = Contour.polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
+        return _shapes((Shape((sq,), dataclasses.replace(Paint(), fill=grad)),))
+
+    assert_drawings_equal(drawing(0.9301417506571227, 1.0), drawing(0.930141750657123, 1.0), atol=ATOL)
+    for changed in (drawing(0.95, 1.0), drawing(0.9301417506571227, 0.9)):
+        with pytest.raises(AssertionError, match="fill"):
+            assert_drawings_equal(changed, drawing(0.9301417506571227, 1.0), atol=ATOL)

@@ -37,9 +37,24 @@ def _paint_close(p: Paint, q: Paint, atol: float) -> list[str]:
         elif isinstance(a, tuple) and isinstance(b, tuple) and all(isinstance(v, float) for v in a + b):
             if len(a) != len(b) or (a and np.max(np.abs(np.subtract(a, b))) > atol):
                 problems.append(f"{f.name} {a!r} != {b!r}")
-        elif a != b:
+        elif not _close(a, b, atol):
             problems.append(f"{f.name} {a!r} != {b!r}")
     return problems
+
+
+def _close(a: object, b: object, atol: float) -> bool:
+    """Equal, but floats within ``atol`` and colours within a step of 8 bits, through
+    dataclasses (gradients, their stops) and tuples: the last bits of a colour conversion
+    differ from one build of the maths library to another."""
+    if isinstance(a, Color) and isinstance(b, Color):
+        return max(abs(x - y) for x, y in zip(dataclasses.astuple(a), dataclasses.astuple(b))) <= 1 / 255 + 1e-9
+    if isinstance(a, float) and isinstance(b, float):
+        return abs(a - b) <= atol
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return len(a) == len(b) and all(_close(x, y, atol) for x, y in zip(a, b))
+    if dataclasses.is_dataclass(a) and type(a) is type(b):
+        return all(_close(getattr(a, f.name), getattr(b, f.name), atol) for f in dataclasses.fields(a))
+    return a == b
 
 
 def assert_drawings_equal(a: Drawing, b: Drawing, atol: float = 1e-9, check_size: bool = True) -> None:
