@@ -47,7 +47,8 @@ from numpy.typing import NDArray
 from ..geometry.polygon import corner_bisector, distance_to_edges, signed_area
 from ..geometry.predicates import box_pairs, crosses_any, orient, point_on_segment
 
-__all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN"]
+__all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN",
+           "endpoint_rings", "face_walk", "mesh_face", "check_tiles"]
 
 #: the frame's margin around both endpoints, a fraction of their joint box's larger side
 FRAME_MARGIN = 0.2
@@ -460,7 +461,7 @@ def _bent_bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArra
     raise BridgeError("no straight or bent cut frees a hole on both sides")
 
 
-def _walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]],
+def face_walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]],
           bend: bool = False) -> tuple[list[int], tuple[NDArray[np.float64], NDArray[np.float64]]]:
     """The face's boundary as one weakly simple polygon: ``outer`` with each hole spliced in
     along a cut (the hole's vertices in its own order, starting and ending at the cut); and
@@ -718,6 +719,53 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
 
 def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]], margin: float,
                      beside: bool, bend: bool) -> CompatibleMesh:
+    ra, rb, parents = endpoint_rings(rings_a, rings_b, beside)
+    turn_a = [signed_area(r) for r in ra]
+    offsets = np.cumsum([0] + [len(r) for r in ra])
+    nv = int(offsets[-1])
+    pa = np.vstack(ra)
+    pb = np.vstack(rb)
+    lo = np.minimum(pa.min(axis=0), pb.min(axis=0))
+    hi = np.maximum(pa.max(axis=0), pb.max(axis=0))
+    pad = margin * float(max(hi - lo)) + 1e-9 * float(max(np.abs(hi).max(), np.abs(lo).max(), 1.0))
+    lo, hi = lo - pad, hi + pad
+    corners = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+    pa = np.vstack([pa, corners])
+    pb = np.vstack([pb, corners])
+    frame = np.arange(nv, nv + 4)
+
+    def ids(k: int, positive: bool) -> list[int]:
+        v = list(range(int(offsets[k]), int(offsets[k + 1])))
+        return v if (turn_a[k] > 0) == positive else v[::-1]
+
+    faces = [(frame.tolist(), [ids(k, False) for k, p in enumerate(parents) if p == -1])]
+    faces += [(ids(c, True), [ids(k, False) for k, p in enumerate(parents) if p == c]) for c in range(len(ra))]
+    walks = []
+    for outer, holes in faces:  # (a cut that bends adds a vertex to both sides)
+        walk, (pa, pb) = face_walk(outer, holes, (pa, pb), bend)
+        walks.append(walk)
+    all_a, all_b, all_t, all_in = [pa], [pb], [], []
+    count = len(pa)
+    for f, walk in enumerate(walks):
+        tri, sa_, sb_ = mesh_face(walk, pa, pb, count)
+        all_a.append(sa_)
+        all_b.append(sb_)
+        all_t.append(tri)
+        all_in.append(np.full(len(tri), f > 0))
+        count += len(sa_)
+    a, b = np.vstack(all_a), np.vstack(all_b)
+    tris = np.vstack(all_t)
+    check_tiles(a, b, tris, float(np.prod(hi - lo)))
+    return CompatibleMesh(a, b, tris, nv, frame, np.concatenate(all_in), offsets.astype(np.int64))
+
+
+def endpoint_rings(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]], beside: bool = False
+                   ) -> tuple[list[NDArray[np.float64]], list[NDArray[np.float64]], list[int]]:
+    """Both sides' polygons made embeddings of one plane graph, or :class:`MeshError`
+    saying which condition fails (step 1 of the module docstring): contours that are a
+    point on one side replaced by their small copy (``beside``: beside the vertex their
+    shape reaches first, :func:`_beside`); and each contour's parent (the contour it lies
+    directly inside, -1 for none), the same on both sides."""
     if len(rings_a) != len(rings_b) or not rings_a:
         raise MeshError("the two sides need the same contours, at least one")
     ra, rb = [np.asarray(r, np.float64) for r in rings_a], [np.asarray(r, np.float64) for r in rings_b]
@@ -768,69 +816,49 @@ def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[n
     if parents != parents_b:
         moved = tuple(k for k, (x, y) in enumerate(zip(parents, parents_b)) if x != y)
         raise NestingError("the contours nest differently on the two sides", moved)
-    offsets = np.cumsum([0] + [len(r) for r in ra])
-    nv = int(offsets[-1])
-    pa = np.vstack(ra)
-    pb = np.vstack(rb)
-    lo = np.minimum(pa.min(axis=0), pb.min(axis=0))
-    hi = np.maximum(pa.max(axis=0), pb.max(axis=0))
-    pad = margin * float(max(hi - lo)) + 1e-9 * float(max(np.abs(hi).max(), np.abs(lo).max(), 1.0))
-    lo, hi = lo - pad, hi + pad
-    corners = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
-    pa = np.vstack([pa, corners])
-    pb = np.vstack([pb, corners])
-    frame = np.arange(nv, nv + 4)
+    return ra, rb, parents
 
-    def ids(k: int, positive: bool) -> list[int]:
-        v = list(range(int(offsets[k]), int(offsets[k + 1])))
-        return v if (turn_a[k] > 0) == positive else v[::-1]
 
-    faces = [(frame.tolist(), [ids(k, False) for k, p in enumerate(parents) if p == -1])]
-    faces += [(ids(c, True), [ids(k, False) for k, p in enumerate(parents) if p == c]) for c in range(len(ra))]
-    walks = []
-    for outer, holes in faces:  # (a cut that bends adds a vertex to both sides)
-        walk, (pa, pb) = _walk(outer, holes, (pa, pb), bend)
-        walks.append(walk)
-    all_a, all_b, all_t, all_in = [pa], [pb], [], []
-    count = len(pa)
-    for f, walk in enumerate(walks):
-        w = np.array(walk, dtype=np.int64)
-        ta, tb = _triangulate(pa[w]), _triangulate(pb[w])
-        if _valid(pb[w], ta):  # one side's triangulation fits the other: no overlay needed
-            tb = ta
-        elif _valid(pa[w], tb):
-            ta = tb
-        else:  # one side triangulated keeping the other's diagonals that are its own: few crossings
-            n = len(w)
-            best = None
-            for keep_a in (True, False):
-                try:
-                    pair = (ta, _keeping(pb[w], ta)) if keep_a else (_keeping(pa[w], tb), tb)
-                except MeshError:  # a piece ear clipping cannot take: the plain overlay then
-                    continue
-                differ = len(np.setxor1d(_chord_keys(pair[0], n), _chord_keys(pair[1], n)))
-                if best is None or differ < best[0]:
-                    best = (differ, pair)
-            if best is not None:
-                ta, tb = best[1]
-        tri, chords_a, s, chords_b, u = overlay(len(w), ta, tb)
-        sa_ = pa[w[chords_a[:, 0]]] + s[:, None] * (pa[w[chords_a[:, 1]]] - pa[w[chords_a[:, 0]]])
-        sb_ = pb[w[chords_b[:, 0]]] + u[:, None] * (pb[w[chords_b[:, 1]]] - pb[w[chords_b[:, 0]]])
-        glob = np.concatenate([w, count + np.arange(len(s))])
-        all_a.append(sa_)
-        all_b.append(sb_)
-        all_t.append(glob[tri])
-        all_in.append(np.full(len(tri), f > 0))
-        count += len(s)
-    a, b = np.vstack(all_a), np.vstack(all_b)
-    tris = np.vstack(all_t)
+def mesh_face(walk: list[int], pa: NDArray[np.float64], pb: NDArray[np.float64], first: int) -> tuple[
+        NDArray[np.int64], NDArray[np.float64], NDArray[np.float64]]:
+    """Triangles of one face, given as its boundary ``walk`` (a weakly simple polygon of
+    vertex indices into both sides' positions ``pa``, ``pb``), valid on both sides (steps
+    3 of the module docstring); and the Steiner vertices made (on A, on B), numbered from
+    ``first`` on."""
+    w = np.array(walk, dtype=np.int64)
+    ta, tb = _triangulate(pa[w]), _triangulate(pb[w])
+    if _valid(pb[w], ta):  # one side's triangulation fits the other: no overlay needed
+        tb = ta
+    elif _valid(pa[w], tb):
+        ta = tb
+    else:  # one side triangulated keeping the other's diagonals that are its own: few crossings
+        n = len(w)
+        best = None
+        for keep_a in (True, False):
+            try:
+                pair = (ta, _keeping(pb[w], ta)) if keep_a else (_keeping(pa[w], tb), tb)
+            except MeshError:  # a piece ear clipping cannot take: the plain overlay then
+                continue
+            differ = len(np.setxor1d(_chord_keys(pair[0], n), _chord_keys(pair[1], n)))
+            if best is None or differ < best[0]:
+                best = (differ, pair)
+        if best is not None:
+            ta, tb = best[1]
+    tri, chords_a, s, chords_b, u = overlay(len(w), ta, tb)
+    sa_ = pa[w[chords_a[:, 0]]] + s[:, None] * (pa[w[chords_a[:, 1]]] - pa[w[chords_a[:, 0]]])
+    sb_ = pb[w[chords_b[:, 0]]] + u[:, None] * (pb[w[chords_b[:, 1]]] - pb[w[chords_b[:, 0]]])
+    glob = np.concatenate([w, first + np.arange(len(s))])
+    return glob[tri], sa_, sb_
+
+
+def check_tiles(a: NDArray[np.float64], b: NDArray[np.float64], tris: NDArray[np.int64], area: float) -> None:
+    """:class:`MeshError` unless every triangle is counterclockwise on both sides (exact
+    predicates) and the triangles' areas add up to the frame's ``area`` on each."""
     for pos, label in ((a, "A"), (b, "B")):
         o = orient(pos[tris[:, 0]], pos[tris[:, 1]], pos[tris[:, 2]])
         if np.any(o <= 0):
             raise MeshError(f"{int(np.count_nonzero(o <= 0))} triangles fold over on side {label} (rounding)")
         u, v = pos[tris[:, 1]] - pos[tris[:, 0]], pos[tris[:, 2]] - pos[tris[:, 0]]
-        area = 0.5 * np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]).sum()
-        box = float(np.prod(hi - lo))
-        if abs(area - box) > 1e-6 * box:
+        got = 0.5 * np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]).sum()
+        if abs(got - area) > 1e-6 * area:
             raise MeshError(f"the triangles do not tile the frame on side {label}")
-    return CompatibleMesh(a, b, tris, nv, frame, np.concatenate(all_in), offsets.astype(np.int64))
