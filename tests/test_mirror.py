@@ -119,15 +119,20 @@ def test_mirror_images_drawn_apart_are_cut_alike(n: int, seed: int) -> None:
 
 def test_a_symmetric_pair_whose_straight_frames_knot_keeps_the_mirror_on_a_mesh() -> None:
     """Binance's and ARK's icons (CC0) are both mirror-symmetric and their symmetric
-    correspondence's straight in-betweens knot. The default path meshes the group and
-    makes its moves symmetric: every in-between keeps the mirror, and the meshed contours
-    never knot; the embedded path (which keeps its guarantee instead) leans."""
+    correspondence's straight in-betweens knot (and contours grow and shrink on the axis).
+    The default path meshes the group on a mesh that is its own mirror image: every
+    in-between keeps the mirror, and the meshed contours never knot; the embedded path
+    (which takes the search's own correspondence and an ordinary mesh) leans."""
     a, b = (vecblend.read_svg(ICONS / f"{n}.svg") for n in ("binance", "arkecosystem"))
     m = vecblend.morph(a, b)
     assert m.plan.shapes[0].mirror == "vertical" and m.plan.shapes[0].mirror_knots
     meshed = [p for p in m.paths if p.path in ("rigid", "embedded")]
-    assert meshed and all("made mirror-symmetric" in p.reason for p in meshed)
-    assert "made mirror-symmetric" in str(m.report())
+    assert meshed and all("mirror-symmetric mesh" in p.reason for p in meshed)
+    assert "mirror-symmetric mesh" in str(m.report())
+    mesh = m.meshes[0]
+    assert mesh.mirror is not None
+    for side in (mesh.a, mesh.b):  # exact mirror images (centred on the axis)
+        assert np.array_equal(side[mesh.mirror] * [-1.0, 1.0], side)
     for t in (0.25, 0.5, 0.75):
         assert asymmetry(m.sample(t).segments, "vertical") < 0.005, t
     group = {c for p in meshed for c in p.contours}
@@ -137,3 +142,55 @@ def test_a_symmetric_pair_whose_straight_frames_knot_keeps_the_mirror_on_a_mesh(
     assert np.array_equal(m.sample(1.0).segments, m.plan.segments_b)
     lean = vecblend.morph(a, b, path="embedded")
     assert max(asymmetry(lean.sample(t).segments, "vertical") for t in (0.25, 0.5, 0.75)) > 0.05
+
+
+def _symmetric_rings(rng: np.random.Generator, n: int, shift: float) -> list[np.ndarray]:
+    """An outline mirror-symmetric about x = shift (its two axis vertices on top and at the
+    bottom, n vertices on each side between), a symmetric hole round the centre and a
+    mirrored couple of small square holes (holes clockwise)."""
+    def star(radii: np.ndarray, top: float, bottom: float) -> np.ndarray:
+        gap = np.pi / (n + 1)  # (evenly spread, jittered: the outline keeps its room inside)
+        ang = np.pi / 2 + gap * (np.arange(1, n + 1) + rng.uniform(-0.3, 0.3, n))
+        left = np.column_stack([radii * np.cos(ang), radii * np.sin(ang)])
+        return np.vstack([[0.0, top], left, [0.0, -bottom], left[::-1] * [-1.0, 1.0]])
+
+    outer = star(rng.uniform(2.5, 3.0, n), rng.uniform(2.5, 3.0), rng.uniform(2.5, 3.0))
+    hole = star(rng.uniform(0.3, 0.6, n), rng.uniform(0.3, 0.6), rng.uniform(0.3, 0.6))[::-1]
+    sq = np.array([[-0.1, -0.1], [-0.1, 0.1], [0.1, 0.1], [0.1, -0.1]]) + [-1.0, rng.uniform(-0.2, 0.2)]
+    return [r + [shift, 0.0] for r in (outer, hole, sq, (sq * [-1.0, 1.0])[::-1])]
+
+
+def _mirror_of(rings: list[np.ndarray], shift: float) -> np.ndarray:
+    pts = np.vstack(rings)
+    reflected = pts * [-1.0, 1.0] + [2 * shift, 0.0]
+    return np.array([int(np.argmin(np.hypot(*(pts - q).T))) for q in reflected])
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(3, 12), st.integers(0, 2**31 - 1))
+def test_a_mirrored_mesh_is_its_own_mirror_image_and_so_are_its_frames(n: int, seed: int) -> None:
+    from vecblend.geometry.predicates import orient
+    from vecblend.mesh.embed import Embedding
+    from vecblend.mesh.mirrored import Centred, mirrored_mesh
+
+    rng = np.random.default_rng(seed)
+    ra, rb = _symmetric_rings(rng, n, 5.0), _symmetric_rings(rng, n, -2.0)
+    sigma = _mirror_of(ra, 5.0)
+    assert np.array_equal(sigma, _mirror_of(rb, -2.0))
+    mesh, shift_a, shift_b = mirrored_mesh(ra, rb, sigma, "vertical")
+    assert mesh.mirror is not None
+    for side in (mesh.a, mesh.b):
+        assert np.array_equal(side[mesh.mirror] * [-1.0, 1.0], side)
+    # the triangles are the mirror images of each other, turned back to counterclockwise
+    tri = {tuple(np.roll(t, -int(np.argmin(t)))) for t in mesh.triangles.tolist()}
+    images = {tuple(np.roll(t, -int(np.argmin(t)))) for t in mesh.mirror[mesh.triangles][:, [0, 2, 1]].tolist()}
+    assert tri == images
+    path = Centred(Embedding(mesh), shift_a, shift_b)
+    for t in (0.0, 0.3, 0.7, 1.0):
+        x = path.at(t)
+        centre = (1 - t) * 5.0 + t * -2.0
+        assert np.allclose(x[mesh.mirror] * [-1.0, 1.0] + [2 * centre, 0.0], x, atol=1e-7)
+        tris = mesh.triangles
+        assert np.all(orient(x[tris[:, 0]], x[tris[:, 1]], x[tris[:, 2]]) > 0), t
+    assert np.allclose(path.at(0.0)[:mesh.contour_vertices], np.vstack(ra), atol=1e-12)
+    assert np.allclose(path.at(1.0)[:mesh.contour_vertices], np.vstack(rb), atol=1e-12)

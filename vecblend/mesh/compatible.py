@@ -94,7 +94,9 @@ class CompatibleMesh:
     ``contour_vertices`` vertices are the flattened contours' (in their order), the next
     four the frame's corners (``frame``), the rest Steiner vertices. ``inside``: per
     triangle whether it lies inside some contour (not between the frame and the shape).
-    ``offsets``: contour ``c`` is vertices ``offsets[c]:offsets[c + 1]``, in its order."""
+    ``offsets``: contour ``c`` is vertices ``offsets[c]:offsets[c + 1]``, in its order.
+    ``mirror``: for a mesh that is its own mirror image (:mod:`.mirrored`), each vertex's
+    image."""
 
     a: NDArray[np.float64]
     b: NDArray[np.float64]
@@ -103,6 +105,7 @@ class CompatibleMesh:
     frame: NDArray[np.int64]
     inside: NDArray[np.bool_]
     offsets: NDArray[np.int64]
+    mirror: NDArray[np.int64] | None = None
 
     def constrained(self) -> set[tuple[int, int]]:
         """The edges no flip may remove: the contours' and the frame's, as sorted pairs."""

@@ -224,7 +224,7 @@ class Embedding:
         if rounds <= 0:
             return pos
         if self._classes is None:
-            self._classes = colour_classes(self.mesh.triangles, len(self.mesh.a), self._fixed)
+            self._classes = colour_classes(self.mesh.triangles, len(self.mesh.a), self._fixed, self.mesh.mirror)
         tri = self.mesh.triangles
         x = np.ascontiguousarray(pos, dtype=np.float64).copy()
         # no triangle gets flatter than this, whatever it was (floats cannot tell slivers' turning)
@@ -333,11 +333,14 @@ class _System:
         return out
 
 
-def colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_]) -> _Classes:
+def colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_],
+                   mirror: NDArray[np.int64] | None = None) -> _Classes:
     """The free vertices in classes no two neighbours share (greedy colouring, most
     neighbours first), and each vertex's triangles by their two other corners in
     counterclockwise order: ``(class_ptr, class_verts, star_ptr, star_a, star_b)`` as
-    :func:`vecblend.mesh._kernels.relax_toward` takes them."""
+    :func:`vecblend.mesh._kernels.relax_toward` takes them. ``mirror``: each vertex's
+    mirror image in a mirror-symmetric mesh; a vertex and its image (never neighbours
+    there) share a class, so that a sweep moves mirror images alike."""
     neighbours: list[set[int]] = [set() for _ in range(nv)]
     for k in range(3):
         for u, w in zip(tris[:, k].tolist(), tris[:, (k + 1) % 3].tolist()):
@@ -345,13 +348,16 @@ def colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_]) -
             neighbours[w].add(u)
     colour = np.full(nv, -1, dtype=np.int64)
     for v in np.argsort([-len(n) for n in neighbours], kind="stable").tolist():
-        if fixed[v]:
+        if fixed[v] or colour[v] >= 0:
             continue
-        taken = {int(colour[u]) for u in neighbours[v]}
+        image = int(mirror[v]) if mirror is not None else v
+        if image in neighbours[v]:
+            image = v
+        taken = {int(colour[u]) for u in neighbours[v] | neighbours[image]}
         c = 0
         while c in taken:
             c += 1
-        colour[v] = c
+        colour[v] = colour[image] = c
     free = np.nonzero(colour >= 0)[0]
     order = free[np.argsort(colour[free], kind="stable")]
     class_ptr = np.searchsorted(colour[order], np.arange(int(colour.max()) + 2 if len(free) else 1)).astype(np.int64)

@@ -81,13 +81,16 @@ def flatten_pair(sa: NDArray[np.float64], sb: NDArray[np.float64], offsets: NDAr
     """Flatten compatible closed contours (segment rows ``offsets[c]:offsets[c+1]`` of the
     ``(S, 4, 2)`` arrays ``sa``, ``sb``) within ``tol``; the tolerance is raised until the
     polygons hold at most ``max_vertices`` vertices in all. ``partner``: per row (counted
-    from ``offsets[0]``) a row flattened with as many pieces (its mirror image)."""
+    from ``offsets[0]``) a row flattened with as many pieces (its mirror image); a row that
+    is its own partner gets an even number (its middle, on the mirror axis, a vertex)."""
     rows = np.arange(offsets[0], offsets[-1])
     need = np.maximum(_needs(sa[rows], tol), _needs(sb[rows], tol))
     if partner is not None:
         need = np.maximum(need, need[partner])
     while need.sum() > max_vertices and need.max() > 1:
         need = np.maximum(1, need // 2)
+    if partner is not None:  # a row that is its own mirror image: a vertex in its middle, on the axis
+        need = np.where(partner == np.arange(len(need)), need + need % 2, need)
     counts = need
     seg = np.repeat(rows, counts)
     start = np.repeat(np.cumsum(counts) - counts, counts)

@@ -36,7 +36,13 @@ def _turns(mesh: CompatibleMesh) -> tuple[NDArray[np.float64], NDArray[np.float6
     t = mesh.triangles
     ea = np.stack([mesh.a[t[:, 1]] - mesh.a[t[:, 0]], mesh.a[t[:, 2]] - mesh.a[t[:, 0]]], axis=2)  # (T, 2, 2) columns
     eb = np.stack([mesh.b[t[:, 1]] - mesh.b[t[:, 0]], mesh.b[t[:, 2]] - mesh.b[t[:, 0]]], axis=2)
-    inv = np.linalg.inv(ea)
+    det = ea[:, 0, 0] * ea[:, 1, 1] - ea[:, 0, 1] * ea[:, 1, 0]
+    # (a sliver can be surely counterclockwise yet cancel to no area in floats: it weighs
+    # nothing then, as its area would make it weigh next to nothing)
+    flat = det == 0
+    adj = np.stack([np.stack([ea[:, 1, 1], -ea[:, 0, 1]], axis=1), np.stack([-ea[:, 1, 0], ea[:, 0, 0]], axis=1)],
+                   axis=1)
+    inv = np.where(flat[:, None, None], 0.0, adj / np.where(flat, 1.0, det)[:, None, None])
     m = eb @ inv
     theta = np.arctan2(m[:, 1, 0] - m[:, 0, 1], m[:, 0, 0] + m[:, 1, 1])
     c, s = np.cos(theta), np.sin(theta)

@@ -40,7 +40,7 @@ sides is made a contour that shrinks and one that grows (:func:`choose_paths` na
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -60,6 +60,7 @@ MESH_SIZES = (1e-150, 1e150)
 
 if TYPE_CHECKING:  # the paths themselves need scipy's sparse solvers: loaded with the first mesh
     from ..mesh.embed import Embedding
+    from ..mesh.mirrored import Centred
     from ..mesh.rigid import Rigid
 
 __all__ = ["ShapePath", "MeshPath", "Meshed", "Mirrored", "choose_paths", "contour_groups", "MESH_PATHS",
@@ -89,7 +90,7 @@ class MeshPath:
     plan, one per flattened vertex (the piece that starts there), in the mesh's order;
     ``offsets``: where each contour's vertices start among them; ``mover``: the mesh's path."""
 
-    def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding):
+    def __init__(self, rows: NDArray[np.int64], offsets: NDArray[np.int64], mover: Rigid | Embedding | Centred):
         self.rows = rows
         self.offsets = offsets
         self.mover = mover
@@ -136,11 +137,14 @@ class Mirrored:
     ``sigma``, per row of the shape (counted from its first, after its segments were cut at
     the flattening's vertices), the row that is its mirror image
     (:func:`~vecblend.morph.mirror.split_mirror`); None when the rows do not pair so (a
-    contour whose correspondence was not made symmetric)."""
+    contour whose correspondence was not made symmetric). ``rows``: the rows whose moves
+    are to be made symmetric (those on meshes that are not their own mirror image, with
+    their mirror images)."""
 
     shape: int
     sigma: NDArray[np.int64] | None
     axis: str
+    rows: NDArray[np.bool_] | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -153,7 +157,7 @@ class Meshed:
     vertices: NDArray[np.int64]
     offsets: NDArray[np.int64]
     flat: Flattening
-    mover: Rigid | Embedding
+    mover: Rigid | Embedding | Centred
 
 
 def _rings(flat: Flattening, side: int) -> list[NDArray[np.float64]]:
@@ -259,12 +263,16 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
         ra, rb = (separate([chamfer(untie(chamfer(r, size), limit), size) for r in _rings(flat, side)], size)
                   for side in (0, 1))
         queue = contour_groups(ra, rb, rule)
+        asymmetric: set[int] = set()  # the contours on meshes that are not their own mirror image
+        vmirror = _vertex_mirror(split_mirror(sigma, flat.counts), flat.offsets) if sigma is not None else None
         while queue:
             group = queue.pop(0)
-            key = (path, rule, *(ra[c].tobytes() for c in group), None, *(rb[c].tobytes() for c in group))
+            mirror = _group_mirror(vmirror, flat.offsets, group, str(s.mirror)) if vmirror is not None else None
+            key = (path, rule, *(ra[c].tobytes() for c in group), None, *(rb[c].tobytes() for c in group),
+                   None if mirror is None else mirror[0].tobytes())
             got = memo.get(key) if memo is not None else None
             if not isinstance(got, _Choice):
-                got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule)
+                got = _choose(path, [ra[c] for c in group], [rb[c] for c in group], rule, mirror)
                 if memo is not None:
                     memo[key] = got
             if got.nesting:
@@ -275,12 +283,22 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
                 queue.extend([c] for c in blamed)
                 continue
             choices.append(ShapePath(k, got.path, got.reason, tuple(group)))
+            if got.mover is not None and not got.symmetric:
+                asymmetric.update(group)
             if got.mover is not None:
                 verts = np.concatenate([np.arange(flat.offsets[c], flat.offsets[c + 1]) for c in group])
                 goff = np.concatenate([[0], np.cumsum([flat.offsets[c + 1] - flat.offsets[c] for c in group])])
                 meshes.append(Meshed(k, verts.astype(np.int64), goff.astype(np.int64), flat, got.mover))
-        if s.mirror is not None and path in MIRRORED_PATHS and meshes and meshes[-1].shape == k:
-            mirrors.append(Mirrored(k, None if sigma is None else split_mirror(sigma, flat.counts), str(s.mirror)))
+        if s.mirror is not None and path in MIRRORED_PATHS and asymmetric:
+            if sigma is None:
+                mirrors.append(Mirrored(k, None, str(s.mirror)))
+            else:  # (meshes that are their own mirror image move symmetrically already)
+                sub = split_mirror(sigma, flat.counts)
+                contour = np.searchsorted(flat.offsets, np.arange(len(sub)), side="right") - 1
+                rows = np.isin(contour, sorted(asymmetric))
+                rows &= rows[sub]
+                if rows.any():
+                    mirrors.append(Mirrored(k, sub, str(s.mirror), rows))
     return choices, meshes, sorted(set(unpair)), mirrors
 
 
@@ -288,17 +306,43 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
 class _Choice:
     """One group's path, the reason, its mesh path (None: straight lines) and, when no mesh
     holds it, the contours to blame (indices in the group; empty when it is not theirs)
-    and whether they nest differently on the two sides."""
+    and whether they nest differently on the two sides; ``symmetric``: the mesh is its
+    own mirror image."""
 
     path: str
     reason: str
-    mover: Rigid | Embedding | None = None
+    mover: Rigid | Embedding | Centred | None = None
     blamed: tuple[int, ...] = ()
     nesting: bool = False
+    symmetric: bool = False
 
 
-def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str) -> _Choice:
-    """The path of one group of contours (polygons ``ra``, ``rb``) under ``path``."""
+def _vertex_mirror(rows: NDArray[np.int64], offsets: NDArray[np.int64]) -> NDArray[np.int64]:
+    """Per flattened vertex (the start of its piece, ``rows``: the pieces' mirror images,
+    :func:`~vecblend.morph.mirror.split_mirror`), the vertex that is its mirror image: the
+    end of its piece's mirror image, which is the start of the piece after that one."""
+    contour = np.searchsorted(offsets, rows, side="right") - 1
+    after = rows + 1
+    wrap = after >= offsets[contour + 1]
+    return np.where(wrap, offsets[contour], after).astype(np.int64)
+
+
+def _group_mirror(vmirror: NDArray[np.int64], offsets: NDArray[np.int64], group: list[int],
+                  axis: str) -> tuple[NDArray[np.int64], str] | None:
+    """The vertices' mirror images within a group of contours (numbered as the group's
+    polygons stacked), or None when some vertex's image lies outside the group."""
+    verts = np.concatenate([np.arange(offsets[c], offsets[c + 1]) for c in group])
+    local = np.full(int(offsets[-1]), -1, dtype=np.int64)
+    local[verts] = np.arange(len(verts))
+    got = local[vmirror[verts]]
+    return None if np.any(got < 0) else (got, axis)
+
+
+def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float64]], rule: str,
+            mirror: tuple[NDArray[np.int64], str] | None = None) -> _Choice:
+    """The path of one group of contours (polygons ``ra``, ``rb``) under ``path``; with
+    ``mirror`` (each vertex's mirror image, the axis), on a mirror-symmetric mesh when one
+    holds (:func:`vecblend.mesh.mirrored.mirrored_mesh`)."""
     if path == "auto":
         moved = shifted_copy(ra, rb) is not None  # every frame is A moved: knots only where A has them
         if ring_knots([r for r in ra if not is_point(r)], rule) or (
@@ -306,23 +350,43 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
             return _Choice("linear", "the drawings themselves knot")
         if moved or not linear_contacts(ra, rb, rule):
             return _Choice("linear", "proved knot-free")
-    try:
-        mesh = simplify(compatible_mesh(ra, rb))
-    except MeshError as e:
-        return _Choice("linear", f"no mesh: {e}", None, e.contours, isinstance(e, NestingError))
     from ..mesh.embed import Embedding
     from ..mesh.rigid import Rigid
 
+    wrap: Callable[[Any], Any] = _same
+    note = ""
+    mesh = None
+    if mirror is not None:
+        from ..mesh.mirrored import Centred, mirrored_mesh
+
+        try:  # (not simplified: collapsing and flipping edges would not keep the mirror)
+            mesh, shift_a, shift_b = mirrored_mesh(ra, rb, mirror[0], mirror[1])
+            note = "; on a mirror-symmetric mesh"
+
+            def wrap(mover: Any) -> Any:
+                return Centred(mover, shift_a, shift_b)
+        except MeshError:
+            mesh = None
+    if mesh is None:
+        try:
+            mesh = simplify(compatible_mesh(ra, rb))
+        except MeshError as e:
+            return _Choice("linear", f"no mesh: {e}", None, e.contours, isinstance(e, NestingError))
     if path == "embedded":
-        return _Choice("embedded", "asked for", Embedding(mesh))
-    rigid = Rigid(mesh)
+        return _Choice("embedded", "asked for" + note, wrap(Embedding(mesh)), symmetric=bool(note))
+    rigid = wrap(Rigid(mesh))
     if path == "rigid":
-        return _Choice("rigid", "asked for", rigid)
+        return _Choice("rigid", "asked for" + note, rigid, symmetric=bool(note))
     if path == "auto":
         ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
         off = mesh.offsets
         if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
                    for x in (rigid.at(float(t)) for t in ts)):
-            return _Choice("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times",
-                           rigid)
-    return _Choice("embedded", "the straight and rigid paths knot; embedded never does", Embedding(mesh))
+            return _Choice("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times"
+                           + note, rigid, symmetric=bool(note))
+    return _Choice("embedded", "the straight and rigid paths knot; embedded never does" + note, wrap(Embedding(mesh)),
+                   symmetric=bool(note))
+
+
+def _same(mover: Any) -> Any:
+    return mover

@@ -100,13 +100,17 @@ def split_mirror(sigma: NDArray[np.int64], counts: NDArray[np.int64]) -> NDArray
 
 
 def symmetrize(out: NDArray[np.float64], straight: NDArray[np.float64], sigma: NDArray[np.int64],
-               axis: str) -> None:
+               axis: str, rows: NDArray[np.bool_] | None = None) -> None:
     """Rows ``out`` (a frame's segments, ``(n, 4, 2)``, in place) moved off ``straight``
     (their straight-line blend) so that the move commutes with the mirror: each row's move
-    averaged with its partner's (``sigma``), reflected and traversed backwards."""
+    averaged with its partner's (``sigma``), reflected and traversed backwards. ``rows``:
+    only those (closed under ``sigma``)."""
     move = out - straight
     mirrored = move[sigma][:, ::-1] * reflection(axis)
-    out[...] = straight + 0.5 * (move + mirrored)
+    if rows is None:
+        out[...] = straight + 0.5 * (move + mirrored)
+    else:
+        out[rows] = straight[rows] + 0.5 * (move[rows] + mirrored[rows])
 
 
 def asymmetry(seg: NDArray[np.float64], axis: str, per: int = 8) -> float:

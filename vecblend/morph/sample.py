@@ -192,7 +192,7 @@ class Morph:
         self._still = [s.transform_a == s.transform_b for s in shapes]
         self._turns, self._segments_b = self._turning(plan) if turn else ([], plan.segments_b)
         self._meshes: list[MeshPath] = []
-        self._mirrors: list[tuple[int, int, int, NDArray[np.int64], str]] = []
+        self._mirrors: list[tuple[int, int, int, NDArray[np.int64], str, NDArray[np.bool_] | None]] = []
         #: mirrored shapes on a mesh whose symmetric moves were dropped (their frames knot more)
         self.unmirrored: tuple[int, ...] = ()
         self._meshed_shapes: set[int] = set()
@@ -230,7 +230,7 @@ class Morph:
                         if mi.sigma is None:  # its rows do not pair: no symmetric moves
                             self.unmirrored += (mi.shape,)
                         else:
-                            self._mirrors.append((mi.shape, r0, r0 + len(mi.sigma), mi.sigma, mi.axis))
+                            self._mirrors.append((mi.shape, r0, r0 + len(mi.sigma), mi.sigma, mi.axis, mi.rows))
             self._groups = {"linear": np.arange(len(plan.contours), dtype=np.int64)}
         else:
             self.paths = tuple(ShapePath(k, path, "asked for") for k in range(len(shapes)))
@@ -269,7 +269,7 @@ class Morph:
         ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
         off = plan.contour_offsets
         rings: dict[int, tuple[str, list[tuple[int, int]]]] = {}
-        for k, r0, _, _, _ in self._mirrors:
+        for k, r0, _, _, _, _ in self._mirrors:
             s = plan.shapes[k]
             rule = "evenodd" if "evenodd" in (s.paint_a.fill_rule, s.paint_b.fill_rule) else "nonzero"
             rows = [(int(off[c]) - r0, int(off[c + 1]) - r0) for c in range(s.start, s.stop) if plan.closed[c]]
@@ -290,14 +290,14 @@ class Morph:
         kept: set[int] = set()
         mirrors = self._mirrors
         self._mirrors = []
-        plain = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _ in mirrors}
+        plain = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _, _ in mirrors}
         self._mirrors = mirrors
-        made = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _ in mirrors}
-        for k, _, _, _, _ in mirrors:
+        made = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _, _ in mirrors}
+        for k, _, _, _, _, _ in mirrors:
             if all(x <= y for x, y in zip(knotted(made[k], k), knotted(plain[k], k))):
                 kept.add(k)
         self._mirrors = [m for m in mirrors if m[0] in kept]
-        self.unmirrored += tuple(k for k, _, _, _, _ in mirrors if k not in kept)
+        self.unmirrored += tuple(k for k, _, _, _, _, _ in mirrors if k not in kept)
         note = (f"; moves made mirror-symmetric (frames at {config.RIGID_CHECKS} times knot no more than without)",
                 "; moves not made mirror-symmetric (their frames would knot more)")
         return [replace(p, reason=p.reason + note[0 if p.shape in kept else 1])
@@ -390,11 +390,11 @@ class Morph:
         for name, group in self._groups.items():
             PATH_MODELS[name](plan, sa, sb, group, tc, out)
         if 0.0 < ts < 1.0:
-            straight = [out[r0:r1].copy() for _, r0, r1, _, _ in self._mirrors]
+            straight = [out[r0:r1].copy() for _, r0, r1, _, _, _ in self._mirrors]
             for mp in self._meshes:  # the meshed groups: moved onto their meshes
                 mp.place(ts, out)
-            for (_, r0, r1, sigma, axis), line in zip(self._mirrors, straight):  # their moves made symmetric
-                symmetrize(out[r0:r1], line, sigma, axis)
+            for (_, r0, r1, sigma, axis, rows), line in zip(self._mirrors, straight):  # their moves made symmetric
+                symmetrize(out[r0:r1], line, sigma, axis, rows)
         for _, r0, r1, centre, theta, stretch, goes in self._turns:  # the pose at ts, on top
             c, s_ = np.cos(ts * theta), np.sin(ts * theta)
             pose = np.array([[c, -s_], [s_, c]]) @ ((1.0 - ts) * np.eye(2) + ts * stretch)
