@@ -18,7 +18,8 @@ and the other half is its mirror image:
    is; a symmetric face is cut along the axis, and its left half — up the axis from the
    bottom, round the left half of each contour on the axis that it meets, then back along
    the left half of its outline — is meshed with the contours wholly on its left as holes.
-   Faces on the right are the left ones' mirror images, triangles and Steiner vertices
+   The half is simplified (:func:`.simplify.simplify`: its axis edges, on its boundary,
+   stay), and faces on the right are its mirror image, triangles and Steiner vertices
    alike.
 3. Every triangle is checked counterclockwise on both sides with exact predicates, and the
    triangles must tile the frame (:func:`.compatible.check_tiles`).
@@ -278,8 +279,13 @@ def mirrored_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.f
         extra_a.append(sa)
         extra_b.append(sb)
         count += len(sa)
-    a_half, b_half = np.vstack(extra_a), np.vstack(extra_b)
-    half = np.vstack(tris)
+    # the half simplified (Steiner vertices collapsed, edges flipped, smoothed) before it
+    # is mirrored: on the axis its edges have a triangle on one side only, and stay
+    from .simplify import simplify
+
+    small = simplify(CompatibleMesh(np.vstack(extra_a), np.vstack(extra_b), np.vstack(tris), nv, frame,
+                                    np.concatenate(inside), offsets))
+    a_half, b_half, half, inside = small.a, small.b, small.triangles, [small.inside]
     steiner = len(a_half) - nv - 6  # (and the bent cuts' vertices)
     mirror_of = np.concatenate([sigma, frame[[2, 1, 0, 5, 4, 3]], nv + 6 + steiner + np.arange(steiner)])
     a = np.vstack([a_half, a_half[nv + 6:] * [-1.0, 1.0]])
