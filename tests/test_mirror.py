@@ -121,8 +121,9 @@ def test_a_symmetric_pair_whose_straight_frames_knot_keeps_the_mirror_on_a_mesh(
     """Binance's and ARK's icons (CC0) are both mirror-symmetric and their symmetric
     correspondence's straight in-betweens knot (and contours grow and shrink on the axis).
     The default path meshes the group on a mesh that is its own mirror image: every
-    in-between keeps the mirror, and the meshed contours never knot; the embedded path
-    (which takes the search's own correspondence and an ordinary mesh) leans."""
+    in-between keeps the mirror, and the meshed contours never knot; the embedded path asked
+    for takes the same mesh; without symmetry, the search's own correspondence on an
+    ordinary mesh leans."""
     a, b = (vecblend.read_svg(ICONS / f"{n}.svg") for n in ("binance", "arkecosystem"))
     m = vecblend.morph(a, b)
     assert m.plan.shapes[0].mirror == "vertical" and m.plan.shapes[0].mirror_knots
@@ -140,7 +141,10 @@ def test_a_symmetric_pair_whose_straight_frames_knot_keeps_the_mirror_on_a_mesh(
         assert not [k for k in knots(m.at(float(t))) if set(k.contours) <= group], t
     assert np.array_equal(m.sample(0.0).segments, m.plan.segments_a)
     assert np.array_equal(m.sample(1.0).segments, m.plan.segments_b)
-    lean = vecblend.morph(a, b, path="embedded")
+    guaranteed = vecblend.morph(a, b, path="embedded")  # the same mesh: symmetric, and guaranteed
+    assert all("mirror-symmetric mesh" in p.reason for p in guaranteed.paths if p.path == "embedded")
+    assert max(asymmetry(guaranteed.sample(t).segments, "vertical") for t in (0.25, 0.5, 0.75)) < 0.005
+    lean = vecblend.morph(a, b, symmetry="none")  # the search's own correspondence, an ordinary mesh
     assert max(asymmetry(lean.sample(t).segments, "vertical") for t in (0.25, 0.5, 0.75)) > 0.05
 
 

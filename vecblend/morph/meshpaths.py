@@ -28,11 +28,13 @@ its frames at ``config.RIGID_CHECKS`` times check clean (:func:`vecblend.knots.r
 else the embedded path. Groups a mesh cannot take (open contours, endpoints that knot,
 contours touching each other) keep the straight-line path: the report says why. A shape
 whose correspondence was made mirror-symmetric keeps the straight-line path when its
-straight frames check clean (they are symmetric); else (and under ``rigid``) it is meshed,
-its segments flattened alike on mirror images, and its frames' moves off the straight
-lines made symmetric (:mod:`vecblend.morph.mirror`; ``embedded`` keeps its guarantee
-instead, and :func:`vecblend.morph` takes the search's own correspondence where the
-symmetric moves would knot). A matched contour nested differently on the two
+straight frames check clean (they are symmetric); else (and under ``rigid`` and
+``embedded``) it is meshed, its segments flattened alike on mirror images, on a mesh that
+is its own mirror image where one exists (:mod:`vecblend.mesh.mirrored`); elsewhere its
+frames' moves off the straight lines are made symmetric (:mod:`vecblend.morph.mirror`; not
+under ``embedded``, which keeps its guarantee), and :func:`vecblend.morph` takes the
+search's own correspondence where the symmetric moves would knot, or under ``embedded``,
+when its frames lean less. A matched contour nested differently on the two
 sides is made a contour that shrinks and one that grows (:func:`choose_paths` names them,
 :func:`~vecblend.morph.plan.unpaired` splits them, and the paths are chosen again).
 """
@@ -68,9 +70,10 @@ __all__ = ["ShapePath", "MeshPath", "Meshed", "Mirrored", "choose_paths", "conto
 
 #: the path models that need a mesh
 MESH_PATHS = ("rigid", "embedded", "auto")
-#: the mesh paths whose frames are made mirror-symmetric where the correspondence is (the
-#: embedded path keeps its guarantee instead: an average of two embeddings need not embed)
-MIRRORED_PATHS = ("rigid", "auto")
+#: the mesh paths whose frames keep the mirror where the correspondence does: on a mesh
+#: that is its own mirror image, else (not ``embedded``, which keeps its guarantee: an
+#: average of two embeddings need not embed) by moves averaged with their mirror image
+MIRRORED_PATHS = ("rigid", "embedded", "auto")
 
 
 @dataclass(frozen=True)
@@ -290,7 +293,7 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
                 goff = np.concatenate([[0], np.cumsum([flat.offsets[c + 1] - flat.offsets[c] for c in group])])
                 meshes.append(Meshed(k, verts.astype(np.int64), goff.astype(np.int64), flat, got.mover))
         if s.mirror is not None and path in MIRRORED_PATHS and asymmetric:
-            if sigma is None:
+            if sigma is None or path == "embedded":  # (no averaging there: the caller may plan it again)
                 mirrors.append(Mirrored(k, None, str(s.mirror)))
             else:  # (meshes that are their own mirror image move symmetrically already)
                 sub = split_mirror(sigma, flat.counts)
