@@ -77,10 +77,16 @@ def _symmetric(p: NDArray[np.float64], sigma: NDArray[np.int64], drawn: NDArray[
     q = p - [centre, 0.0]
     mirrored = q[sigma] * [-1.0, 1.0]
     q = 0.5 * (q + mirrored)
-    lead = np.arange(len(q)) <= sigma  # each pair written from its first vertex: exact mirror images
-    q[sigma[lead]] = q[lead] * [-1.0, 1.0]
-    q[sigma == np.arange(len(q)), 0] = 0.0
+    _exact(q, sigma, np.arange(len(q)))
     return q, centre
+
+
+def _exact(q: NDArray[np.float64], sigma: NDArray[np.int64], vs: NDArray[np.int64]) -> None:
+    """Vertices ``vs`` of ``q`` (closed under ``sigma``, in place) made exact mirror images
+    about x = 0: each pair written from its first vertex, a vertex its own image on the axis."""
+    lead = vs[vs <= sigma[vs]]
+    q[sigma[lead]] = q[lead] * [-1.0, 1.0]
+    q[vs[sigma[vs] == vs], 0] = 0.0
 
 
 def _keep_sides(pa: NDArray[np.float64], pb: NDArray[np.float64], ring: NDArray[np.int64], sigma: NDArray[np.int64],
@@ -153,9 +159,7 @@ def _axis_order(face: list[int], span: tuple[int, int], sides: tuple[NDArray[np.
                 if radius <= 0:
                     return
                 here[vs] = at + shape * (0.2 * room / radius)
-                lead = vs[vs <= sigma[vs]]  # exact mirror images, as before
-                here[sigma[lead]] = here[lead] * [-1.0, 1.0]
-                here[vs[sigma[vs] == vs], 0] = 0.0
+                _exact(here, sigma, vs)
             i = j
 
 

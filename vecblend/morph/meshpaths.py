@@ -42,7 +42,7 @@ sides is made a contour that shrinks and one that grows (:func:`choose_paths` na
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -267,7 +267,8 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
                   for side in (0, 1))
         queue = contour_groups(ra, rb, rule)
         asymmetric: set[int] = set()  # the contours on meshes that are not their own mirror image
-        vmirror = _vertex_mirror(split_mirror(sigma, flat.counts), flat.offsets) if sigma is not None else None
+        sub = split_mirror(sigma, flat.counts) if sigma is not None else None  # the pieces' mirror images
+        vmirror = _vertex_mirror(sub, flat.offsets) if sub is not None else None
         while queue:
             group = queue.pop(0)
             mirror = _group_mirror(vmirror, flat.offsets, group, str(s.mirror)) if vmirror is not None else None
@@ -293,10 +294,9 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
                 goff = np.concatenate([[0], np.cumsum([flat.offsets[c + 1] - flat.offsets[c] for c in group])])
                 meshes.append(Meshed(k, verts.astype(np.int64), goff.astype(np.int64), flat, got.mover))
         if s.mirror is not None and path in MIRRORED_PATHS and asymmetric:
-            if sigma is None or path == "embedded":  # (no averaging there: the caller may plan it again)
+            if sub is None or path == "embedded":  # (no averaging there: the caller may plan it again)
                 mirrors.append(Mirrored(k, None, str(s.mirror)))
             else:  # (meshes that are their own mirror image move symmetrically already)
-                sub = split_mirror(sigma, flat.counts)
                 contour = np.searchsorted(flat.offsets, np.arange(len(sub)), side="right") - 1
                 rows = np.isin(contour, sorted(asymmetric))
                 rows &= rows[sub]
@@ -356,40 +356,38 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
     from ..mesh.embed import Embedding
     from ..mesh.rigid import Rigid
 
-    wrap: Callable[[Any], Any] = _same
-    note = ""
     mesh = None
+    shifts = None  # a mirrored mesh's positions are centred on the axis: its paths moved back
     if mirror is not None:
         from ..mesh.mirrored import Centred, mirrored_mesh
 
-        try:  # (not simplified: collapsing and flipping edges would not keep the mirror)
-            mesh, shift_a, shift_b = mirrored_mesh(ra, rb, mirror[0], mirror[1])
-            note = "; on a mirror-symmetric mesh"
-
-            def wrap(mover: Any) -> Any:
-                return Centred(mover, shift_a, shift_b)
+        try:  # (simplified by halves inside: collapsing and flipping the whole would not keep the mirror)
+            mesh, *shifts = mirrored_mesh(ra, rb, mirror[0], mirror[1])
         except MeshError:
             mesh = None
+
+    def wrap(mover: Any) -> Any:
+        return mover if shifts is None else Centred(mover, *shifts)
+
     if mesh is None:
         try:
             mesh = simplify(compatible_mesh(ra, rb))
         except MeshError as e:
             return _Choice("linear", f"no mesh: {e}", None, e.contours, isinstance(e, NestingError))
+    symmetric = mesh.mirror is not None
+    note = "; on a mirror-symmetric mesh" if symmetric else ""
     if path == "embedded":
-        return _Choice("embedded", "asked for" + note, wrap(Embedding(mesh)), symmetric=bool(note))
+        return _Choice("embedded", "asked for" + note, wrap(Embedding(mesh)), symmetric=symmetric)
     rigid = wrap(Rigid(mesh))
     if path == "rigid":
-        return _Choice("rigid", "asked for" + note, rigid, symmetric=bool(note))
+        return _Choice("rigid", "asked for" + note, rigid, symmetric=symmetric)
     if path == "auto":
         ts = np.linspace(0.0, 1.0, config.RIGID_CHECKS + 2)[1:-1]
         off = mesh.offsets
         if not any(ring_knots([x[off[c]:off[c + 1]] for c in range(len(off) - 1)], rule)
                    for x in (rigid.at(float(t)) for t in ts)):
             return _Choice("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times"
-                           + note, rigid, symmetric=bool(note))
+                           + note, rigid, symmetric=symmetric)
     return _Choice("embedded", "the straight and rigid paths knot; embedded never does" + note, wrap(Embedding(mesh)),
-                   symmetric=bool(note))
+                   symmetric=symmetric)
 
-
-def _same(mover: Any) -> Any:
-    return mover

@@ -120,9 +120,9 @@ def asymmetry(seg: NDArray[np.float64], axis: str, per: int = 8) -> float:
     diagonal (0 for a point)."""
     from scipy.spatial import cKDTree
 
-    t = (np.arange(per) / per)[:, None, None]
-    u = 1.0 - t
-    pts = (u**3 * seg[:, 0] + 3 * u * u * t * seg[:, 1] + 3 * u * t * t * seg[:, 2] + t**3 * seg[:, 3]).reshape(-1, 2)
+    from ..mesh.flatten import bezier_points
+
+    pts = bezier_points(seg, np.repeat(np.arange(len(seg)), per), np.tile(np.arange(per) / per, len(seg)))
     diag = float(np.hypot(*np.ptp(pts, axis=0))) if len(pts) else 0.0
     if diag <= 0:
         return 0.0

@@ -290,11 +290,11 @@ class Morph:
         kept: set[int] = set()
         mirrors = self._mirrors
         self._mirrors = []
-        plain = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _, _ in mirrors}
+        plain = [self.sample(float(t)).segments for t in ts]  # (each frame once, for all the shapes)
         self._mirrors = mirrors
-        made = {k: [self.sample(float(t)).segments[r0:r1] for t in ts] for k, r0, r1, _, _, _ in mirrors}
-        for k, _, _, _, _, _ in mirrors:
-            if all(x <= y for x, y in zip(knotted(made[k], k), knotted(plain[k], k))):
+        made = [self.sample(float(t)).segments for t in ts]
+        for k, r0, r1, _, _, _ in mirrors:
+            if all(x <= y for x, y in zip(knotted([f[r0:r1] for f in made], k), knotted([f[r0:r1] for f in plain], k))):
                 kept.add(k)
         self._mirrors = [m for m in mirrors if m[0] in kept]
         self.unmirrored += tuple(k for k, _, _, _, _, _ in mirrors if k not in kept)
