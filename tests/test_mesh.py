@@ -922,3 +922,73 @@ def test_the_cuts_of_a_face_are_bounded(monkeypatch) -> None:
     monkeypatch.setattr(compatible, "MAX_CUTS_TRIED", 10)
     m = vecblend.morph(a, b, path="embedded")
     assert any("took more than 10 tries" in p.reason for p in m.paths), m.paths
+
+
+def test_the_cuts_of_all_a_meshs_tries_are_bounded_together(monkeypatch) -> None:
+    """The bound on cut tries holds for a whole mesh too, all its faces and all the ways
+    :func:`compatible_mesh` tries (a drawing of 23 contours into one, every try failing,
+    took 16 s before)."""
+    from vecblend.mesh import compatible
+
+    a, b = (vecblend.read_svg(DATA / "icons" / n) for n in ("producthunt.svg", "airplayaudio.svg"))
+    monkeypatch.setattr(compatible, "MAX_MESH_CUTS", 10)
+    m = vecblend.morph(a, b, path="embedded")
+    assert any("took more than 10 tries in all" in p.reason for p in m.paths), m.paths
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.floats(-1, 1), st.floats(-1, 1)), min_size=3, max_size=12, unique=True),
+       st.floats(-1e3, 1e3), st.floats(-1e3, 1e3), st.sampled_from([1e-7, 1e-3, 1.0, 1e3]))
+def test_signed_area_does_not_depend_on_where_the_polygon_is(pts, dx, dy, size) -> None:
+    """A polygon's area is the same wherever it is: a contour's small copy a millionth
+    across, 80 units from the origin, once came out of no area (the shoelace's products
+    of large coordinates cancelled it away)."""
+    from vecblend.geometry.polygon import signed_area
+
+    p = np.array(pts) * size
+    here = signed_area(p)
+    there = signed_area(p + [dx, dy])
+    moved = (p + [dx, dy]) - [dx, dy]  # (the coordinates as rounding leaves them there)
+    assert there == pytest.approx(signed_area(moved), rel=1e-9, abs=1e-300)
+    assert abs(there - here) <= 1e-14 * (abs(dx) + abs(dy) + size) * size * len(pts)  # (the coordinates' rounding)
+
+
+def test_every_contour_turning_the_other_way_is_blamed_at_once() -> None:
+    """Contours that turn the other way on side B are all named in one error, so that the
+    caller meshes the others in one more try, not one try each."""
+    sq = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    rings_a = [sq * 20, sq + 2, sq + [5, 2], sq + [8, 2], sq + [11, 2]]
+    rings_b = [sq * 20, (sq + 2)[::-1].copy(), sq + [5, 2], (sq + [8, 2])[::-1].copy(), sq + [11, 2]]
+    with pytest.raises(MeshError) as e:
+        compatible_mesh(rings_a, rings_b)
+    assert e.value.contours == (1, 3), e.value
+    assert str(e.value) == "contours 1, 3 turn the other way on side B"
+    rings_b[3] = sq + [8, 2]
+    with pytest.raises(MeshError, match="^contour 1 turns the other way on side B$"):
+        compatible_mesh(rings_a, rings_b)
+
+
+def test_copies_placed_with_the_grid_kept_between_them_match_a_grid_made_anew(monkeypatch) -> None:
+    """Contours that shrink are placed one after another; the grid of room each search
+    uses is kept and brought up to date with the copies placed since. The oracle: a grid
+    made anew for every search gives the very same places."""
+    from vecblend.mesh import compatible
+    from vecblend.mesh.compatible import endpoint_rings
+
+    rng = np.random.default_rng(7)
+    heart = 40 * np.array([[np.cos(a), np.sin(a)] for a in np.linspace(0, 2 * np.pi, 24, endpoint=False)])
+    star = np.array([[np.cos(a), np.sin(a)] for a in np.linspace(0, 2 * np.pi, 10, endpoint=False)])
+    star *= np.where(np.arange(10) % 2, 0.5, 1.0)[:, None]
+    rings_a = [heart] + [star * rng.uniform(1, 3) + rng.uniform(-25, 25, 2) for _ in range(12)]
+    # (on side B every small contour is a point, four of them on each of three places)
+    places = np.array([[0.0, 0.0], [10.0, -5.0], [-12.0, 8.0]])
+    rings_b = [heart * 1.1] + [np.repeat(places[k % 3][None], 10, axis=0) for k in range(12)]
+    kept = endpoint_rings(rings_a, rings_b)
+    original = compatible._in_face
+    monkeypatch.setattr(compatible, "_in_face", lambda *a, grids=None, **k: original(*a, **k))
+    anew = endpoint_rings(rings_a, rings_b)
+    for x, y in zip(kept[1], anew[1]):
+        assert np.array_equal(x, y)
+    assert kept[2] == anew[2]
+    # (and the grid was used: copies on one place cannot all sit on it)
+    assert len({tuple(np.round(r.mean(axis=0), 6)) for r in kept[1][1:]}) > 3

@@ -44,10 +44,12 @@ def flatten_all(contours: Sequence[Contour], per_segment: int = 8) -> list[NDArr
 
 def signed_area(p: NDArray[np.float64]) -> float:
     """Shoelace area; positive when the polygon turns counter-clockwise in y-up axes
-    (clockwise on screen, where y points down)."""
+    (clockwise on screen, where y points down). Summed about the first vertex, so that a
+    small polygon far from the origin keeps its area (products of large coordinates
+    would cancel it away)."""
     if len(p) == 0:
         return 0.0
-    x, y = p[:, 0], p[:, 1]
+    x, y = p[:, 0] - p[0, 0], p[:, 1] - p[0, 1]
     return 0.5 * float(x[:-1] @ y[1:] + x[-1] * y[0] - (y[:-1] @ x[1:] + y[-1] * x[0]))
 
 

@@ -48,7 +48,7 @@ from ..geometry.polygon import corner_bisector, distance_to_edges, signed_area
 from ..geometry.predicates import box_pairs, crosses_any, orient, point_on_segment
 
 __all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN",
-           "endpoint_rings", "face_walk", "mesh_face", "check_tiles"]
+           "endpoint_rings", "face_walk", "mesh_face", "check_tiles", "CutCount"]
 
 #: the frame's margin around both endpoints, a fraction of their joint box's larger side
 FRAME_MARGIN = 0.2
@@ -59,6 +59,10 @@ BENT_CANDIDATES = 64
 #: most cuts tried (pairs of ends, each on both sides) for the holes of one face (on 320 icon
 #: pairs a face took 6,000 at most; one of 119 holes took 3.7 minutes before this bound)
 MAX_CUTS_TRIED = 20_000
+#: most cuts tried for one mesh, all its faces and all its tries (:func:`compatible_mesh`
+#: tries up to three ways): a drawing of many contours that shrink, every try failing,
+#: took seconds per mesh before this bound
+MAX_MESH_CUTS = 40_000
 #: most Steiner vertices one face's overlay may make (past it: no mesh, said why)
 MAX_STEINER = 100_000
 
@@ -166,21 +170,27 @@ def _clearance(points: NDArray[np.float64], rings: list[NDArray[np.float64]]) ->
     return distance_to_edges(points, np.vstack(rings), np.vstack([np.roll(r, -1, axis=0) for r in rings]))
 
 
-def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64]], ids: list[int]) -> NDArray[np.float64]:
+def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64]], ids: list[int],
+             search: bool = True, grids: dict[int, _Grid] | None = None) -> NDArray[np.float64] | None:
     """``p`` if it lies inside contour ``parent`` (-1: the outer face) and inside none of the
     other contours there (contour ``ids[i]`` is ``rings[i]``), a thousandth of the contours'
-    size clear of them; else the point of that face nearest ``p`` among those with at least
-    a quarter of its largest clearance (a 32 × 32 grid over the parent's box)."""
+    size clear of them; else (``search``) the point of that face nearest ``p`` among those
+    with at least a quarter of its largest clearance (a 32 × 32 grid over the parent's box),
+    or (not ``search``) None. ``grids``: per parent the grid of an earlier call whose
+    ``rings`` this call's begin with (contours are placed one after another): only the
+    rings added since are tested against it."""
     at = ids.index(parent) if parent in ids else -1
-    walls = [i for i, r in enumerate(rings) if i != at and
-             (at < 0 or _even_odd(r[:1], rings[at], np.roll(rings[at], -1, axis=0))[0])]
 
-    def face_of(q: NDArray[np.float64]) -> NDArray[np.bool_]:
+    def wall(r: NDArray[np.float64]) -> bool:
+        return at < 0 or bool(_even_odd(r[:1], rings[at], np.roll(rings[at], -1, axis=0))[0])
+
+    def face_of(q: NDArray[np.float64], since: int = 0) -> NDArray[np.bool_]:
         ok = np.ones(len(q), dtype=bool)
-        if at >= 0:
+        if at >= 0 and since == 0:
             ok &= _even_odd(q, rings[at], np.roll(rings[at], -1, axis=0))
-        for i in walls:
-            ok &= ~_even_odd(q, rings[i], np.roll(rings[i], -1, axis=0))
+        for i in range(since, len(rings)):
+            if i != at and wall(rings[i]):
+                ok &= ~_even_odd(q, rings[i], np.roll(rings[i], -1, axis=0))
         return ok
 
     if not rings:
@@ -189,19 +199,41 @@ def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64
     size = float(np.ptp(everything, axis=0).max())
     if face_of(p[None])[0] and _clearance(p[None], rings)[0] >= 1e-3 * size:
         return p
+    if not search:
+        return None
     box = rings[at] if at >= 0 else everything
     lo, hi = box.min(axis=0), box.max(axis=0)
     if at < 0:  # the outer face: look around the contours too
         pad = 0.25 * (hi - lo)
         lo, hi = lo - pad, hi + pad
-    g = np.linspace(0.0, 1.0, 34)[1:-1]
-    grid = np.stack(np.meshgrid(lo[0] + g * (hi[0] - lo[0]), lo[1] + g * (hi[1] - lo[1])), axis=-1).reshape(-1, 2)
-    grid = grid[face_of(grid)]
+    old = grids.get(parent) if grids is not None else None
+    if old is not None and old.count <= len(rings) and np.array_equal(old.lo, lo) and np.array_equal(old.hi, hi):
+        keep = face_of(old.points, old.count)
+        grid = old.points[keep]
+        clear = np.minimum(old.clear[keep], _clearance(grid, rings[old.count:]))
+    else:
+        g = np.linspace(0.0, 1.0, 34)[1:-1]
+        grid = np.stack(np.meshgrid(lo[0] + g * (hi[0] - lo[0]), lo[1] + g * (hi[1] - lo[1])), axis=-1).reshape(-1, 2)
+        grid = grid[face_of(grid)]
+        clear = _clearance(grid, rings)
+    if grids is not None:
+        grids[parent] = _Grid(lo, hi, grid, clear, len(rings))
     if not len(grid):
         raise MeshError("no room for a contour that grows or shrinks")
-    clear = _clearance(grid, rings)
     cand = grid[clear >= 0.25 * clear.max()]
     return cand[np.argmin(np.hypot(cand[:, 0] - p[0], cand[:, 1] - p[1]))]
+
+
+@dataclass(frozen=True)
+class _Grid:
+    """One face's grid of :func:`_in_face`: the box it spans, its points inside the face
+    and their clearance, as of the first ``count`` rings."""
+
+    lo: NDArray[np.float64]
+    hi: NDArray[np.float64]
+    points: NDArray[np.float64]
+    clear: NDArray[np.float64]
+    count: int
 
 
 def _beside(ring: NDArray[np.float64], there: list[NDArray[np.float64]], here: list[NDArray[np.float64]],
@@ -307,21 +339,37 @@ def _candidates(hole: list[int], walk: list[int], used: set[int],
     return np.concatenate([h[hi], h[best[spread]]]), np.concatenate([o[oi], o[spread]])
 
 
-def _spend(spent: list[int], n: int) -> None:
-    """Count ``n`` more cuts tried for one face (``spent[0]``); past ``MAX_CUTS_TRIED`` no
-    mesh is made (a face of a hundred holes, most of which no straight cut frees, tried
-    every pair of ends for minutes)."""
-    spent[0] += n
-    if spent[0] > MAX_CUTS_TRIED:
+@dataclass
+class CutCount:
+    """Cuts tried (pairs of ends, each on both sides) while meshing: in the face at hand
+    (``face``) and in all of one mesh's faces and tries (``mesh``)."""
+
+    face: int = 0
+    mesh: int = 0
+
+    @property
+    def spent(self) -> bool:
+        return self.face > MAX_CUTS_TRIED or self.mesh > MAX_MESH_CUTS
+
+
+def _spend(count: CutCount, n: int) -> None:
+    """Count ``n`` more cuts tried; past ``MAX_CUTS_TRIED`` in a face or ``MAX_MESH_CUTS``
+    in a mesh no mesh is made (a face of a hundred holes, most of which no straight cut
+    frees, tried every pair of ends for minutes)."""
+    count.face += n
+    count.mesh += n
+    if count.face > MAX_CUTS_TRIED:
         raise MeshError(f"the cuts that free the holes took more than {MAX_CUTS_TRIED} tries")
+    if count.mesh > MAX_MESH_CUTS:
+        raise MeshError(f"the cuts that free the holes took more than {MAX_MESH_CUTS} tries in all")
 
 
 def _bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.int64],
             sides: tuple[NDArray[np.float64], NDArray[np.float64]], face_edges: NDArray[np.int64],
-            spent: list[int], tried: set[int] | frozenset[int] = frozenset()) -> tuple[int, int]:
+            spent: CutCount, tried: set[int] | frozenset[int] = frozenset()) -> tuple[int, int]:
     """A cut from a vertex of ``hole`` to a vertex of ``walk`` crossing nothing on either
     side; not to the walk vertices of ``tried`` (a cut that failed stays failed: later cuts
-    only add obstacles). ``spent``: the face's count of cuts tried (:func:`_spend`)."""
+    only add obstacles). ``spent``: the cuts tried so far (:func:`_spend`)."""
     try:
         ch, co = _candidates(hole, walk, used, sides, tried)
     except MeshError:
@@ -432,7 +480,7 @@ def _even_out(path: NDArray[np.float64], start: NDArray[np.float64], end: NDArra
 
 def _bent_bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArray[np.int64],
                  sides: tuple[NDArray[np.float64], NDArray[np.float64]], face_edges: NDArray[np.int64],
-                 rings: list[list[int]], spent: list[int]) -> tuple[int, int, NDArray[np.float64], NDArray[np.float64]]:
+                 rings: list[list[int]], spent: CutCount) -> tuple[int, int, NDArray[np.float64], NDArray[np.float64]]:
     """A cut that bends, for a hole no straight cut frees: from a vertex ``h`` of ``hole``
     to a vertex ``o`` of ``walk`` through new vertices (Steiner vertices of the mesh, each
     with a place of its own on each side), on each side a path through the triangles of a
@@ -465,14 +513,18 @@ def _bent_bridge(hole: list[int], walk: list[int], used: set[int], edges: NDArra
 
 
 def face_walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]],
-          bend: bool = False) -> tuple[list[int], tuple[NDArray[np.float64], NDArray[np.float64]]]:
+          bend: bool = False, count: CutCount | None = None
+          ) -> tuple[list[int], tuple[NDArray[np.float64], NDArray[np.float64]]]:
     """The face's boundary as one weakly simple polygon: ``outer`` with each hole spliced in
     along a cut (the hole's vertices in its own order, starting and ending at the cut); and
     the sides' positions, with new vertices at the end for the cuts that had to bend (with
     ``bend``, for a hole no straight cut frees: :func:`_bent_bridge`; those holes are cut
-    first, and the walk made again, so that the straight cuts go round their paths)."""
+    first, and the walk made again, so that the straight cuts go round their paths).
+    ``count``: the mesh's cuts tried so far (:class:`CutCount`; this face's count starts
+    at nought)."""
     first: list[int] = []
-    spent = [0]
+    spent = count if count is not None else CutCount()
+    spent.face = 0
     while True:
         try:
             return _walk_once(outer, holes, sides, first, spent)
@@ -483,7 +535,7 @@ def face_walk(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.
 
 
 def _walk_once(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np.float64], NDArray[np.float64]],
-               bent: list[int], spent: list[int]) -> tuple[list[int], tuple[NDArray[np.float64], NDArray[np.float64]]]:
+               bent: list[int], spent: CutCount) -> tuple[list[int], tuple[NDArray[np.float64], NDArray[np.float64]]]:
     walk = list(outer)
     used: set[int] = set()
     rings = [outer] + holes
@@ -507,7 +559,7 @@ def _walk_once(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np
             try:
                 h, o = _bridge(hole, walk, used, edges, sides, face_edges, spent, tried.get(index, set()))
             except MeshError as e:  # perhaps once another hole is in: it may be cut to that one
-                if spent[0] > MAX_CUTS_TRIED:  # the face's tries are spent: no retry
+                if spent.spent:  # the tries are spent: no retry
                     raise
                 tried[index] = set(walk)
                 if stuck >= len(remaining):
@@ -708,20 +760,21 @@ def compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np
     contour later: more underweight frames on icon pairs.) When no straight cut frees a
     hole at all, its cut bends, through the face's triangles, at Steiner vertices of its
     own (:func:`_bent_bridge`)."""
+    cuts = CutCount()  # (one bound for all three tries)
     try:
-        return _compatible_mesh(rings_a, rings_b, margin, beside=False, bend=False)
+        return _compatible_mesh(rings_a, rings_b, margin, False, False, cuts)
     except BridgeError:
         pass
     if any(is_point(r) for r in list(rings_a) + list(rings_b)):
         try:
-            return _compatible_mesh(rings_a, rings_b, margin, beside=True, bend=False)
+            return _compatible_mesh(rings_a, rings_b, margin, True, False, cuts)
         except BridgeError:
             pass
-    return _compatible_mesh(rings_a, rings_b, margin, beside=False, bend=True)
+    return _compatible_mesh(rings_a, rings_b, margin, False, True, cuts)
 
 
 def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]], margin: float,
-                     beside: bool, bend: bool) -> CompatibleMesh:
+                     beside: bool, bend: bool, cuts: CutCount) -> CompatibleMesh:
     ra, rb, parents = endpoint_rings(rings_a, rings_b, beside)
     turn_a = [signed_area(r) for r in ra]
     offsets = np.cumsum([0] + [len(r) for r in ra])
@@ -745,7 +798,7 @@ def _compatible_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[n
     faces += [(ids(c, True), [ids(k, False) for k, p in enumerate(parents) if p == c]) for c in range(len(ra))]
     walks = []
     for outer, holes in faces:  # (a cut that bends adds a vertex to both sides)
-        walk, (pa, pb) = face_walk(outer, holes, (pa, pb), bend)
+        walk, (pa, pb) = face_walk(outer, holes, (pa, pb), bend, cuts)
         walks.append(walk)
     all_a, all_b, all_t, all_in = [pa], [pb], [], []
     count = len(pa)
@@ -779,9 +832,14 @@ def endpoint_rings(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.
     # same face as the other side's contour (inside the same contour, outside its siblings)
     point_a = [is_point(r) for r in ra]
     point_b = [is_point(r) for r in rb]
-    for k, (x, y, xp, yp) in enumerate(zip(ra, rb, point_a, point_b)):  # cheap, so before the work
-        if not (xp or yp) and signed_area(x) * signed_area(y) < 0:
-            raise MeshError(f"contour {k} turns the other way on side B", (k,))
+    # (cheap, so before the work; every contour to blame at once, so that the caller meshes
+    # the others in one more try, not one try per contour; one of no area is left to the
+    # checks below, which say why: it crosses itself, say)
+    other_way = tuple(k for k, (x, y, xp, yp) in enumerate(zip(ra, rb, point_a, point_b))
+                      if not (xp or yp) and signed_area(x) * signed_area(y) < 0)
+    if other_way:
+        raise MeshError(f"contour {other_way[0]} turns the other way on side B" if len(other_way) == 1 else
+                        f"contours {', '.join(map(str, other_way))} turn the other way on side B", other_way)
     # (outermost first, so that a contour inside one that also grows or shrinks — an island
     # in a hole that closes — is put inside that one's copy)
     for side, other, here, there in ((ra, rb, point_a, point_b), (rb, ra, point_b, point_a)):
@@ -793,18 +851,19 @@ def endpoint_rings(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.
         around = [j for j in range(len(side)) if not there[j]]
         depth = [sum(int(_even_odd(other[k][:1], other[j], np.roll(other[j], -1, axis=0))[0]) for j in around if j != k)
                  for k in todo]
+        grids: dict[int, _Grid] = {}
         for _, k in sorted(zip(depth, todo)):
             peers = [j for j in placed if not there[j]]
             parent = _innermost(other[k][0], [other[j] for j in peers])
             parent = peers[parent] if parent >= 0 else -1
             at = None
             for p in (_beside(other[k], [other[j] for j in peers], [side[j] for j in peers]) if beside else []):
-                got = _in_face(p, parent, [side[j] for j in placed], placed)
-                if np.array_equal(got, p):
-                    at = p
+                at = _in_face(p, parent, [side[j] for j in placed], placed, search=False)
+                if at is not None:
                     break
             if at is None:
-                at = _in_face(side[k][0], parent, [side[j] for j in placed], placed)
+                at = _in_face(side[k][0], parent, [side[j] for j in placed], placed, grids=grids)
+                assert at is not None  # (a search finds a point or raises)
             side[k] = _tiny_copy(other[k], at, [side[j] for j in placed])
             placed.append(k)
     _check_side(ra, "A")

@@ -39,7 +39,7 @@ import shapely
 from numpy.typing import NDArray
 
 from ..geometry.polygon import distance_to_edges
-from .compatible import (FRAME_MARGIN, CompatibleMesh, MeshError, check_tiles, endpoint_rings, face_walk, is_point,
+from .compatible import (FRAME_MARGIN, CompatibleMesh, CutCount, MeshError, check_tiles, endpoint_rings, face_walk, is_point,
                          mesh_face)
 
 __all__ = ["mirrored_mesh", "Centred"]
@@ -267,9 +267,10 @@ def mirrored_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.f
                 raise MeshError("the contours meet their mirror axis in another order on side B")
         faces.append((outer, walk, [ids(k, False) for k in children if kinds[k] == "left"]))
     walks = []
+    cuts = CutCount()  # (one bound for all the faces)
     for outer, walk, holes in faces:  # (a cut that bends adds vertices: on the left, mirrored below)
         try:
-            w, (pa, pb) = face_walk(walk, holes, (pa, pb), bend)
+            w, (pa, pb) = face_walk(walk, holes, (pa, pb), bend, cuts)
         except shapely.errors.GEOSException as e:  # (GEOS's constrained triangulation of a half face, for a bent cut)
             raise MeshError(f"no cut frees a hole of a half face: {e}") from None
         walks.append((outer, w))
