@@ -23,6 +23,7 @@ from vecblend.mesh.embed import Embedding
 from vecblend.mesh.flatten import separate, untie
 from vecblend.mesh.rigid import Rigid
 from vecblend.mesh.simplify import simplify
+from vecblend.testing import outline_distance
 
 from .conftest import DATA, SAMPLES
 
@@ -611,6 +612,52 @@ def test_separate_moves_touching_contours_apart_and_leaves_overlaps() -> None:
     assert separate(apart, 0.05) is apart  # nothing touches: as given
     overlap = [a, a + 5.0]
     assert separate(overlap, 0.05) is overlap  # a real overlap: left for the mesh to refuse
+
+
+@pytest.mark.parametrize("apart", [0.0, 3.5e-15])
+def test_separate_opens_a_contour_that_passes_through_a_node_twice(apart) -> None:
+    """Two triangles drawn as one contour through their common corner (a pinch), there
+    exactly or a rounding error apart (org's icon: the mesh then held triangles of no
+    float area, which folded): the two corners are moved into the contour's inside, so
+    that it is simple, by at most the chamfer's size."""
+    import shapely
+
+    pinch = np.array([[0.0, 0.0], [10.0, 0.0], [5.0, 5.0], [10.0, 10.0], [0.0, 10.0], [5.0 + apart, 5.0]])
+    assert not shapely.LinearRing(pinch).is_simple or apart > 0
+    (out,) = separate([pinch], 0.05)
+    assert shapely.LinearRing(out).is_simple
+    assert np.abs(out - pinch).max() <= 0.05 + 1e-12
+    assert np.hypot(*(out[2] - out[5])) > 0.05
+    assert np.array_equal(out[[0, 1, 3, 4]], pinch[[0, 1, 3, 4]])
+
+
+def test_a_contour_through_a_node_twice_gets_a_mesh_and_never_knots() -> None:
+    """The pinched contour morphed to a square on the embedded path: meshed (not left to
+    straight lines, which cross it over itself), every in-between knot-free, the ends as
+    drawn."""
+    a = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M10 10H90L50 50L90 90H10L50 50Z"/></svg>')
+    b = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M30 20H70V80H30Z"/></svg>')
+    m = vecblend.morph(a, b, path="embedded")
+    assert {p.path for p in m.paths} == {"embedded"}, m.paths
+    for t in np.linspace(0, 1, 12)[1:-1]:
+        assert knots(m.at(float(t)), per_segment=16) == [], t
+    assert outline_distance(m.at(0.0), a) < 1e-9 and outline_distance(m.at(1.0), b) < 1e-9
+
+
+def test_of_two_contours_that_meet_only_the_smaller_is_meshed_apart() -> None:
+    """An outline with a hole, and a small square overlapping the outline's edge (the two
+    meet: no mesh holds both): the small square alone is meshed apart, the outline keeps
+    its hole on one mesh (split from both, the hole crossed the outline in the frames of
+    quicklook → remark), and the report says so."""
+    ring = "M10 10H90V90H10Z M30 30V70H70V30Z M80 40H100V60H80Z"
+    a = vecblend.parse_svg(f'<svg {NS} width="110" height="100"><path d="{ring}"/></svg>')
+    b = vecblend.parse_svg(f'<svg {NS} width="110" height="100"><path d="{ring}" transform="translate(3 4)"/>'
+                           '</svg>')
+    m = vecblend.morph(a, b, path="embedded")
+    groups = sorted(m.paths, key=lambda p: len(p.contours))
+    assert [len(p.contours) for p in groups] == [1, 2], m.paths
+    assert {p.path for p in groups} == {"embedded"}
+    assert "meshed apart from contour" in groups[1].reason and "meet on side" in groups[1].reason, groups[1].reason
 
 
 def _curved(ring: np.ndarray) -> str:

@@ -47,7 +47,7 @@ from numpy.typing import NDArray
 from ..geometry.polygon import corner_bisector, distance_to_edges, signed_area
 from ..geometry.predicates import box_pairs, crosses_any, orient, point_on_segment
 
-__all__ = ["CompatibleMesh", "MeshError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN",
+__all__ = ["CompatibleMesh", "MeshError", "MeetError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN",
            "endpoint_rings", "face_walk", "mesh_face", "check_tiles", "CutCount"]
 
 #: the frame's margin around both endpoints, a fraction of their joint box's larger side
@@ -84,6 +84,11 @@ class BridgeError(MeshError):
     def __init__(self, message: str, contours: tuple[int, ...] = (), hole: int | None = None):
         super().__init__(message, contours)
         self.hole = hole
+
+
+class MeetError(MeshError):
+    """Two contours meet (touch or cross) on one side (``contours``: the pair): a mesh may
+    hold either with the others, not both."""
 
 
 class NestingError(MeshError):
@@ -284,7 +289,7 @@ def _check_side(rings: list[NDArray[np.float64]], side: str) -> None:
     pairs = tree.query(geoms, predicate="intersects")
     for i, j in pairs.T:
         if i < j:
-            raise MeshError(f"contours {i} and {j} meet on side {side}", (int(min(i, j)), int(max(i, j))))
+            raise MeetError(f"contours {i} and {j} meet on side {side}", (int(min(i, j)), int(max(i, j))))
 
 
 def _parents(rings: list[NDArray[np.float64]]) -> list[int]:

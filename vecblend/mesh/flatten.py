@@ -21,8 +21,8 @@ loop, up to ``config.MESH_UNTIE`` of the shape's diagonal across, is collapsed o
 point where it closes before the chamfer (:func:`untie`). The frames then draw no loop
 there; the key drawings themselves are written as given. Likewise two contours that touch
 at a point, or overlap by less than the chamfer (a node of one on the other's outline, two
-nodes a rounding error apart), have the vertices there moved into their own insides by the
-chamfer's size (:func:`separate`).
+nodes a rounding error apart), and a contour that passes through one node twice, have the
+vertices there moved into their own insides by the chamfer's size (:func:`separate`).
 """
 
 from __future__ import annotations
@@ -39,6 +39,9 @@ __all__ = ["Flattening", "flatten_pair", "chamfer", "untie", "separate", "bezier
 
 #: how far (a fraction of the shape's diagonal) coincident vertices are spread at most
 CHAMFER = 2e-4
+#: most places where one contour touches itself that :func:`separate` opens (past it, the
+#: contour is left as drawn, and no mesh takes it)
+MAX_PINCHES = 64
 #: rings meeting themselves more often than this are not untied (:func:`untie`)
 UNTIE_MEETS = 16
 
@@ -197,43 +200,89 @@ def untie(ring: NDArray[np.float64], limit: float) -> NDArray[np.float64]:
     return out
 
 
+def _open_pinch(ring: NDArray[np.float64], u: int, v: int, size: float) -> NDArray[np.float64] | None:
+    """``ring`` with its vertices ``u`` and ``v`` (where it touches itself) moved apart,
+    each by up to ``size`` along its corner's bisector, whichever way round leaves the ring
+    simple: into the corners' insides where the ring's two ends meet there from inside (a
+    C closed at its tips), out of them where two lobes meet at a point (a figure 8, joined
+    then by a thin neck); None when neither does."""
+    moves = []
+    for w in (u, v):
+        corner = corner_bisector(ring, w)
+        if corner is None:
+            return None
+        bis, lu, lw = corner
+        moves.append(min(size, 0.25 * lu, 0.25 * lw) * bis)
+    n = len(ring)
+    near = [(w - 1) % n for w in (u, v)] + [u, v]  # the edges (w, w + 1) at the two vertices
+    for su, sv in ((1.0, 1.0), (-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0)):
+        out = ring.copy()
+        out[u] += su * moves[0]
+        out[v] += sv * moves[1]
+        nxt = np.roll(out, -1, axis=0)
+        edges = shapely.linestrings(np.stack([out, nxt], axis=1))
+        ok = True
+        for e in near:  # (the other pinches of the ring may still touch: only these four edges tell)
+            others = [f for f in range(n) if f not in ((e - 1) % n, e, (e + 1) % n)]
+            if shapely.intersects(edges[e], shapely.multilinestrings(edges[others])):
+                ok = False
+                break
+        if ok:
+            return out
+    return None
+
+
 def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.float64]]:
     """``rings`` (closed polygons; a ring of one repeated point is left alone) with the
     vertices where two of them touch — within ``size`` of a point the two have in common,
     or of a vertex of the other within a millionth of ``size`` — moved ``size`` into their
-    own ring's inside along their corner's bisector. Returned as given when nothing
+    own ring's inside along their corner's bisector; and where one touches itself (two of
+    its vertices, not neighbours, within a millionth of ``size``: a node it passes through
+    twice), those two moved apart (:func:`_open_pinch`). Returned as given when nothing
     touches, or when the rings still meet after the move (they really overlap: a mesh then
     refuses them)."""
+    from scipy.spatial import cKDTree
+
     solid = [k for k, r in enumerate(rings) if len(r) >= 3 and np.ptp(r, axis=0).max() > 0]
-    if len(solid) < 2:
+    if not solid:
         return rings
     geoms = [shapely.LinearRing(rings[k]) for k in solid]
     tree = shapely.STRtree(geoms)
     i, j = tree.query(geoms, predicate="dwithin", distance=1e-6 * size)
-    pairs = [(a, b) for a, b in zip(i.tolist(), j.tolist()) if a < b]
-    if not pairs:
-        return rings
+    touch: dict[int, list[NDArray[np.float64]]] = {}  # per ring, the points where it touches
+    for a, b in zip(i.tolist(), j.tolist()):
+        if a < b:
+            meet = shapely.get_coordinates(shapely.intersection(geoms[a], geoms[b]))
+            near = shapely.get_coordinates(shapely.shortest_line(geoms[a], geoms[b]))
+            for k in (solid[a], solid[b]):
+                touch.setdefault(k, []).extend([meet, near])
     out = [r.copy() for r in rings]
     moved = False
-    for a, b in pairs:
-        meet = shapely.get_coordinates(shapely.intersection(geoms[a], geoms[b]))
-        near = shapely.get_coordinates(shapely.shortest_line(geoms[a], geoms[b]))
-        points = np.vstack([meet, near]) if len(meet) else near
-        for k in (solid[a], solid[b]):
-            r = rings[k]
-            d = np.min(np.hypot(*(r[:, None, :] - points[None, :, :]).transpose(2, 0, 1)), axis=1)
-            poly = shapely.Polygon(r)
-            for v in np.nonzero(d <= size)[0].tolist():
-                corner = corner_bisector(r, v)
-                if corner is None:
-                    continue
-                bis, lu, lw = corner
-                step = min(size, 0.25 * lu, 0.25 * lw)
-                for p in (r[v] + step * bis, r[v] - step * bis):
-                    if poly.contains(shapely.Point(p)):
-                        out[k][v] = p
-                        moved = True
-                        break
+    for k in solid:  # a ring that passes through one node twice (a pinch) touches itself there
+        n = len(rings[k])
+        pinches = [(u, v) for u, v in cKDTree(rings[k]).query_pairs(1e-6 * size, output_type="ndarray").tolist()
+                   if min(v - u, u + n - v) > 1]  # (not neighbours: those are the chamfer's)
+        for u, v in pinches if len(pinches) <= MAX_PINCHES else []:  # (bounded work; past it, as drawn)
+                opened = _open_pinch(out[k], u, v, size)
+                if opened is not None:
+                    out[k] = opened
+                    moved = True
+    for k, found in touch.items():
+        points = np.vstack(found)
+        r = rings[k]
+        d = np.min(np.hypot(*(r[:, None, :] - points[None, :, :]).transpose(2, 0, 1)), axis=1)
+        poly = shapely.Polygon(r)
+        for v in np.nonzero(d <= size)[0].tolist():
+            corner = corner_bisector(r, v)
+            if corner is None:
+                continue
+            bis, lu, lw = corner
+            step = min(size, 0.25 * lu, 0.25 * lw)
+            for p in (r[v] + step * bis, r[v] - step * bis):
+                if poly.contains(shapely.Point(p)):
+                    out[k][v] = p
+                    moved = True
+                    break
     if not moved:
         return rings
     after = [shapely.LinearRing(out[k]) for k in solid]

@@ -50,7 +50,7 @@ from numpy.typing import NDArray
 from .. import config
 from ..geometry.polygon import shifted_copy, signed_area
 from ..knots import linear_contacts, relevant_pairs, ring_knots
-from ..mesh.compatible import FRAME_MARGIN, MeshError, NestingError, compatible_mesh, is_point
+from ..mesh.compatible import FRAME_MARGIN, MeetError, MeshError, NestingError, compatible_mesh, is_point
 from ..mesh.flatten import CHAMFER, Flattening, chamfer, flatten_pair, separate, untie
 from ..mesh.simplify import simplify
 from .mirror import mirror_rows, split_mirror
@@ -267,6 +267,7 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
                   for side in (0, 1))
         queue = contour_groups(ra, rb, rule)
         asymmetric: set[int] = set()  # the contours on meshes that are not their own mirror image
+        apart: dict[tuple[int, ...], str] = {}  # groups split from contours to blame: which, and why
         sub = split_mirror(sigma, flat.counts) if sigma is not None else None  # the pieces' mirror images
         vmirror = _vertex_mirror(sub, flat.offsets) if sub is not None else None
         while queue:
@@ -283,10 +284,16 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
                 unpair.extend(s.start + group[i] for i in got.blamed if s.contours[group[i]].kind == "matched")
             if got.blamed and len(got.blamed) < len(group):  # the others may mesh without the contours to blame
                 blamed = [group[i] for i in got.blamed]
-                queue.append([c for c in group if c not in blamed])
+                if got.meet:  # (either of two contours that meet may stay: the larger, which the others lie about)
+                    blamed = [min(blamed, key=lambda c: abs(signed_area(ra[c])) + abs(signed_area(rb[c])))]
+                rest = [c for c in group if c not in blamed]
+                queue.append(rest)
                 queue.extend([c] for c in blamed)
+                why = got.reason.removeprefix("no mesh: ")
+                apart[tuple(rest)] = f"; meshed apart from contour{'s' * (len(blamed) > 1)} " \
+                                     f"{', '.join(str(c) for c in blamed)} ({why})"
                 continue
-            choices.append(ShapePath(k, got.path, got.reason, tuple(group)))
+            choices.append(ShapePath(k, got.path, got.reason + apart.get(tuple(group), ""), tuple(group)))
             if got.mover is not None and not got.symmetric:
                 asymmetric.update(group)
             if got.mover is not None:
@@ -309,8 +316,8 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
 class _Choice:
     """One group's path, the reason, its mesh path (None: straight lines) and, when no mesh
     holds it, the contours to blame (indices in the group; empty when it is not theirs)
-    and whether they nest differently on the two sides; ``symmetric``: the mesh is its
-    own mirror image."""
+    and whether they nest differently on the two sides, or are two that meet (``meet``);
+    ``symmetric``: the mesh is its own mirror image."""
 
     path: str
     reason: str
@@ -318,6 +325,7 @@ class _Choice:
     blamed: tuple[int, ...] = ()
     nesting: bool = False
     symmetric: bool = False
+    meet: bool = False
 
 
 def _vertex_mirror(rows: NDArray[np.int64], offsets: NDArray[np.int64]) -> NDArray[np.int64]:
@@ -373,7 +381,8 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
         try:
             mesh = simplify(compatible_mesh(ra, rb))
         except MeshError as e:
-            return _Choice("linear", f"no mesh: {e}", None, e.contours, isinstance(e, NestingError))
+            return _Choice("linear", f"no mesh: {e}", None, e.contours, isinstance(e, NestingError),
+                           meet=isinstance(e, MeetError))
     symmetric = mesh.mirror is not None
     note = "; on a mirror-symmetric mesh" if symmetric else ""
     if path == "embedded":
