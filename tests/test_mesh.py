@@ -631,6 +631,19 @@ def test_separate_opens_a_contour_that_passes_through_a_node_twice(apart) -> Non
     assert np.array_equal(out[[0, 1, 3, 4]], pinch[[0, 1, 3, 4]])
 
 
+def test_separate_gives_back_only_the_rings_it_cannot_mend() -> None:
+    """A pinched contour beside one that really crosses itself (a bow tie): the pinch is
+    opened, the bow tie given back as drawn (both were, once: the whole shape then went
+    without a mesh, googledataproc → alltrails)."""
+    import shapely
+
+    pinch = np.array([[0.0, 0.0], [10.0, 0.0], [5.0, 5.0], [10.0, 10.0], [0.0, 10.0], [5.0, 5.0]])
+    bow = np.array([[20.0, 0.0], [30.0, 10.0], [30.0, 0.0], [20.0, 10.0]])
+    out = separate([pinch, bow], 0.05)
+    assert shapely.LinearRing(out[0]).is_simple
+    assert out[1] is bow or np.array_equal(out[1], bow)
+
+
 def test_a_contour_through_a_node_twice_gets_a_mesh_and_never_knots() -> None:
     """The pinched contour morphed to a square on the embedded path: meshed (not left to
     straight lines, which cross it over itself), every in-between knot-free, the ends as
@@ -657,7 +670,11 @@ def test_of_two_contours_that_meet_only_the_smaller_is_meshed_apart() -> None:
     groups = sorted(m.paths, key=lambda p: len(p.contours))
     assert [len(p.contours) for p in groups] == [1, 2], m.paths
     assert {p.path for p in groups} == {"embedded"}
-    assert "meshed apart from contour" in groups[1].reason and "meet on side" in groups[1].reason, groups[1].reason
+    import re
+
+    said = re.search(r"; meshed apart from contour (\d+), which meets contour (\d+) on side [AB]$", groups[1].reason)
+    assert said, groups[1].reason
+    assert (int(said[1]),) == groups[0].contours and int(said[2]) in groups[1].contours
 
 
 def _curved(ring: np.ndarray) -> str:

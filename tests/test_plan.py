@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 import vecblend
@@ -205,6 +205,8 @@ def test_shape_pairing_costs_match_the_pair_by_pair_definition() -> None:
 @settings(max_examples=150, deadline=None)
 @given(st.lists(st.lists(st.tuples(coord, coord), min_size=2, max_size=9), min_size=1, max_size=4),
        st.tuples(coord, coord), st.integers(0, 10**6), st.floats(1e-6, 5.0))
+@example(polys=[[(0.0, 0.0), (0.0, 0.0)], [(0.0, 0.0), (0.0, 1.0)]], shift=(0.0, 9.882124549039874e-301), pick=0,
+         nudge=1.0)  # (found in CI: the first polygon, one repeated point, set the rounding's scale)
 def test_shifted_copy_finds_exactly_the_moved_copies(polys, shift, pick, nudge) -> None:
     from vecblend.geometry.polygon import shifted_copy
 

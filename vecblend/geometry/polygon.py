@@ -176,15 +176,17 @@ def area_moments(polys: Sequence[NDArray[np.float64]], signs: Sequence[float]) -
 def shifted_copy(polys_a: Sequence[NDArray[np.float64]],
                  polys_b: Sequence[NDArray[np.float64]]) -> NDArray[np.float64] | None:
     """The shift ``(dx, dy)`` when ``polys_b`` are ``polys_a`` moved — as many polygons,
-    each the same vertices from the same start, up to rounding (``1e-9`` of the size and
-    the shift) — else None. The parts of a drawing that stay as they are or only move, and
+    each the same vertices from the same start, up to rounding (``1e-9`` of the largest
+    coordinate and the shift) — else None. The parts of a drawing that stay as they are or only move, and
     clones of one symbol (``<use>``), pair so."""
     if len(polys_a) != len(polys_b) or not len(polys_a):
         return None
     if any(pa.shape != pb.shape or not len(pa) for pa, pb in zip(polys_a, polys_b)):
         return None
     shift = polys_b[0][0] - polys_a[0][0]
-    size = max(float(np.ptp(polys_a[0], axis=0).max()), float(np.abs(shift).max()), 1e-300)
+    # (rounding scales with the coordinates themselves: every polygon's, not the first's
+    # extent, which is nought for a polygon of one repeated point)
+    size = max(max(float(np.abs(pa).max()) for pa in polys_a), float(np.abs(shift).max()), 1e-300)
     for pa, pb in zip(polys_a, polys_b):
         if float(np.abs(pb - pa - shift).max()) > 1e-9 * size:
             return None

@@ -87,8 +87,12 @@ class BridgeError(MeshError):
 
 
 class MeetError(MeshError):
-    """Two contours meet (touch or cross) on one side (``contours``: the pair): a mesh may
-    hold either with the others, not both."""
+    """Two contours meet (touch or cross) on one side (``contours``: the pair; ``side``:
+    ``"A"`` or ``"B"``): a mesh may hold either with the others, not both."""
+
+    def __init__(self, message: str, contours: tuple[int, ...], side: str):
+        super().__init__(message, contours)
+        self.side = side
 
 
 class NestingError(MeshError):
@@ -289,7 +293,7 @@ def _check_side(rings: list[NDArray[np.float64]], side: str) -> None:
     pairs = tree.query(geoms, predicate="intersects")
     for i, j in pairs.T:
         if i < j:
-            raise MeetError(f"contours {i} and {j} meet on side {side}", (int(min(i, j)), int(max(i, j))))
+            raise MeetError(f"contours {i} and {j} meet on side {side}", (int(min(i, j)), int(max(i, j))), side)
 
 
 def _parents(rings: list[NDArray[np.float64]]) -> list[int]:

@@ -21,8 +21,9 @@ loop, up to ``config.MESH_UNTIE`` of the shape's diagonal across, is collapsed o
 point where it closes before the chamfer (:func:`untie`). The frames then draw no loop
 there; the key drawings themselves are written as given. Likewise two contours that touch
 at a point, or overlap by less than the chamfer (a node of one on the other's outline, two
-nodes a rounding error apart), and a contour that passes through one node twice, have the
-vertices there moved into their own insides by the chamfer's size (:func:`separate`).
+nodes a rounding error apart), have the vertices there moved into their own insides by the
+chamfer's size, and a contour that passes through one node twice has its two vertices
+there moved apart by as much (:func:`separate`).
 """
 
 from __future__ import annotations
@@ -238,9 +239,9 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
     or of a vertex of the other within a millionth of ``size`` — moved ``size`` into their
     own ring's inside along their corner's bisector; and where one touches itself (two of
     its vertices, not neighbours, within a millionth of ``size``: a node it passes through
-    twice), those two moved apart (:func:`_open_pinch`). Returned as given when nothing
-    touches, or when the rings still meet after the move (they really overlap: a mesh then
-    refuses them)."""
+    twice), those two moved apart (:func:`_open_pinch`). A ring still not simple after
+    the moves, or still meeting another, is given back as drawn (it really crosses itself
+    or overlaps: a mesh then refuses it); all are when nothing touches."""
     from scipy.spatial import cKDTree
 
     solid = [k for k, r in enumerate(rings) if len(r) >= 3 and np.ptp(r, axis=0).max() > 0]
@@ -257,7 +258,7 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
             for k in (solid[a], solid[b]):
                 touch.setdefault(k, []).extend([meet, near])
     out = [r.copy() for r in rings]
-    moved = False
+    moved: set[int] = set()  # the rings changed
     for k in solid:  # a ring that passes through one node twice (a pinch) touches itself there
         n = len(rings[k])
         pinches = [(u, v) for u, v in cKDTree(rings[k]).query_pairs(1e-6 * size, output_type="ndarray").tolist()
@@ -266,7 +267,7 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
                 opened = _open_pinch(out[k], u, v, size)
                 if opened is not None:
                     out[k] = opened
-                    moved = True
+                    moved.add(k)
     for k, found in touch.items():
         points = np.vstack(found)
         r = rings[k]
@@ -281,11 +282,21 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
             for p in (r[v] + step * bis, r[v] - step * bis):
                 if poly.contains(shapely.Point(p)):
                     out[k][v] = p
-                    moved = True
+                    moved.add(k)
                     break
-    if not moved:
-        return rings
-    after = [shapely.LinearRing(out[k]) for k in solid]
-    if any(not g.is_simple for g in after) or len(shapely.STRtree(after).query(after, predicate="intersects")[0]) > len(after):
-        return rings
-    return out
+    # a ring the moves leave not simple, or meeting another still, is given back as drawn
+    # (it really crosses itself or overlaps: the mesh refuses it, and the others may mesh)
+    for k in sorted(moved):
+        if not shapely.LinearRing(out[k]).is_simple:
+            out[k] = rings[k]
+            moved.discard(k)
+    while moved:
+        after = [shapely.LinearRing(out[k]) for k in solid]
+        x, y = shapely.STRtree(after).query(after, predicate="intersects")
+        back = {solid[i] for i, j in zip(x.tolist(), y.tolist()) if i != j} & moved
+        if not back:
+            break
+        for k in back:
+            out[k] = rings[k]
+        moved -= back
+    return out if moved else rings

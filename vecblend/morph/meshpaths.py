@@ -285,13 +285,15 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
             if got.blamed and len(got.blamed) < len(group):  # the others may mesh without the contours to blame
                 blamed = [group[i] for i in got.blamed]
                 if got.meet:  # (either of two contours that meet may stay: the larger, which the others lie about)
-                    blamed = [min(blamed, key=lambda c: abs(signed_area(ra[c])) + abs(signed_area(rb[c])))]
-                rest = [c for c in group if c not in blamed]
-                queue.append(rest)
+                    kept, out = sorted(blamed, key=lambda c: abs(signed_area(ra[c])) + abs(signed_area(rb[c])))[::-1]
+                    blamed = [out]
+                    apart[tuple(c for c in group if c != out)] = \
+                        f"; meshed apart from contour {out}, which meets contour {kept} on side {got.meet}"
+                else:
+                    apart[tuple(c for c in group if c not in blamed)] = \
+                        f"; meshed apart from contour{'s' * (len(blamed) > 1)} {', '.join(map(str, blamed))}"
+                queue.append([c for c in group if c not in blamed])
                 queue.extend([c] for c in blamed)
-                why = got.reason.removeprefix("no mesh: ")
-                apart[tuple(rest)] = f"; meshed apart from contour{'s' * (len(blamed) > 1)} " \
-                                     f"{', '.join(str(c) for c in blamed)} ({why})"
                 continue
             choices.append(ShapePath(k, got.path, got.reason + apart.get(tuple(group), ""), tuple(group)))
             if got.mover is not None and not got.symmetric:
@@ -316,8 +318,8 @@ def choose_paths(plan: MorphPlan, sa: NDArray[np.float64], sb: NDArray[np.float6
 class _Choice:
     """One group's path, the reason, its mesh path (None: straight lines) and, when no mesh
     holds it, the contours to blame (indices in the group; empty when it is not theirs)
-    and whether they nest differently on the two sides, or are two that meet (``meet``);
-    ``symmetric``: the mesh is its own mirror image."""
+    and whether they nest differently on the two sides, or are two that meet (``meet``:
+    the side where they do); ``symmetric``: the mesh is its own mirror image."""
 
     path: str
     reason: str
@@ -325,7 +327,7 @@ class _Choice:
     blamed: tuple[int, ...] = ()
     nesting: bool = False
     symmetric: bool = False
-    meet: bool = False
+    meet: str = ""
 
 
 def _vertex_mirror(rows: NDArray[np.int64], offsets: NDArray[np.int64]) -> NDArray[np.int64]:
@@ -382,7 +384,7 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
             mesh = simplify(compatible_mesh(ra, rb))
         except MeshError as e:
             return _Choice("linear", f"no mesh: {e}", None, e.contours, isinstance(e, NestingError),
-                           meet=isinstance(e, MeetError))
+                           meet=e.side if isinstance(e, MeetError) else "")
     symmetric = mesh.mirror is not None
     note = "; on a mirror-symmetric mesh" if symmetric else ""
     if path == "embedded":
