@@ -198,3 +198,24 @@ def test_a_mirrored_mesh_is_its_own_mirror_image_and_so_are_its_frames(n: int, s
         assert np.all(orient(x[tris[:, 0]], x[tris[:, 1]], x[tris[:, 2]]) > 0), t
     assert np.allclose(path.at(0.0)[:mesh.contour_vertices], np.vstack(ra), atol=1e-12)
     assert np.allclose(path.at(1.0)[:mesh.contour_vertices], np.vstack(rb), atol=1e-12)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(4, 9), st.floats(0.0, 0.01), st.integers(0, 2**31))
+def test_concentric_rings_are_each_their_own_mirror_image(n, wobble, seed) -> None:
+    """Rings about one centre (KDE neon's icon: five): each is its own mirror image. The
+    candidates were taken by centre alone, and among rings that share a centre a ring's
+    own image could be left out of the first few (the pair then lost its symmetry)."""
+    from vecblend.correspondence.symmetry import mirror_of, mirror_partners
+
+    rng = np.random.default_rng(seed)
+    th = np.linspace(0, 2 * np.pi, 48, endpoint=False)
+    radii = np.sort(rng.uniform(2, 12, n))[::-1]
+    rings = [np.column_stack([12 + r * np.cos(th), 12 + r * np.sin(th)]) + [rng.uniform(-wobble, wobble), 0]
+             for r in radii]
+    m = mirror_of(rings, "vertical")
+    assert m is not None
+    assert mirror_partners(rings, m) == list(range(n))
+    # and a mirrored couple among them keeps its pairing
+    pair = [np.column_stack([5 + np.cos(th), 12 + np.sin(th)]), np.column_stack([19 + np.cos(th), 12 + np.sin(th)])]
+    assert mirror_partners(rings + pair, m) == list(range(n)) + [n + 1, n]

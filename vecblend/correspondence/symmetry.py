@@ -111,10 +111,14 @@ def mirror_partners(polys: Sequence[NDArray[np.float64]], m: Mirror) -> list[int
     tol = config.SYMMETRY_TOLERANCE * diag
     dense = [_dense([p], diag / 300) for p in polys]
     cents = np.array([d.mean(axis=0) for d in dense])
+    sizes = np.array([np.ptp(d, axis=0) for d in dense])
     out: list[int] = []
     for d in dense:
         md = apply_affine(m.matrix, d)
-        order = np.argsort(np.hypot(*(cents - md.mean(axis=0)).T))
+        # candidates nearest first by centre and by size (concentric rings share a centre:
+        # by centre alone, a ring's own image may not be among the first few)
+        near = np.hypot(*(cents - md.mean(axis=0)).T) + np.abs(sizes - np.ptp(md, axis=0)).sum(axis=1)
+        order = np.argsort(near, kind="stable")
         for j in order[:3]:
             if _hausdorff(md, dense[j]) <= 2 * tol:
                 out.append(int(j))
