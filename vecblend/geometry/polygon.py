@@ -177,8 +177,8 @@ def shifted_copy(polys_a: Sequence[NDArray[np.float64]],
                  polys_b: Sequence[NDArray[np.float64]]) -> NDArray[np.float64] | None:
     """The shift ``(dx, dy)`` when ``polys_b`` are ``polys_a`` moved — as many polygons,
     each the same vertices from the same start, up to rounding (``1e-9`` of the largest
-    coordinate and the shift) — else None. The parts of a drawing that stay as they are or only move, and
-    clones of one symbol (``<use>``), pair so."""
+    coordinate and the shift) — else None. The parts of a drawing that stay as they are
+    or only move, and clones of one symbol (``<use>``), pair so."""
     if len(polys_a) != len(polys_b) or not len(polys_a):
         return None
     if any(pa.shape != pb.shape or not len(pa) for pa, pb in zip(polys_a, polys_b)):

@@ -241,7 +241,8 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
     its vertices, not neighbours, within a millionth of ``size``: a node it passes through
     twice), those two moved apart (:func:`_open_pinch`). A ring still not simple after
     the moves, or still meeting another, is given back as drawn (it really crosses itself
-    or overlaps: a mesh then refuses it); all are when nothing touches."""
+    or overlaps: a mesh then refuses it, and the others may still mesh); ``rings`` itself
+    is returned when no ring changes."""
     from scipy.spatial import cKDTree
 
     solid = [k for k, r in enumerate(rings) if len(r) >= 3 and np.ptp(r, axis=0).max() > 0]
