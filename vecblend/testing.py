@@ -28,17 +28,8 @@ def _paint_close(p: Paint, q: Paint, atol: float) -> list[str]:
         ):
             continue
         a, b = getattr(p, f.name), getattr(q, f.name)
-        if isinstance(a, float) and isinstance(b, float):
-            if abs(a - b) > atol:
-                problems.append(f"{f.name} {a!r} != {b!r}")
-        elif isinstance(a, Color) and isinstance(b, Color):
-            if max(abs(x - y) for x, y in zip(dataclasses.astuple(a), dataclasses.astuple(b))) > 1 / 255 + 1e-9:
-                problems.append(f"{f.name} {a} != {b}")
-        elif isinstance(a, tuple) and isinstance(b, tuple) and all(isinstance(v, float) for v in a + b):
-            if len(a) != len(b) or (a and np.max(np.abs(np.subtract(a, b))) > atol):
-                problems.append(f"{f.name} {a!r} != {b!r}")
-        elif not _close(a, b, atol):
-            problems.append(f"{f.name} {a!r} != {b!r}")
+        if not _close(a, b, atol):
+            problems.append(f"{f.name} {a} != {b}" if isinstance(a, Color) else f"{f.name} {a!r} != {b!r}")
     return problems
 
 

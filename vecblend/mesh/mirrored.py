@@ -38,9 +38,9 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from ..geometry.polygon import distance_to_edges
-from .compatible import (FRAME_MARGIN, CompatibleMesh, CutCount, MeshError, check_tiles, endpoint_rings, face_walk, is_point,
-                         mesh_face)
+from ..geometry.polygon import distance_to_edges, signed_area
+from .compatible import (FRAME_MARGIN, CompatibleMesh, CutCount, MeshError, check_tiles, endpoint_rings, face_walk,
+                         is_point, mesh_face)
 
 __all__ = ["mirrored_mesh", "Centred"]
 
@@ -209,8 +209,7 @@ def mirrored_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.f
     frame_pts = np.array([[-x, y0], [0.0, y0], [x, y0], [x, y1], [0.0, y1], [-x, y1]])
     frame = np.arange(nv, nv + 6)
     pa, pb = np.vstack([pa, frame_pts]), np.vstack([pb, frame_pts])
-    turn = [float(np.sum(r[:, 0] * np.roll(r[:, 1], -1) - np.roll(r[:, 0], -1) * r[:, 1])) for r in
-            (pa[offsets[k]:offsets[k + 1]] for k in range(len(ra)))]
+    turn = [signed_area(pa[offsets[k]:offsets[k + 1]]) for k in range(len(ra))]
 
     def ids(k: int, positive: bool) -> list[int]:
         v = list(range(int(offsets[k]), int(offsets[k + 1])))

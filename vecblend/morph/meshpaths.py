@@ -401,4 +401,3 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
                            + note, rigid, symmetric=symmetric)
     return _Choice("embedded", "the straight and rigid paths knot; embedded never does" + note, wrap(Embedding(mesh)),
                    symmetric=symmetric)
-
