@@ -1056,3 +1056,26 @@ def test_copies_placed_with_the_grid_kept_between_them_match_a_grid_made_anew(mo
     assert kept[2] == anew[2]
     # (and the grid was used: copies on one place cannot all sit on it)
     assert len({tuple(np.round(r.mean(axis=0), 6)) for r in kept[1][1:]}) > 3
+
+
+def _post_and_flag(turn: float) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """A post and a square flag beside it that swings ``turn`` (a part of π) about the
+    post's middle, over its top."""
+    post = np.array([[-1.0, 0.0], [1.0, 0.0], [1.0, 10.0], [-1.0, 10.0]])
+    square = np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])
+    flag = [square + [0.0, 5.0] + 6.0 * np.array([np.cos(a), np.sin(a)]) for a in (0.0, np.pi * turn)]
+    return [post, flag[0]], [post, flag[1]]
+
+
+@pytest.mark.parametrize("turn", [0.9, 0.95, 1.0])
+def test_no_cut_ends_on_a_cut_that_bends(turn) -> None:
+    """The flag that swung over the post needs a cut that bends; a later straight cut (the
+    post's) had ended on one of its vertices, which the walk passes twice, once on each
+    side of the bent cut: on side A the post lay on one side of it, on side B on the other,
+    and ear clipping stalled on A's walk. Such vertices take no later cut."""
+    ra, rb = _post_and_flag(turn)
+    mesh = compatible_mesh(ra, rb)  # (checked counterclockwise on both sides inside)
+    tri = mesh.triangles
+    for pos in (mesh.a, mesh.b):
+        assert np.all(orient(pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]) > 0)
+
