@@ -1079,3 +1079,32 @@ def test_no_cut_ends_on_a_cut_that_bends(turn) -> None:
     for pos in (mesh.a, mesh.b):
         assert np.all(orient(pos[tri[:, 0]], pos[tri[:, 1]], pos[tri[:, 2]]) > 0)
 
+
+def test_an_embedding_follows_the_reference_it_strays_from_least() -> None:
+    """Swung by straight lines, the flag passes through the post, and the embedding,
+    kept untangled, squeezes both; the rigid frame swings it over the post, and the
+    embedding following it keeps more of each. ``closest_reference`` takes the one it
+    strays from less; on a pair whose straight blend is untangled, straight lines."""
+    from vecblend.geometry.polygon import signed_area
+    from vecblend.mesh.embed import closest_reference
+
+    mesh = simplify(compatible_mesh(*_post_and_flag(0.95)))
+    linear, rigid = Embedding(mesh), Embedding(mesh, reference="rigid")
+    chosen = closest_reference(mesh)
+    assert chosen.reference == "rigid" and rigid.departure(0.5) < linear.departure(0.5)
+    off = mesh.offsets
+
+    def kept(emb: Embedding) -> list[float]:
+        x = emb.at(0.5)
+        return [signed_area(x[off[c]:off[c + 1]]) / signed_area(mesh.a[off[c]:off[c + 1]]) for c in range(2)]
+
+    assert all(r > s for r, s in zip(kept(chosen), kept(linear)))
+    assert min(kept(chosen)) > 0.6
+    tri = mesh.triangles
+    for t in np.linspace(0, 1, 21)[1:-1]:
+        x = chosen.at(float(t))
+        assert np.all(orient(x[tri[:, 0]], x[tri[:, 1]], x[tri[:, 2]]) > 0)
+    a = star(np.array([5.0, 8.0, 6.0, 9.0, 5.5, 7.0]))
+    easy = simplify(compatible_mesh([a], [a * [1.2, 0.8] + [3.0, 1.0]]))
+    chosen = closest_reference(easy)
+    assert chosen.reference == "linear" and chosen.departure(0.5) == 0.0

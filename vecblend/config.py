@@ -144,6 +144,8 @@ EMBED_KEEP = 0.5
 #: over 151 times on 30 icon pairs a contour vertex's largest step fell from a median 19 to
 #: 10 times the straight blend's with 0.05 (0.2: 8, but a pair stalled; 0.01: 11.5)
 EMBED_TRUST = 0.05
+#: the time at which an embedded path compares its references (``closest_reference``)
+EMBED_CHOICE_T = 0.5
 #: how far a meshed frame's curve piece may stray from its mesh edge: this part of the way
 #: to the centroid of the mesh triangle beside it (below 1, so that two pieces meet only at
 #: their common ends)

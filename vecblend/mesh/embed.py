@@ -30,8 +30,10 @@ reference (``reference="linear"``, the default) puts the contour vertices where 
 lines put them and re-embeds the rest of the mesh around them with the interpolated
 weights, so the embedding is the straight-line blend wherever that blend is untangled and
 departs from it only around the knots. With ``reference="rigid"`` the contour vertices come
-from the as-rigid-as-possible frame (:class:`~vecblend.mesh.rigid.Rigid`) instead; on icon
-pairs that came out worse (more underweight frames), so it is not the default.
+from the as-rigid-as-possible frame (:class:`~vecblend.mesh.rigid.Rigid`) instead. Neither
+is the better everywhere: where the straight blend knots, the rigid frame is often less
+tangled and sometimes more, so a path takes the one its frame halfway strays from least
+(:func:`closest_reference`).
 
 Where the reference is tangled the fallback weights still shrink the shape and bunch its
 motion at the ends. So the embedding is then moved towards the reference as far as
@@ -44,6 +46,7 @@ motion bunched in one step from 44 to 3, and the clean pairs from 84% to 96%.
 
 from __future__ import annotations
 
+import copy
 from typing import Any, Iterator
 
 import numpy as np
@@ -56,7 +59,7 @@ from ..geometry.predicates import orient
 from .compatible import CompatibleMesh
 from .rigid import Rigid
 
-__all__ = ["Embedding", "mean_value_weights", "corner_terms", "colour_classes"]
+__all__ = ["Embedding", "closest_reference", "mean_value_weights", "corner_terms", "colour_classes"]
 
 _Classes = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]
 
@@ -106,8 +109,7 @@ class Embedding:
     """Vertex positions of a :class:`CompatibleMesh` at any t, valid at every t."""
 
     def __init__(self, mesh: CompatibleMesh, rigid: Rigid | None = None, reference: str = "linear"):
-        if reference not in ("linear", "rigid"):
-            raise ValueError(f"reference must be 'linear' or 'rigid', got {reference!r}")
+        _check_reference(reference)
         self.mesh = mesh
         self.reference = reference
         self._rigid = rigid
@@ -191,20 +193,40 @@ class Embedding:
             return self.mesh.a.copy()
         if t >= 1.0:
             return self.mesh.b.copy()
-        lam = self.interpolated(t)
+        ref = self.reference_frame(t)
+        return self.toward(self.solve(self.weights(t, ref)), ref)
+
+    def reference_frame(self, t: float) -> NDArray[np.float64]:
+        """The reference at t, ``(V, 2)``: the contour vertices where straight lines
+        (``reference="linear"``) or the as-rigid-as-possible frame (``"rigid"``) put them,
+        the frame's corners fixed, the rest of the mesh re-embedded around them with the
+        interpolated weights (valid wherever the contours are; folded where they knot)."""
         if self.reference == "linear":
-            # the contours where straight lines put them, the rest of the mesh re-embedded
-            # around them by the interpolated weights: valid wherever the contours are
             ref = (1.0 - t) * self.mesh.a + t * self.mesh.b
-            ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
-            ref = self.solve(lam, ref, self._steiner)
-            return self.toward(self.solve(self.weights(t, ref)), ref)
-        if self._rigid is None:
-            self._rigid = Rigid(self.mesh)
-        ref = self._rigid.at(t)
+        else:
+            if self._rigid is None:
+                self._rigid = Rigid(self.mesh)
+            ref = self._rigid.at(t)
         ref[self.mesh.frame] = self.mesh.a[self.mesh.frame]
-        ref = self.solve(lam, ref, self._steiner)  # the rest relaxed around the rigid contours
-        return self.solve(self.weights(t, ref))
+        return self.solve(self.interpolated(t), ref, self._steiner)
+
+    def on(self, reference: str) -> Embedding:
+        """The same embedding on another reference (``"linear"`` or ``"rigid"``), sharing
+        this one's weights and factorised systems."""
+        _check_reference(reference)
+        other = copy.copy(self)
+        other.reference = reference
+        return other
+
+    def departure(self, t: float) -> float:
+        """How far the frame at t strays from its reference: the contour vertices' mean
+        distance from it, a part of the frame's size (0 where the reference is untangled:
+        the embedding reproduces it)."""
+        ref = self.reference_frame(t)
+        x = self.toward(self.solve(self.weights(t, ref)), ref)
+        cv = self.mesh.contour_vertices
+        size = float(np.ptp(self.mesh.a[self.mesh.frame], axis=0).max())
+        return float(np.mean(np.hypot(*(x[:cv] - ref[:cv]).T))) / size
 
     def toward(self, pos: NDArray[np.float64], goal: NDArray[np.float64],
                rounds: int | None = None) -> NDArray[np.float64]:
@@ -249,6 +271,30 @@ class Embedding:
         if system is None:  # the index work depends on the mask only: once per mask
             system = self._systems[key] = _System(free, self._i, self._j)
         return system.solve(lam, known)
+
+
+def closest_reference(mesh: CompatibleMesh, rigid: Rigid | None = None, t: float | None = None) -> Embedding:
+    """The embedding of ``mesh`` on the reference, straight lines or the rigid frame, that
+    its frame at ``t`` (``config.EMBED_CHOICE_T``) strays from least
+    (:meth:`Embedding.departure`): straight lines when their frame is untangled there. Where
+    the straight blend knots, the embedding departs from it around the knot, and on some
+    pairs squeezes the shape to follow it (a G into a stack of chevrons); the rigid frame
+    is then often less tangled, and sometimes more (it can turn half the shape over): the
+    one followed more closely is kept. (Either reference alone, on ``blend_quality.py
+    --path embedded``: linear 3.5% of frames underweight, rigid 3.9%; the closer one
+    2.7%.)"""
+    t = config.EMBED_CHOICE_T if t is None else t
+    linear = Embedding(mesh, rigid, "linear")
+    gone = linear.departure(t)
+    if gone <= 1e-9:
+        return linear
+    rigid_ref = linear.on("rigid")
+    return rigid_ref if rigid_ref.departure(t) < gone else linear
+
+
+def _check_reference(reference: str) -> None:
+    if reference not in ("linear", "rigid"):
+        raise ValueError(f"reference must be 'linear' or 'rigid', got {reference!r}")
 
 
 class _System:

@@ -363,7 +363,7 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
             return _Choice("linear", "the drawings themselves knot")
         if moved or not linear_contacts(ra, rb, rule):
             return _Choice("linear", "proved knot-free")
-    from ..mesh.embed import Embedding
+    from ..mesh.embed import closest_reference
     from ..mesh.rigid import Rigid
 
     mesh = None
@@ -387,9 +387,17 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
                            meet=e.side if isinstance(e, MeetError) else "")
     symmetric = mesh.mirror is not None
     note = "; on a mirror-symmetric mesh" if symmetric else ""
+
+    def embedded(why: str, rigid: Rigid | None = None) -> _Choice:
+        emb = closest_reference(mesh, rigid)
+        if emb.reference == "rigid":
+            why += "; following the rigid frames, which it strays from less than from straight lines"
+        return _Choice("embedded", why + note, wrap(emb), symmetric=symmetric)
+
     if path == "embedded":
-        return _Choice("embedded", "asked for" + note, wrap(Embedding(mesh)), symmetric=symmetric)
-    rigid = wrap(Rigid(mesh))
+        return embedded("asked for")
+    raw = Rigid(mesh)
+    rigid = wrap(raw)
     if path == "rigid":
         return _Choice("rigid", "asked for" + note, rigid, symmetric=symmetric)
     if path == "auto":
@@ -399,5 +407,4 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
                    for x in (rigid.at(float(t)) for t in ts)):
             return _Choice("rigid", f"the straight path knots; rigid frames check clean at {config.RIGID_CHECKS} times"
                            + note, rigid, symmetric=symmetric)
-    return _Choice("embedded", "the straight and rigid paths knot; embedded never does" + note, wrap(Embedding(mesh)),
-                   symmetric=symmetric)
+    return embedded("the straight and rigid paths knot; embedded never does", raw)
