@@ -1108,3 +1108,36 @@ def test_an_embedding_follows_the_reference_it_strays_from_least() -> None:
     easy = simplify(compatible_mesh([a], [a * [1.2, 0.8] + [3.0, 1.0]]))
     chosen = closest_reference(easy)
     assert chosen.reference == "linear" and chosen.departure(0.5) == 0.0
+
+
+@pytest.mark.parametrize("hair", [4e-15, 1e-15])
+def test_a_contour_simple_by_a_hair_grows_from_a_copy_that_is_simple(hair) -> None:
+    """A contour whose last vertex lies a rounding error from its first edge (the B of a
+    logo, doubling back where it closes) is simple, but shrunk to the small copy it grows
+    from, the hair rounds away and the copy touched itself: no mesh. The copy is then a
+    circle of its size, its vertices in order; the mesh holds and its frames are valid."""
+    ring = np.array([[11.77, 11.24], [9.956, 11.24], [9.956, 8.202], [12.108, 8.202], [13.94, 9.668],
+                     [12.7, 11.136], [11.768, 11.24 - hair]])
+    assert shapely.LinearRing(ring).is_simple
+    mesh = simplify(compatible_mesh([np.repeat([[12.6, 8.96]], len(ring), axis=0)], [ring]))
+    assert shapely.LinearRing(mesh.a[:len(ring)]).is_simple
+    np.testing.assert_array_equal(mesh.b[:len(ring)], ring)
+    emb, tri = Embedding(mesh), mesh.triangles
+    for t in np.linspace(0, 1, 11):
+        x = emb.at(float(t))
+        assert np.all(orient(x[tri[:, 0]], x[tri[:, 1]], x[tri[:, 2]]) > 0)
+
+
+def test_a_hole_touching_its_outlines_inward_corner_is_moved_apart_from_it() -> None:
+    """A logo's window (a hole) whose corner touches its outline's inward corner: both
+    corners' bisectors point into the hole, so both moved inwards met again and the rings
+    were given back touching (the hole then meshed apart and crossed the others). The
+    outline's corner now stays, the hole's moves; the mesh takes both and no frame knots."""
+    outline = np.array([[24.0, 20.5], [3.5, 20.5], [3.5, 17.0], [0.0, 17.0], [0.0, 3.5], [24.0, 3.5]])[::-1]
+    window = np.array([[3.5, 17.0], [20.5, 17.0], [20.5, 7.0], [3.5, 7.0]])
+    out = separate([outline, window], 0.05)
+    assert not shapely.LinearRing(out[0]).intersects(shapely.LinearRing(out[1]))
+    assert all(shapely.LinearRing(r).is_simple for r in out)
+    np.testing.assert_array_equal(out[0], outline)  # (the outline's inward corner kept)
+    mesh = simplify(compatible_mesh(out, [out[0] * [1.0, 0.9], out[1] * [0.8, 0.9] + [2.0, 0.5]]))
+    assert len(mesh.offsets) == 3

@@ -149,7 +149,8 @@ def _even_odd(points: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np
 
 
 def _tiny_copy(shape_of: NDArray[np.float64], at: NDArray[np.float64], others: list[NDArray[np.float64]]) -> NDArray[np.float64]:
-    """``shape_of`` shrunk to a fifth of the clearance around point ``at`` and put there."""
+    """``shape_of`` shrunk to a fifth of the clearance around point ``at`` and put there
+    (or, where shrinking rounds it into touching itself, a circle of that size)."""
     clear = float(_clearance(at[None], others)[0])
     c = shape_of.mean(axis=0)
     radius = float(np.hypot(*(shape_of - c).T).max())
@@ -157,7 +158,19 @@ def _tiny_copy(shape_of: NDArray[np.float64], at: NDArray[np.float64], others: l
         clear = 1.0
     if radius <= 0 or clear <= 0:
         raise MeshError("a contour that grows or shrinks sits on another contour")
-    return at + (shape_of - c) * (0.2 * clear / radius)
+    scale = 0.2 * clear / radius
+    copy = at + (shape_of - c) * scale
+    if shapely.LinearRing(copy).is_simple:
+        return copy
+    # simple by a hair only (a vertex a rounding error from an edge: the B of a logo whose
+    # outline doubles back where it closes), which shrinking rounds away: its vertices on a
+    # circle instead, in order, spaced as along the contour, turning the same way
+    step = np.hypot(*np.diff(np.vstack([shape_of, shape_of[:1]]), axis=0).T)
+    if not np.all(step > 0):
+        return copy  # (coincident vertices: the checks say so)
+    turn = 1.0 if signed_area(shape_of) >= 0 else -1.0
+    angle = np.arctan2(*(shape_of[0] - c)[::-1]) + turn * 2.0 * np.pi * np.concatenate([[0.0], np.cumsum(step)[:-1]]) / step.sum()
+    return at + radius * scale * np.column_stack([np.cos(angle), np.sin(angle)])
 
 
 def _innermost(p: NDArray[np.float64], rings: list[NDArray[np.float64]]) -> int:

@@ -252,12 +252,14 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
     tree = shapely.STRtree(geoms)
     i, j = tree.query(geoms, predicate="dwithin", distance=1e-6 * size)
     touch: dict[int, list[NDArray[np.float64]]] = {}  # per ring, the points where it touches
+    partners: dict[int, list[int]] = {}  # per ring, the rings it touches
     for a, b in zip(i.tolist(), j.tolist()):
         if a < b:
             meet = shapely.get_coordinates(shapely.intersection(geoms[a], geoms[b]))
             near = shapely.get_coordinates(shapely.shortest_line(geoms[a], geoms[b]))
-            for k in (solid[a], solid[b]):
+            for k, other in ((solid[a], solid[b]), (solid[b], solid[a])):
                 touch.setdefault(k, []).extend([meet, near])
+                partners.setdefault(k, []).append(other)
     out = [r.copy() for r in rings]
     moved: set[int] = set()  # the rings changed
     for k in solid:  # a ring that passes through one node twice (a pinch) touches itself there
@@ -281,7 +283,12 @@ def separate(rings: list[NDArray[np.float64]], size: float) -> list[NDArray[np.f
             bis, lu, lw = corner
             step = min(size, 0.25 * lu, 0.25 * lw)
             for p in (r[v] + step * bis, r[v] - step * bis):
-                if poly.contains(shapely.Point(p)):
+                # (into its own inside, its edges' halves beside it clear of the rings it
+                # touches: an outline's inward corner where a hole's corner touches it would
+                # move into the hole, as the hole's corner moves, and they would still meet)
+                edges = shapely.LineString([0.5 * (out[k][v - 1] + p), p, 0.5 * (p + out[k][(v + 1) % len(r)])])
+                if poly.contains(shapely.Point(p)) and not any(
+                        edges.intersects(shapely.LinearRing(out[o])) for o in partners[k]):
                     out[k][v] = p
                     moved.add(k)
                     break
