@@ -155,3 +155,16 @@ def test_a_moved_copy_is_aligned_by_its_shift_and_proved_knot_free() -> None:
         got = _points(mo.at(t))
         want = _points(a) + t * np.array(shift)
         assert _hausdorff(got, want) < 1e-9 * _diag(want)
+
+
+def test_a_correspondence_that_stands_still_at_a_node_keeps_the_mirror() -> None:
+    """Where the symmetric correspondence stands still at a node of one drawing while the
+    other moves, both ends of that stand-still are matched places: the mirror image of a
+    stand-still's first end is the last end of its image, and taking the first end alone
+    left a place without its image (rows that did not pair; 20% and 3% lopsided halfway)."""
+    icons = Path(__file__).resolve().parent / "data" / "icons"
+    for a, b in (("audiobookshelf", "mitsubishi"), ("observable", "instapaper")):
+        p = _points(morph(read_svg(icons / f"{a}.svg"), read_svg(icons / f"{b}.svg")).at(0.5))
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        mirrored = p * [-1, 1] + [lo[0] + hi[0], 0]
+        assert _hausdorff(p, mirrored) / _diag(p) < 0.01, (a, b)

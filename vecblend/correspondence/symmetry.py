@@ -21,7 +21,9 @@ So symmetry is imposed where it holds, at the two places it can break:
   ``u ↦ k − u``, so the mirror image of the curve found for a pair (or for its mirrored
   partner pair) is another such curve; the two are averaged along ``s = u + v``. The
   average of two monotone curves is monotone, and it is its own mirror image, and when the
-  search already returned a symmetric answer it is that answer unchanged.
+  search already returned a symmetric answer it is that answer unchanged. Where the
+  curve stands still (one side's node held while the other moves), both ends of the
+  stand-still are places: the mirror reverses the order, the first end becoming the last.
 
 Detection (:func:`mirror_of`) tries the vertical and the horizontal line through the
 centre of the shape's box, to ``config.SYMMETRY_TOLERANCE`` of its diagonal.
@@ -271,10 +273,32 @@ def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc
     # cuts at every node of all four contours, each also at its mirror image, so that the
     # pieces of the two pairs are mirror images too
     nx1, ny1, nx2, ny2 = (_node_positions(tb_) for tb_ in t)
-    first = _places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0)
     mu, mv = _lift((kx - ua[::-1]) % 1.0), _lift((ky - va_[::-1]) % 1.0)
-    second = _places(mu, mv, t[2], t[3], nx2, (kx - nx1) % 1.0, ny2, (ky - ny1) % 1.0)
-    return first, second
+
+    def places(both_ends: bool) -> tuple[list[tuple[Loc, Loc]], list[tuple[Loc, Loc]]]:
+        return (_places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0, both_ends),
+                _places(mu, mv, t[2], t[3], nx2, (kx - nx1) % 1.0, ny2, (ky - ny1) % 1.0, both_ends))
+
+    if x1 is not x2 or y1 is not y2:  # a mirrored couple: the second curve is the first's image exactly
+        return places(True)
+    # a pair that is its own mirror image: its averaged curve is so up to rounding, and where
+    # it stands still, the ends of the stand-still and of its image may then differ a little;
+    # of the places with and without both ends, those whose images are places too (both ends
+    # when as many are)
+    one, both = places(False), places(True)
+    return both if _unmirrored(both[0], t[0], t[1], kx, ky) <= _unmirrored(one[0], t[0], t[1], kx, ky) else one
+
+
+def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: float, ky: float) -> int:
+    """How many of a self-mirrored pair's places have no place at their mirror image."""
+    pa = np.array([ta.position(a) for a, _ in places])
+    pb = np.array([tb.position(b) for _, b in places])
+
+    def gap(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        return np.abs((x + 0.5) % 1.0 - 0.5)
+
+    far = gap(pa[None, :] - (kx - pa)[:, None]) + gap(pb[None, :] - (ky - pb)[:, None])
+    return int(np.count_nonzero(far.min(axis=1) > 1e-9))
 
 
 def _node_positions(t: ArcTable) -> NDArray[np.float64]:
@@ -289,12 +313,18 @@ def _wrap(s: NDArray[np.float64], s0: float) -> NDArray[np.float64]:
     return s0 + np.mod(s - s0, 2.0)
 
 
-def _partner(x: NDArray[np.float64], xs: NDArray[np.float64], ys: NDArray[np.float64]) -> tuple[
+def _partner(x: NDArray[np.float64], xs: NDArray[np.float64], ys: NDArray[np.float64], last: bool = False) -> tuple[
         NDArray[np.float64], NDArray[np.float64]]:
     """Where the periodic monotone curve (xs, ys) is when its first coordinate passes each
-    of ``x`` (the first such place, where the curve stands still in x)."""
+    of ``x`` (where the curve stands still in x: the first such place, or with ``last``
+    the last)."""
     xx, yy = _tile(xs), _tile(ys)
     x = np.asarray(xs[0] + np.mod(x - xs[0], 1.0), dtype=np.float64)
+    if last:
+        i = np.clip(np.searchsorted(xx, x, side="right"), 1, len(xx) - 1)
+        dx = xx[i] - xx[i - 1]
+        f = np.where(dx > 0, (x - xx[i - 1]) / np.where(dx > 0, dx, 1.0), 1.0)
+        return x, yy[i - 1] + f * (yy[i] - yy[i - 1])
     i = np.clip(np.searchsorted(xx, x, side="left"), 1, len(xx) - 1)
     dx = xx[i] - xx[i - 1]
     f = np.where(dx > 0, (x - xx[i - 1]) / np.where(dx > 0, dx, 1.0), 0.0)
@@ -302,19 +332,24 @@ def _partner(x: NDArray[np.float64], xs: NDArray[np.float64], ys: NDArray[np.flo
 
 
 def _places(u: NDArray[np.float64], v: NDArray[np.float64], ta: ArcTable, tb: ArcTable, nodes_a: NDArray,
-            extra_a: NDArray, nodes_b: NDArray, extra_b: NDArray) -> list[tuple[Loc, Loc]]:
+            extra_a: NDArray, nodes_b: NDArray, extra_b: NDArray, both_ends: bool = True) -> list[tuple[Loc, Loc]]:
     """Matched places along the monotone curve (u, v) at the given positions of A (its
-    nodes, and ``extra_a``) and of B (likewise), each with its partner on the curve."""
+    nodes, and ``extra_a``) and of B (likewise), each with its partner on the curve (where
+    the curve stands still there, its first place and, with ``both_ends``, its last)."""
     events: list[tuple[float, Loc, Loc]] = []
     for pos, nodes, own, other, swap in ((np.concatenate([nodes_a, extra_a]), len(nodes_a), ta, tb, False),
                                          (np.concatenate([nodes_b, extra_b]), len(nodes_b), tb, ta, True)):
         xs, ys = (v, u) if swap else (u, v)
         x, y = _partner(pos, xs, ys)
+        # where the curve stands still at a place (one side's node held while the other
+        # moves), both ends: the mirror reverses the order, the first end becoming the last
+        _, y_last = _partner(pos, xs, ys, last=True)
         for k in range(len(pos)):
             mine = (k, 0.0) if k < nodes else own.place(float(x[k]))
-            theirs = other.place(float(y[k]))
-            la, lb = (theirs, mine) if swap else (mine, theirs)
-            events.append((float(x[k] + y[k]), la, lb))
+            for yk in (y[k], y_last[k]) if both_ends and y_last[k] - y[k] > 1e-12 else (y[k],):
+                theirs = other.place(float(yk))
+                la, lb = (theirs, mine) if swap else (mine, theirs)
+                events.append((float(x[k] + yk), la, lb))
     ta_nodes = {(k, 0.0) for k in range(ta.nseg)}
     tb_nodes = {(k, 0.0) for k in range(tb.nseg)}
     s0 = u[0] + v[0]
