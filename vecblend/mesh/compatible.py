@@ -593,7 +593,7 @@ def _walk_once(outer: list[int], holes: list[list[int]], sides: tuple[NDArray[np
                 continue
             new = []
         stuck = 0
-        used.update((h, o, *new))  # (a bent cut's vertices are in the walk twice, one on each side of
+        used.update((h, o, *new))  # (a bent cut's vertices are in the walk twice, once on each side of
         # the cut: a later cut to one would need the same side on both sides of the mesh)
         k = hole.index(h)
         loop = hole[k:] + hole[:k] + [h]
