@@ -283,14 +283,15 @@ def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc
         return places(True)
     # a pair that is its own mirror image: its averaged curve is so up to rounding, and where
     # it stands still, the ends of the stand-still and of its image may then differ a little;
-    # of the places with and without both ends, those whose images are places too (both ends
-    # when as many are)
+    # of the places with and without both ends, those with fewer places whose images are
+    # none (as many: those whose images miss by less; both ends when they tie)
     one, both = places(False), places(True)
     return both if _unmirrored(both[0], t[0], t[1], kx, ky) <= _unmirrored(one[0], t[0], t[1], kx, ky) else one
 
 
-def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: float, ky: float) -> int:
-    """How many of a self-mirrored pair's places have no place at their mirror image."""
+def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: float, ky: float) -> tuple[int, float]:
+    """How many of a self-mirrored pair's places have no place at their mirror image, and
+    how far (in turns, summed) their images are from the nearest place."""
     pa = np.array([ta.position(a) for a, _ in places])
     pb = np.array([tb.position(b) for _, b in places])
 
@@ -298,7 +299,8 @@ def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: f
         return np.abs((x + 0.5) % 1.0 - 0.5)
 
     far = gap(pa[None, :] - (kx - pa)[:, None]) + gap(pb[None, :] - (ky - pb)[:, None])
-    return int(np.count_nonzero(far.min(axis=1) > 1e-9))
+    miss = far.min(axis=1)
+    return int(np.count_nonzero(miss > 1e-9)), float(miss.sum())
 
 
 def _node_positions(t: ArcTable) -> NDArray[np.float64]:
