@@ -275,18 +275,19 @@ def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc
     nx1, ny1, nx2, ny2 = (_node_positions(tb_) for tb_ in t)
     mu, mv = _lift((kx - ua[::-1]) % 1.0), _lift((ky - va_[::-1]) % 1.0)
 
-    def places(both_ends: bool) -> tuple[list[tuple[Loc, Loc]], list[tuple[Loc, Loc]]]:
-        return (_places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0, both_ends),
-                _places(mu, mv, t[2], t[3], nx2, (kx - nx1) % 1.0, ny2, (ky - ny1) % 1.0, both_ends))
-
-    if x1 is not x2 or y1 is not y2:  # a mirrored couple: the second curve is the first's image exactly
-        return places(True)
-    # a pair that is its own mirror image: its averaged curve is so up to rounding, and where
-    # it stands still, the ends of the stand-still and of its image may then differ a little;
-    # of the places with and without both ends, those with fewer places whose images are
-    # none (as many: those whose images miss by less; both ends when they tie)
-    one, both = places(False), places(True)
-    return both if _unmirrored(both[0], t[0], t[1], kx, ky) <= _unmirrored(one[0], t[0], t[1], kx, ky) else one
+    both_ends = True
+    first = _places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0)
+    if x1 is x2 and y1 is y2:
+        # a pair that is its own mirror image (for a mirrored couple the second curve is the
+        # first's image exactly): its averaged curve is so up to rounding, and where it
+        # stands still, the ends of the stand-still and of its image may then differ a
+        # little; of the places with and without both ends, those with fewer places whose
+        # images are none (as many: those whose images miss by less; both ends when they tie)
+        one = _places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0, False)
+        if _unmirrored(one, t[0], t[1], kx, ky) < _unmirrored(first, t[0], t[1], kx, ky):
+            first, both_ends = one, False
+    second = _places(mu, mv, t[2], t[3], nx2, (kx - nx1) % 1.0, ny2, (ky - ny1) % 1.0, both_ends)
+    return first, second
 
 
 def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: float, ky: float) -> tuple[int, float]:
@@ -322,14 +323,9 @@ def _partner(x: NDArray[np.float64], xs: NDArray[np.float64], ys: NDArray[np.flo
     the last)."""
     xx, yy = _tile(xs), _tile(ys)
     x = np.asarray(xs[0] + np.mod(x - xs[0], 1.0), dtype=np.float64)
-    if last:
-        i = np.clip(np.searchsorted(xx, x, side="right"), 1, len(xx) - 1)
-        dx = xx[i] - xx[i - 1]
-        f = np.where(dx > 0, (x - xx[i - 1]) / np.where(dx > 0, dx, 1.0), 1.0)
-        return x, yy[i - 1] + f * (yy[i] - yy[i - 1])
-    i = np.clip(np.searchsorted(xx, x, side="left"), 1, len(xx) - 1)
+    i = np.clip(np.searchsorted(xx, x, side="right" if last else "left"), 1, len(xx) - 1)
     dx = xx[i] - xx[i - 1]
-    f = np.where(dx > 0, (x - xx[i - 1]) / np.where(dx > 0, dx, 1.0), 0.0)
+    f = np.where(dx > 0, (x - xx[i - 1]) / np.where(dx > 0, dx, 1.0), 1.0 if last else 0.0)
     return x, yy[i - 1] + f * (yy[i] - yy[i - 1])
 
 

@@ -193,8 +193,12 @@ class Embedding:
             return self.mesh.a.copy()
         if t >= 1.0:
             return self.mesh.b.copy()
+        return self._frame(t)[0]
+
+    def _frame(self, t: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The frame at t inside (0, 1) and its reference."""
         ref = self.reference_frame(t)
-        return self.toward(self.solve(self.weights(t, ref)), ref)
+        return self.toward(self.solve(self.weights(t, ref)), ref), ref
 
     def reference_frame(self, t: float) -> NDArray[np.float64]:
         """The reference at t, ``(V, 2)``: the contour vertices where straight lines
@@ -222,8 +226,7 @@ class Embedding:
         """How far the frame at t strays from its reference: the contour vertices' mean
         distance from it, a part of the frame's size (0 where the reference is untangled:
         the embedding reproduces it)."""
-        ref = self.reference_frame(t)
-        x = self.toward(self.solve(self.weights(t, ref)), ref)
+        x, ref = self._frame(t)
         cv = self.mesh.contour_vertices
         size = float(np.ptp(self.mesh.a[self.mesh.frame], axis=0).max())
         return float(np.mean(np.hypot(*(x[:cv] - ref[:cv]).T))) / size
