@@ -1,8 +1,8 @@
 """numba caches per source file: a kernel that calls a jitted function in another file can
 run a stale cached copy after that file changes. Jitted code lives in a few kernel files,
-each self-contained: one for the correspondence, one for the meshes and one for the
-meshed paths' frames (the last two compiled on first use, so a morph that builds no mesh
-never waits for them)."""
+each self-contained: one for the correspondence, one for the exact predicates, one for the
+meshes and one for the meshed paths' frames (the last three compiled on first use, so a
+morph that builds no mesh never waits for them)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,8 @@ PACKAGE = Path(__file__).resolve().parent.parent / "vecblend"
 KERNELS = PACKAGE / "correspondence" / "_kernels.py"
 MESH_KERNELS = PACKAGE / "mesh" / "_kernels.py"
 PATH_KERNELS = PACKAGE / "morph" / "_kernels.py"
-LAZY_FILES = (MESH_KERNELS, PATH_KERNELS)
+PREDICATE_KERNELS = PACKAGE / "geometry" / "_kernels.py"
+LAZY_FILES = (MESH_KERNELS, PATH_KERNELS, PREDICATE_KERNELS)
 
 
 def test_all_jitted_code_is_in_the_kernel_files() -> None:

@@ -81,13 +81,44 @@ radii = st.lists(st.floats(3.0, 10.0), min_size=5, max_size=60)
 
 # ---------- predicates ----------
 
+@settings(deadline=None)  # the first example loads (or compiles) the kernel
 @given(st.lists(st.tuples(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3)), min_size=3, max_size=3),
-       st.floats(-1.0, 2.0))
-def test_orient_is_exact(pts, s) -> None:
-    a, b = np.array(pts[0]), np.array(pts[1])
-    c = a + s * (b - a)  # on the line, up to rounding: the hard cases
-    for q in (np.array(pts[2]), c):
+       st.floats(-1.0, 2.0), st.sampled_from([1.0, 1e-100, 1e-130, 1e120, 1e200]))
+def test_orient_is_exact(pts, s, scale) -> None:
+    """Against rationals, near the line (the hard cases), and at scales where the float
+    expansions hold (1e-100, 1e120) and where the wrapper's integers take over."""
+    a, b = np.array(pts[0]) * scale, np.array(pts[1]) * scale
+    c = a + s * (b - a)  # on the line, up to rounding
+    for q in (np.array(pts[2]) * scale, c, a, np.array([a[0], b[1]])):
         assert int(orient(a[None], b[None], q[None])[0]) == exact_orient(a, b, q)
+
+
+def test_orient_refuses_non_finite() -> None:
+    with pytest.raises(ValueError, match="not finite"):
+        orient(np.array([[0.0, np.nan]]), np.array([[1.0, 0.0]]), np.array([[0.0, 1.0]]))
+
+
+@settings(deadline=None)
+@given(st.lists(st.tuples(*[st.integers(0, 5)] * 4), min_size=1, max_size=25),
+       st.lists(st.tuples(*[st.integers(0, 5)] * 4), min_size=1, max_size=25), st.sampled_from([1.0, 0.1, 1e-130]))
+def test_crosses_any_is_every_pair_exactly(segs, edges, scale) -> None:
+    """The compiled all-pairs loop, and the spatial index past it, against every pair in
+    rationals, on grid points (shared ends, collinear overlaps, zero-length edges)."""
+    import vecblend.geometry.predicates as predicates
+
+    s, e = np.array(segs, float) * scale, np.array(edges, float) * scale
+
+    def crosses(p, q, r, t) -> bool:
+        return (exact_orient(p, q, r) * exact_orient(p, q, t) < 0) and (exact_orient(r, t, p) * exact_orient(r, t, q) < 0)
+
+    want = np.array([any(crosses(x[:2], x[2:], y[:2], y[2:]) for y in e) for x in s])
+    assert (predicates.crosses_any(s[:, :2], s[:, 2:], e[:, :2], e[:, 2:]) == want).all()
+    kernel_pairs = predicates.KERNEL_PAIRS
+    try:
+        predicates.KERNEL_PAIRS = 0
+        assert (predicates.crosses_any(s[:, :2], s[:, 2:], e[:, :2], e[:, 2:]) == want).all()
+    finally:
+        predicates.KERNEL_PAIRS = kernel_pairs
 
 
 def test_segments_cross_is_proper_crossing_only() -> None:

@@ -4,8 +4,10 @@
 to the left of the line a→b, counterclockwise in x-right/y-up axes; 0: collinear). Most
 answers are decided in floating point: the computed determinant is compared with a bound
 on its rounding error (Shewchuk's "orient2d" filter, ε = 3.33e-16 · the permanent). The few
-within that bound are recomputed exactly in rational arithmetic (every float is a
-rational), so the sign is always the true sign for the coordinates given.
+within that bound (near-collinear points: flattened straight runs, vertices on edges) are
+recomputed exactly, in floating-point expansions (:mod:`._kernels`, numba) or, for
+coordinates too large or small for those, in integers (every float is a rational), so the
+sign is always the true sign for the coordinates given.
 
 >>> import numpy as np
 >>> a, b = np.array([[0.0, 0.0]]), np.array([[1.0, 0.0]])
@@ -15,37 +17,28 @@ rational), so the sign is always the true sign for the coordinates given.
 
 from __future__ import annotations
 
-
 import numpy as np
 from numpy.typing import NDArray
 
 __all__ = ["orient", "segments_cross", "box_pairs", "crosses_any", "point_on_segment"]
 
-# Shewchuk's ccwerrboundA: (3 + 16ε)ε with ε = 2^-53
-_BOUND = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53
-
 
 def orient(a: NDArray[np.float64], b: NDArray[np.float64], c: NDArray[np.float64]) -> NDArray[np.int8]:
-    """Signs of orient2d for rows of ``(n, 2)`` arrays (broadcasting), exactly."""
+    """Signs of orient2d for rows of ``(n, 2)`` arrays (broadcasting), exactly. Finite
+    coordinates only (``ValueError`` otherwise)."""
+    from ._kernels import orient_rows  # compiled (or loaded from numba's cache) on first use
+
     a, b, c = np.broadcast_arrays(np.asarray(a, np.float64), np.asarray(b, np.float64), np.asarray(c, np.float64))
-    f1, f2 = a[..., 0] - c[..., 0], b[..., 1] - c[..., 1]
-    f3, f4 = a[..., 1] - c[..., 1], b[..., 0] - c[..., 0]
-    left, right = f1 * f2, f3 * f4
-    det = left - right
-    bound = _BOUND * (np.abs(left) + np.abs(right))
-    sign = np.sign(det).astype(np.int8)
-    # a difference of floats is zero only when they are equal, and otherwise has the true
-    # sign; so when a factor is exactly zero its product is exactly zero, and the sign of
-    # the determinant is the other product's, exactly (unless a product underflows)
-    left_zero = (f1 == 0) | (f2 == 0)
-    right_zero = (f3 == 0) | (f4 == 0)
-    sure = (left_zero & (right_zero | (right != 0))) | (right_zero & (left != 0))
-    unsure = (np.abs(det) <= bound) & ~sure
-    if unsure.any():
-        for idx in zip(*np.nonzero(unsure)):
-            sign[idx] = _exact_sign(float(a[idx][0]), float(a[idx][1]), float(b[idx][0]), float(b[idx][1]),
-                                    float(c[idx][0]), float(c[idx][1]))
-    return sign
+    shape = a.shape[:-1]
+    a, b, c = (np.ascontiguousarray(x).reshape(-1, 2) for x in (a, b, c))
+    sign = np.empty(len(a), dtype=np.int8)
+    if orient_rows(a, b, c, sign):
+        for i in np.nonzero(sign == 2)[0]:
+            row = tuple(map(float, (*a[i], *b[i], *c[i])))
+            if not all(map(np.isfinite, row)):
+                raise ValueError(f"orient: a coordinate is not finite: {row}")
+            sign[i] = _exact_sign(*row)
+    return sign.reshape(shape)
 
 
 def _exact_sign(ax: float, ay: float, bx: float, by: float, cx: float, cy: float) -> int:
@@ -71,6 +64,9 @@ def segments_cross(p: NDArray[np.float64], q: NDArray[np.float64], r: NDArray[np
 
 #: past this many segment pairs, the pairs whose boxes meet are found with a spatial index
 INDEXED_PAIRS = 16384
+#: up to this many segment pairs, :func:`crosses_any` tries every pair in one compiled loop
+#: (a box test, then exact signs: ~2 ns a pair whose boxes miss); past it, the spatial index
+KERNEL_PAIRS = 4_000_000
 
 
 def box_pairs(lo_a: NDArray[np.float64], hi_a: NDArray[np.float64], lo_b: NDArray[np.float64],
@@ -91,12 +87,18 @@ def box_pairs(lo_a: NDArray[np.float64], hi_a: NDArray[np.float64], lo_b: NDArra
 def crosses_any(p: NDArray[np.float64], q: NDArray[np.float64], e0: NDArray[np.float64],
                 e1: NDArray[np.float64]) -> NDArray[np.bool_]:
     """Per segment ``p[i]q[i]``: whether it properly crosses any of the segments ``e0[j]e1[j]``
-    (exactly, as :func:`segments_cross`), testing only the pairs whose boxes meet
-    (:func:`box_pairs`)."""
-    p, q, e0, e1 = (np.asarray(x, np.float64).reshape(-1, 2) for x in (p, q, e0, e1))
+    (exactly, as :func:`segments_cross`), testing only the pairs whose boxes meet: in one
+    compiled loop over all pairs (up to :data:`KERNEL_PAIRS`), else those :func:`box_pairs`
+    finds."""
+    from ._kernels import crosses_rows
+
+    p, q, e0, e1 = (np.ascontiguousarray(x, np.float64).reshape(-1, 2) for x in (p, q, e0, e1))
     out = np.zeros(len(p), dtype=bool)
     if not len(p) or not len(e0):
         return out
+    if len(p) * len(e0) <= KERNEL_PAIRS and not crosses_rows(p, q, e0, e1, out):
+        return out
+    out[:] = False
     i, j = box_pairs(np.minimum(p, q), np.maximum(p, q), np.minimum(e0, e1), np.maximum(e0, e1))
     if len(i):
         hit = segments_cross(p[i], q[i], e0[j], e1[j])
