@@ -559,3 +559,33 @@ def intrinsic_star_naive(a, b, tris, v, t):
         phi += turn
         if n == start:
             return out
+
+
+def winding_numbers(points, polys) -> np.ndarray:
+    """Per point and closed polygon, the crossing rule edge by edge: an edge going up past
+    the point's height with the point on its left counts +1, going down with it on its
+    right -1. (An empty polygon: 0.)"""
+    out = np.zeros((len(points), len(polys)), dtype=np.int64)
+    for i, (x, y) in enumerate(np.asarray(points, float).tolist()):
+        for k, poly in enumerate(polys):
+            ring = np.asarray(poly, float).reshape(-1, 2).tolist()
+            for (x0, y0), (x1, y1) in zip(ring, ring[1:] + ring[:1]):
+                side = (x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)
+                if y0 <= y < y1 and side > 0:
+                    out[i, k] += 1
+                elif y1 <= y < y0 and side < 0:
+                    out[i, k] -= 1
+    return out
+
+
+def inside_even_odd(points, p0, p1) -> np.ndarray:
+    """Per point, whether an odd number of the edges p0[e] -> p1[e] straddle its height and
+    cross that height to its right."""
+    out = []
+    for x, y in np.asarray(points, float).tolist():
+        n = 0
+        for (x0, y0), (x1, y1) in zip(np.asarray(p0, float).tolist(), np.asarray(p1, float).tolist()):
+            if (y0 > y) != (y1 > y) and x0 + (y - y0) * (x1 - x0) / (y1 - y0) > x:
+                n += 1
+        out.append(n % 2 == 1)
+    return np.array(out, dtype=bool)

@@ -102,8 +102,9 @@ def test_orient_refuses_non_finite() -> None:
 @given(st.lists(st.tuples(*[st.integers(0, 5)] * 4), min_size=1, max_size=25),
        st.lists(st.tuples(*[st.integers(0, 5)] * 4), min_size=1, max_size=25), st.sampled_from([1.0, 0.1, 1e-130]))
 def test_crosses_any_is_every_pair_exactly(segs, edges, scale) -> None:
-    """The compiled all-pairs loop, and the spatial index past it, against every pair in
-    rationals, on grid points (shared ends, collinear overlaps, zero-length edges)."""
+    """The compiled all-pairs loop, and past it the box pairs found all at once or from the
+    spatial index, against every pair in rationals, on grid points (shared ends, collinear
+    overlaps, zero-length edges)."""
     import vecblend.geometry.predicates as predicates
 
     s, e = np.array(segs, float) * scale, np.array(edges, float) * scale
@@ -113,12 +114,14 @@ def test_crosses_any_is_every_pair_exactly(segs, edges, scale) -> None:
 
     want = np.array([any(crosses(x[:2], x[2:], y[:2], y[2:]) for y in e) for x in s])
     assert (predicates.crosses_any(s[:, :2], s[:, 2:], e[:, :2], e[:, 2:]) == want).all()
-    kernel_pairs = predicates.KERNEL_PAIRS
+    kernel_pairs, indexed_pairs = predicates.KERNEL_PAIRS, predicates.INDEXED_PAIRS
     try:
         predicates.KERNEL_PAIRS = 0
         assert (predicates.crosses_any(s[:, :2], s[:, 2:], e[:, :2], e[:, 2:]) == want).all()
+        predicates.INDEXED_PAIRS = 0
+        assert (predicates.crosses_any(s[:, :2], s[:, 2:], e[:, :2], e[:, 2:]) == want).all()
     finally:
-        predicates.KERNEL_PAIRS = kernel_pairs
+        predicates.KERNEL_PAIRS, predicates.INDEXED_PAIRS = kernel_pairs, indexed_pairs
 
 
 def test_segments_cross_is_proper_crossing_only() -> None:
@@ -785,28 +788,10 @@ def test_orient_is_exact_on_a_grid_of_collinear_points() -> None:
 
 @settings(max_examples=30, deadline=None)
 @given(st.integers(0, 2**31))
-def test_crosses_any_is_the_all_pairs_test(seed) -> None:
-    """With the box pairs found all at once and from the spatial index alike."""
-    from vecblend.geometry import predicates
-    from vecblend.geometry.predicates import crosses_any
-
-    rng = np.random.default_rng(seed)
-    pts = rng.integers(0, 6, (40, 4)).astype(np.float64)  # a small grid: touching and collinear cases
-    p, q, e0, e1 = pts[:10, :2], pts[:10, 2:], pts[10:, :2], pts[10:, 2:]
-    want = segments_cross(p[:, None], q[:, None], e0[None], e1[None]).any(axis=1)
-    assert np.array_equal(crosses_any(p, q, e0, e1), want)
-    keep = predicates.INDEXED_PAIRS
-    try:
-        predicates.INDEXED_PAIRS = 0
-        assert np.array_equal(crosses_any(p, q, e0, e1), want)
-    finally:
-        predicates.INDEXED_PAIRS = keep
-
-
-@settings(max_examples=30, deadline=None)
-@given(st.integers(0, 2**31))
 def test_distance_to_edges_is_the_all_pairs_distance(seed) -> None:
-    """The indexed distance against every point measured to every edge (some edges points)."""
+    """The compiled loop and the spatial index against every point measured to every edge
+    (some edges points)."""
+    from vecblend.geometry import polygon
     from vecblend.geometry.polygon import distance_to_edges
 
     rng = np.random.default_rng(seed)
@@ -823,6 +808,12 @@ def test_distance_to_edges_is_the_all_pairs_distance(seed) -> None:
         want.append(best)
     np.testing.assert_allclose(distance_to_edges(pts, p0, p1), want, rtol=1e-12, atol=1e-12)
     assert np.all(np.isinf(distance_to_edges(pts, p0[:0], p1[:0])))
+    keep = polygon.DISTANCE_PAIRS
+    try:
+        polygon.DISTANCE_PAIRS = 0
+        np.testing.assert_allclose(distance_to_edges(pts, p0, p1), want, rtol=1e-12, atol=1e-12)
+    finally:
+        polygon.DISTANCE_PAIRS = keep
 
 
 def test_an_overlay_past_its_bound_is_refused(monkeypatch) -> None:

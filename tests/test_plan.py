@@ -58,6 +58,23 @@ def test_flatten_all_is_flatten_of_each(polys, closed) -> None:
 
 
 @settings(max_examples=100, deadline=None)
+@given(st.lists(st.lists(st.tuples(st.integers(0, 6), st.integers(0, 6)), min_size=0, max_size=9), min_size=1, max_size=4),
+       st.lists(st.tuples(st.integers(0, 6), st.integers(0, 6)), min_size=1, max_size=12))
+def test_winding_and_even_odd_kernels_against_the_edge_by_edge_rule(polys, points) -> None:
+    """On a small grid (points on edges and vertices, horizontal edges, empty polygons)."""
+    from vecblend.geometry.polygon import inside_even_odd
+
+    from . import naive
+
+    polys = [np.array(p, float).reshape(-1, 2) * 0.1 for p in polys]
+    pts = np.array(points, float) * 0.1
+    assert np.array_equal(winding_numbers(pts, polys), naive.winding_numbers(pts, polys))
+    ring = polys[0]
+    assert np.array_equal(inside_even_odd(pts, ring, np.roll(ring, -1, axis=0)),
+                          naive.inside_even_odd(pts, ring, np.roll(ring, -1, axis=0)))
+
+
+@settings(max_examples=100, deadline=None)
 @given(st.lists(st.lists(st.tuples(coord, coord), min_size=3, max_size=9), min_size=1, max_size=4),
        st.lists(st.tuples(coord, coord), min_size=1, max_size=6))
 def test_winding_numbers_against_the_angle_sum(polys, points) -> None:

@@ -1,5 +1,8 @@
-"""numba kernel of :func:`vecblend.geometry.predicates.orient`: Shewchuk's float filter, and
-where it is unsure the determinant's exact sign from floating-point expansions.
+"""numba kernels of the geometry: :func:`vecblend.geometry.predicates.orient` and
+``crosses_any`` (Shewchuk's float filter, and where it is unsure the determinant's exact
+sign from floating-point expansions), and the every-point-against-every-edge loops of
+:mod:`.polygon` (winding numbers, even-odd insideness, distances to edges), each the same
+floating-point operations as the numpy expression it replaces.
 
 The determinant (ax - cx)(by - cy) - (ay - cy)(bx - cx) multiplied out is six products of
 coordinates (the cx·cy terms cancel). Each product is exactly the sum of two doubles
@@ -10,8 +13,8 @@ Both steps are exact only while no product overflows or loses its error term bel
 normal range, so rows with a non-zero coordinate outside 2^-400..2^400 (or not finite) get
 status 2 and are left to the wrapper's rational arithmetic.
 
-Private: arrays in, signs and a status out; the wrapper in :mod:`.predicates` broadcasts,
-validates and finishes the rows marked 2.
+Private: arrays in, results and a status out; the wrappers in :mod:`.predicates` and
+:mod:`.polygon` broadcast, validate and finish the rows marked 2.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["orient_rows", "crosses_rows"]
+__all__ = ["orient_rows", "crosses_rows", "winding_rows", "even_odd_rows", "edge_distance_rows"]
 
 # Shewchuk's ccwerrboundA: (3 + 16ε)ε with ε = 2^-53
 _BOUND = (3.0 + 16.0 * 2.0 ** -53) * 2.0 ** -53
@@ -139,4 +142,73 @@ def crosses_rows(p: np.ndarray, q: np.ndarray, e0: np.ndarray, e1: np.ndarray, o
             if o3 * o4 < 0:
                 out[i] = True
                 break
+    return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def winding_rows(px: np.ndarray, py: np.ndarray, x0: np.ndarray, y0: np.ndarray, x1: np.ndarray, y1: np.ndarray,
+                 starts: np.ndarray, out: np.ndarray) -> int:  # pragma: no cover
+    """Winding number of each point ``(px[i], py[i])`` about each closed polygon ``k``, whose
+    edges are ``x0[e], y0[e] -> x1[e], y1[e]`` for ``starts[k] <= e < starts[k + 1]``, into
+    ``out[i, k]`` (the crossing rule: an edge going up past the point's height with the
+    point on its left counts +1, going down with it on its right -1). Returns 0."""
+    for i in range(px.shape[0]):
+        x, y = px[i], py[i]
+        for k in range(starts.shape[0] - 1):
+            w = 0
+            for e in range(starts[k], starts[k + 1]):
+                side = (x1[e] - x0[e]) * (y - y0[e]) - (x - x0[e]) * (y1[e] - y0[e])
+                if y0[e] <= y:
+                    if y1[e] > y and side > 0:
+                        w += 1
+                elif y1[e] <= y and side < 0:
+                    w -= 1
+            out[i, k] = w
+    return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def even_odd_rows(px: np.ndarray, py: np.ndarray, x0: np.ndarray, y0: np.ndarray, x1: np.ndarray, y1: np.ndarray,
+                  out: np.ndarray) -> int:  # pragma: no cover
+    """Whether each point ``(px[i], py[i])`` is inside the edges ``x0[e], y0[e] -> x1[e],
+    y1[e]`` by the even-odd rule (the edges straddling its height whose crossing lies to its
+    right, counted), into ``out``. Returns 0."""
+    for i in range(px.shape[0]):
+        x, y = px[i], py[i]
+        inside = False
+        for e in range(x0.shape[0]):
+            if (y0[e] > y) != (y1[e] > y):
+                if x0[e] + (y - y0[e]) * (x1[e] - x0[e]) / (y1[e] - y0[e]) > x:
+                    inside = not inside
+        out[i] = inside
+    return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def edge_distance_rows(px: np.ndarray, py: np.ndarray, x0: np.ndarray, y0: np.ndarray, x1: np.ndarray,
+                       y1: np.ndarray, out: np.ndarray) -> int:  # pragma: no cover
+    """Each point's distance to the nearest of the edges ``x0[e], y0[e] -> x1[e], y1[e]``,
+    into ``out`` (infinite with no edge): to the nearer end where the point's projection
+    falls outside the edge, else the perpendicular distance (GEOS's point-to-segment
+    arithmetic, operation for operation, so that the index and this loop agree to the
+    bit). Returns 0."""
+    for i in range(px.shape[0]):
+        x, y = px[i], py[i]
+        best = np.inf
+        for e in range(x0.shape[0]):
+            ax, ay, bx, by = x0[e], y0[e], x1[e], y1[e]
+            if ax == bx and ay == by:
+                d = np.sqrt((x - ax) * (x - ax) + (y - ay) * (y - ay))
+            else:
+                len2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay)
+                r = ((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / len2
+                if r <= 0.0:
+                    d = np.sqrt((x - ax) * (x - ax) + (y - ay) * (y - ay))
+                elif r >= 1.0:
+                    d = np.sqrt((x - bx) * (x - bx) + (y - by) * (y - by))
+                else:
+                    d = abs(((ay - y) * (bx - ax) - (ax - x) * (by - ay)) / len2) * np.sqrt(len2)
+            if d < best:
+                best = d
+        out[i] = best
     return 0

@@ -13,7 +13,7 @@ from ..model import Contour
 
 __all__ = ["flatten", "flatten_all", "signed_area", "centroid", "winding_number", "winding_numbers", "contour_roles",
            "fit_affine", "area_moments", "shifted_copy",
-           "corner_bisector", "nearest_on_edges", "distance_to_edges", "even_points"]
+           "corner_bisector", "nearest_on_edges", "distance_to_edges", "even_points", "inside_even_odd"]
 
 
 def flatten(c: Contour, per_segment: int = 8) -> NDArray[np.float64]:
@@ -70,26 +70,38 @@ def winding_number(points: NDArray[np.float64], poly: NDArray[np.float64]) -> ND
 
 
 def winding_numbers(points: NDArray[np.float64], polys: Sequence[NDArray[np.float64]]) -> NDArray[np.int64]:
-    """``(points, polygons)`` winding numbers of each point about each closed polygon, all
-    edges of all polygons at once (the crossing rule of :func:`winding_number`)."""
-    pts = np.atleast_2d(points)
-    if not polys:
-        return np.zeros((len(pts), 0), dtype=np.int64)
-    p0 = np.concatenate(polys)
-    p1 = np.concatenate([part for q in polys for part in (q[1:], q[:1])])
-    starts = np.cumsum([0] + [len(q) for q in polys[:-1]])
-    x0, y0, x1, y1 = p0[:, 0], p0[:, 1], p1[:, 0], p1[:, 1]
-    px = pts[:, 0:1]
-    py = pts[:, 1:2]
-    side = (x1 - x0) * (py - y0) - (px - x0) * (y1 - y0)
-    up = (y0 <= py) & (y1 > py) & (side > 0)
-    down = (y0 > py) & (y1 <= py) & (side < 0)
-    crossing = up.astype(np.int64) - down
-    empty = np.array([len(q) == 0 for q in polys])
-    out = np.add.reduceat(crossing, np.minimum(starts, max(len(p0) - 1, 0)), axis=1) if len(p0) else \
-        np.zeros((len(pts), len(polys)), dtype=np.int64)
-    out[:, empty] = 0
+    """``(points, polygons)`` winding numbers of each point about each closed polygon (the
+    crossing rule of :func:`winding_number`; a compiled loop over every point and edge)."""
+    from ._kernels import winding_rows
+
+    pts = np.atleast_2d(np.asarray(points, dtype=np.float64))
+    out = np.zeros((len(pts), len(polys)), dtype=np.int64)
+    if not polys or not len(pts):
+        return out
+    rings = [np.asarray(q, dtype=np.float64).reshape(-1, 2) for q in polys]
+    p0 = np.concatenate(rings)
+    p1 = np.concatenate([part for q in rings for part in (q[1:], q[:1])])
+    starts = np.concatenate([[0], np.cumsum([len(q) for q in rings])]).astype(np.int64)
+    winding_rows(*_columns(pts, p0, p1), starts, out)
     return out
+
+
+def inside_even_odd(points: NDArray[np.float64], p0: NDArray[np.float64], p1: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Whether each of ``points`` (n, 2) is inside the edges ``p0[e] -> p1[e]`` (m, 2) by
+    the even-odd rule (a compiled loop over every point and edge)."""
+    from ._kernels import even_odd_rows
+
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    out = np.zeros(len(pts), dtype=np.bool_)
+    if len(pts) and len(p0):
+        even_odd_rows(*_columns(pts, p0, p1), out)
+    return out
+
+
+def _columns(pts: NDArray[np.float64], p0: NDArray[np.float64], p1: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
+    """The points' and edges' coordinates as the six contiguous columns the kernels take."""
+    p0, p1 = (np.asarray(x, dtype=np.float64).reshape(-1, 2) for x in (p0, p1))
+    return tuple(np.ascontiguousarray(a[:, k]) for a in (pts, p0, p1) for k in (0, 1))
 
 
 def contour_roles(contours: tuple[Contour, ...] | list[Contour], fill_rule: str,
@@ -221,18 +233,28 @@ def nearest_on_edges(points: NDArray[np.float64], p0: NDArray[np.float64],
     return k, f[np.arange(len(pts)), k]
 
 
+#: up to this many point-edge pairs, :func:`distance_to_edges` measures every pair in one
+#: compiled loop (~2 ns a pair); past it, the edges go in a spatial index
+DISTANCE_PAIRS = 4_000_000
+
+
 def distance_to_edges(points: NDArray[np.float64], p0: NDArray[np.float64],
                       p1: NDArray[np.float64]) -> NDArray[np.float64]:
     """For each of ``points`` (k, 2), its distance to the nearest of the edges ``p0[e] ->
-    p1[e]`` (infinite with no edge): the edges in a spatial index (shapely's STRtree), so
-    that many points against many edges cost about ``k log e``, not ``k e``
-    (:func:`nearest_on_edges` is the same, every point against every edge)."""
-    import shapely
-
+    p1[e]`` (infinite with no edge): every pair in a compiled loop while there are few
+    (:data:`DISTANCE_PAIRS`), else the edges in a spatial index (shapely's STRtree), so
+    that many points against many edges cost about ``k log e``, not ``k e``."""
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
     out = np.full(len(pts), np.inf)
     if not len(p0) or not len(pts):
         return out
+    if len(pts) * len(p0) <= DISTANCE_PAIRS:
+        from ._kernels import edge_distance_rows
+
+        edge_distance_rows(*_columns(pts, p0, p1), out)
+        return out
+    import shapely
+
     tree = shapely.STRtree(shapely.linestrings(np.stack([p0, p1], axis=1)))
     (which, _), dist = tree.query_nearest(shapely.points(pts), return_distance=True, all_matches=False)
     out[which] = dist

@@ -44,7 +44,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from ..geometry.polygon import corner_bisector, distance_to_edges, signed_area
+from ..geometry.polygon import corner_bisector, distance_to_edges, inside_even_odd, signed_area
 from ..geometry.predicates import box_pairs, crosses_any, orient, point_on_segment
 
 __all__ = ["CompatibleMesh", "MeshError", "MeetError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN",
@@ -138,16 +138,6 @@ class CompatibleMesh:
         return np.nonzero(keep)[0]
 
 
-def _even_odd(points: NDArray[np.float64], p: NDArray[np.float64], q: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """Even-odd inside test of ``points`` (n, 2) against the edges ``p→q`` (m, 2)."""
-    px, py = points[:, None, 0], points[:, None, 1]
-    y0, y1 = p[None, :, 1], q[None, :, 1]
-    straddle = (y0 > py) != (y1 > py)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xs = p[None, :, 0] + (py - y0) * (q[None, :, 0] - p[None, :, 0]) / (y1 - y0)
-    return (np.count_nonzero(straddle & (xs > px), axis=1) % 2) == 1
-
-
 def _tiny_copy(shape_of: NDArray[np.float64], at: NDArray[np.float64], others: list[NDArray[np.float64]]) -> NDArray[np.float64]:
     """``shape_of`` shrunk to a fifth of the clearance around point ``at`` and put there
     (or, where shrinking rounds it into touching itself, a circle of that size)."""
@@ -177,7 +167,7 @@ def _innermost(p: NDArray[np.float64], rings: list[NDArray[np.float64]]) -> int:
     """Index of the smallest ring (by area) around point ``p``; -1: none."""
     best, best_area = -1, np.inf
     for j, r in enumerate(rings):
-        if _even_odd(p[None], r, np.roll(r, -1, axis=0))[0]:
+        if inside_even_odd(p[None], r, np.roll(r, -1, axis=0))[0]:
             a = abs(signed_area(r))
             if a < best_area:
                 best, best_area = j, a
@@ -204,15 +194,15 @@ def _in_face(p: NDArray[np.float64], parent: int, rings: list[NDArray[np.float64
     at = ids.index(parent) if parent in ids else -1
 
     def wall(r: NDArray[np.float64]) -> bool:
-        return at < 0 or bool(_even_odd(r[:1], rings[at], np.roll(rings[at], -1, axis=0))[0])
+        return at < 0 or bool(inside_even_odd(r[:1], rings[at], np.roll(rings[at], -1, axis=0))[0])
 
     def face_of(q: NDArray[np.float64], since: int = 0) -> NDArray[np.bool_]:
         ok = np.ones(len(q), dtype=bool)
         if at >= 0 and since == 0:
-            ok &= _even_odd(q, rings[at], np.roll(rings[at], -1, axis=0))
+            ok &= inside_even_odd(q, rings[at], np.roll(rings[at], -1, axis=0))
         for i in range(since, len(rings)):
             if i != at and wall(rings[i]):
-                ok &= ~_even_odd(q, rings[i], np.roll(rings[i], -1, axis=0))
+                ok &= ~inside_even_odd(q, rings[i], np.roll(rings[i], -1, axis=0))
         return ok
 
     if not rings:
@@ -335,7 +325,7 @@ def _clear(p: NDArray[np.float64], q: NDArray[np.float64], end_p: NDArray[np.int
     keep = (verts[j] != end_p[i]) & (verts[j] != end_q[i])
     i, j = i[keep], j[keep]
     ok[i[point_on_segment(pv[j], p[i], q[i])]] = False
-    return ok & _even_odd(0.5 * (p + q), pos[face_edges[:, 0]], pos[face_edges[:, 1]])
+    return ok & inside_even_odd(0.5 * (p + q), pos[face_edges[:, 0]], pos[face_edges[:, 1]])
 
 
 def _candidates(hole: list[int], walk: list[int], used: set[int],
@@ -657,13 +647,20 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
         chords_clear(np.ascontiguousarray(poly[:, 0]), np.ascontiguousarray(poly[:, 1]), i, j, 1e-9 * scale, clear)
         chords = chords[ok & clear]
     pieces = [list(range(n))]
+    holding: list[set[int]] = [{0} for _ in range(n)]  # per vertex the pieces it lies on
     for a, b in chords.tolist():
-        for k, piece in enumerate(pieces):
-            if a in piece and b in piece:
-                ia, ib = sorted((piece.index(a), piece.index(b)))
-                pieces[k] = piece[ia:ib + 1]
-                pieces.append(piece[ib:] + piece[:ia + 1])
-                break
+        both = holding[a] & holding[b]  # the piece the chord cuts (the first, were there two)
+        if not both:
+            continue
+        k = min(both)
+        piece = pieces[k]
+        ia, ib = sorted((piece.index(a), piece.index(b)))
+        pieces[k] = piece[ia:ib + 1]
+        pieces.append(piece[ib:] + piece[:ia + 1])
+        for v in pieces[-1]:
+            holding[v].add(len(pieces) - 1)
+        for v in piece[ib + 1:] + piece[:ia]:
+            holding[v].discard(k)
     # most pieces are triangles: as ear clipping makes them ((2, 0, 1), counterclockwise
     # beyond its rounding bound, else refused), all at once
     threes = np.array([piece for piece in pieces if len(piece) == 3], dtype=np.int64).reshape(-1, 3)
@@ -673,19 +670,22 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
     (ax, ay), (bx, by), (cx, cy) = corners[:, 2].T, corners[:, 0].T, corners[:, 1].T
     with np.errstate(invalid="ignore", over="ignore"):
         turns = np.asarray((bx - ax) * (cy - ay) - (by - ay) * (cx - ax) > 1e-14 * size * size, dtype=bool)
+    if not finite.all():
+        raise MeshError("a face's boundary has fewer than three vertices")
+    if not turns.all():
+        raise MeshError("a face's boundary is not a simple polygon (ear clipping stalled)")
+    made = threes[:, [2, 0, 1]]
     out = []
-    k = 0
+    k = 0  # the triangles of the pieces since the last larger one, in the pieces' order
     for piece in pieces:
-        if len(piece) == 3:
-            if not finite[k]:
-                raise MeshError("a face's boundary has fewer than three vertices")
-            if not turns[k]:
-                raise MeshError("a face's boundary is not a simple polygon (ear clipping stalled)")
-            out.append(threes[k, [2, 0, 1]][None])
+        if len(piece) > 3:
+            out.append(made[:k])
+            made, k = made[k:], 0
+            idx = np.array(piece, dtype=np.int64)
+            out.append(idx[_triangulate(poly[idx])])
+        else:
             k += 1
-            continue
-        idx = np.array(piece, dtype=np.int64)
-        out.append(idx[_triangulate(poly[idx])])
+    out.append(made)
     return np.vstack(out)
 
 
@@ -872,7 +872,7 @@ def endpoint_rings(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.
             if there[k]:
                 raise MeshError(f"contour {k} is a point on both sides")
         around = [j for j in range(len(side)) if not there[j]]
-        depth = [sum(int(_even_odd(other[k][:1], other[j], np.roll(other[j], -1, axis=0))[0]) for j in around if j != k)
+        depth = [sum(int(inside_even_odd(other[k][:1], other[j], np.roll(other[j], -1, axis=0))[0]) for j in around if j != k)
                  for k in todo]
         grids: dict[int, _Grid] = {}
         for _, k in sorted(zip(depth, todo)):
