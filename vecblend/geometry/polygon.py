@@ -98,10 +98,15 @@ def inside_even_odd(points: NDArray[np.float64], p0: NDArray[np.float64], p1: ND
     return out
 
 
-def _columns(pts: NDArray[np.float64], p0: NDArray[np.float64], p1: NDArray[np.float64]) -> tuple[NDArray[np.float64], ...]:
+_Columns = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64],
+                 NDArray[np.float64], NDArray[np.float64]]
+
+
+def _columns(pts: NDArray[np.float64], p0: NDArray[np.float64], p1: NDArray[np.float64]) -> _Columns:
     """The points' and edges' coordinates as the six contiguous columns the kernels take."""
     p0, p1 = (np.asarray(x, dtype=np.float64).reshape(-1, 2) for x in (p0, p1))
-    return tuple(np.ascontiguousarray(a[:, k]) for a in (pts, p0, p1) for k in (0, 1))
+    c = [np.ascontiguousarray(a[:, k]) for a in (pts, p0, p1) for k in (0, 1)]
+    return c[0], c[1], c[2], c[3], c[4], c[5]
 
 
 def contour_roles(contours: tuple[Contour, ...] | list[Contour], fill_rule: str,
