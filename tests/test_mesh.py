@@ -1163,3 +1163,26 @@ def test_a_hole_touching_its_outlines_inward_corner_is_moved_apart_from_it() -> 
     np.testing.assert_array_equal(out[0], outline)  # (the outline's inward corner kept)
     mesh = simplify(compatible_mesh(out, [out[0] * [1.0, 0.9], out[1] * [0.8, 0.9] + [2.0, 0.5]]))
     assert len(mesh.offsets) == 3
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**31))
+def test_unwrap_along_a_tree_is_the_plain_walk(seed) -> None:
+    """The compiled unwrapping against the walk written out: random trees, angles anywhere
+    in (-π, π] and some already a turn or two off."""
+    from vecblend.mesh._kernels import unwrap_along
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 60))
+    order = rng.permutation(n)
+    pred = np.full(n, -9999, dtype=np.int64)
+    for k in range(1, n):
+        pred[order[k]] = order[rng.integers(0, k)]
+    theta = rng.uniform(-np.pi, np.pi, n) + 2 * np.pi * rng.integers(-2, 3, n) * (rng.random(n) < 0.2)
+    want = theta.copy()
+    for c in order[1:]:
+        want[c] += 2 * np.pi * np.round((want[pred[c]] - want[c]) / (2 * np.pi))
+    got = theta.copy()
+    unwrap_along(order.astype(np.int64), pred, got)
+    assert np.array_equal(got, want)
+    assert np.all(np.abs(got[order[1:]] - got[pred[order[1:]]]) <= np.pi + 1e-12)

@@ -15,7 +15,7 @@ import numba
 import numpy as np
 
 __all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights", "flip_round",
-           "fan_faces", "system_solve", "chords_clear", "intrinsic_weights"]
+           "fan_faces", "system_solve", "chords_clear", "intrinsic_weights", "unwrap_along"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -676,4 +676,16 @@ def chords_clear(x: np.ndarray, y: np.ndarray, ci: np.ndarray, cj: np.ndarray, t
                 clear = False
                 break
         out[k] = clear
+    return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def unwrap_along(order: np.ndarray, pred: np.ndarray, out: np.ndarray) -> int:  # pragma: no cover
+    """Angles ``out`` unwrapped along a tree walked in ``order`` (each node after its parent
+    ``pred[c]``; the first is the root): each moved by whole turns to within half a turn of
+    its parent's unwrapped angle (ties to even, as numpy rounds). Returns 0."""
+    turn = 2.0 * np.pi
+    for k in range(1, order.shape[0]):
+        c = order[k]
+        out[c] += turn * np.rint((out[pred[c]] - out[c]) / turn)
     return 0

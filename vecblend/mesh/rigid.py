@@ -59,6 +59,8 @@ def _unwrap(tris: NDArray[np.int64], theta: NDArray[np.float64], area: NDArray[n
     mean little, are leaves rather than links."""
     from scipy.sparse.csgraph import breadth_first_order, minimum_spanning_tree
 
+    from ._kernels import unwrap_along
+
     n = len(tris)
     e = np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1)
     owner = np.tile(np.arange(n), 3)
@@ -77,9 +79,7 @@ def _unwrap(tris: NDArray[np.int64], theta: NDArray[np.float64], area: NDArray[n
             continue
         bfs, pred = breadth_first_order(adj, int(root), directed=False, return_predecessors=True)
         seen[bfs] = True
-        for c in bfs[1:]:
-            p = pred[c]
-            out[c] += 2 * np.pi * np.round((out[p] - out[c]) / (2 * np.pi))
+        unwrap_along(bfs.astype(np.int64), pred.astype(np.int64), out)
     return out
 
 
