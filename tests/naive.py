@@ -589,3 +589,29 @@ def inside_even_odd(points, p0, p1) -> np.ndarray:
                 n += 1
         out.append(n % 2 == 1)
     return np.array(out, dtype=bool)
+
+
+def smooth(a, b, tris, first: int, rounds: int = 4):
+    """Laplacian smoothing written out: on each side, ``rounds`` times, each vertex from
+    ``first`` on moved to the mean of its neighbours (in increasing order) unless a
+    triangle of its then turns by 1e-12 · size² or less."""
+    tl = np.asarray(tris).tolist()
+    out = []
+    for arr in (a, b):
+        scale = max(float(np.ptp(arr, axis=0).max()), 1e-300)
+        eps = 1e-12 * scale * scale
+        pos = np.asarray(arr, float).tolist()
+        for _ in range(rounds):
+            for v in range(first, len(pos)):
+                ks = [t for t in tl if v in t]
+                nb = sorted({w for t in ks for w in t if w != v})
+                if not nb:
+                    continue
+                old = pos[v]
+                pos[v] = [sum(pos[w][0] for w in nb) / len(nb), sum(pos[w][1] for w in nb) / len(nb)]
+                for i, j, k in ks:
+                    if not (pos[j][0] - pos[i][0]) * (pos[k][1] - pos[i][1]) - (pos[j][1] - pos[i][1]) * (pos[k][0] - pos[i][0]) > eps:
+                        pos[v] = old
+                        break
+        out.append(np.array(pos))
+    return out

@@ -240,6 +240,27 @@ def test_compatible_meshes_are_valid_on_both_sides(r, seed, hole) -> None:
     assert len(small.a) <= len(mesh.a)
 
 
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(radii, st.integers(0, 2**31))
+def test_smoothing_is_the_loop_written_out(r, seed) -> None:
+    """The compiled smoothing against :func:`naive.smooth`, bit for bit, on the overlay of
+    a star and another (the Steiner vertices as the overlay made them)."""
+    from vecblend.mesh.simplify import smooth
+
+    from . import naive
+
+    rng = np.random.default_rng(seed)
+    a, b = star(r), star(rng.uniform(3.0, 10.0, len(r))) * [1.0, rng.uniform(0.3, 1.5)]
+    try:
+        mesh = compatible_mesh([a], [b])
+    except MeshError:
+        return
+    got = smooth(mesh)
+    want = naive.smooth(mesh.a, mesh.b, mesh.triangles, mesh.contour_vertices + len(mesh.frame))
+    assert np.array_equal(got.a, want[0]) and np.array_equal(got.b, want[1])
+    check_mesh(got, [a], [b])
+
+
 def test_mesh_refuses_what_no_morph_can_keep() -> None:
     sq = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
     bow = np.array([[0.0, 0.0], [10.0, 10.0], [10.0, 0.0], [0.0, 10.0]])

@@ -15,7 +15,8 @@ import numba
 import numpy as np
 
 __all__ = ["ear_clip", "collapse_round", "relax_toward", "elimination_rows", "lu_solve", "blend_weights", "flip_round",
-           "fan_faces", "system_solve", "chords_clear", "intrinsic_weights", "unwrap_along"]
+           "fan_faces", "system_solve", "chords_clear", "intrinsic_weights", "unwrap_along",
+           "smooth_rounds"]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -689,3 +690,32 @@ def unwrap_along(order: np.ndarray, pred: np.ndarray, out: np.ndarray) -> int:  
         c = order[k]
         out[c] += turn * np.rint((out[pred[c]] - out[c]) / turn)
     return 0
+
+
+@numba.njit(cache=True, nogil=True)
+def smooth_rounds(x: np.ndarray, y: np.ndarray, tris: np.ndarray, star_ptr: np.ndarray, star: np.ndarray,
+                  nb_ptr: np.ndarray, nb: np.ndarray, first: int, eps: float, rounds: int) -> int:  # pragma: no cover
+    """Laplacian smoothing in place, Gauss-Seidel order: ``rounds`` times, each vertex from
+    ``first`` on moved to the mean of its neighbours ``nb[nb_ptr[v]:nb_ptr[v + 1]]`` (summed
+    in that order) unless one of its triangles ``star[star_ptr[v]:star_ptr[v + 1]]`` would
+    then turn by ``eps`` or less (twice its area, counterclockwise positive). Returns how
+    many moves were refused."""
+    refused = 0
+    for _ in range(rounds):
+        for v in range(first, x.shape[0]):
+            n = nb_ptr[v + 1] - nb_ptr[v]
+            if n == 0:
+                continue
+            sx, sy = 0.0, 0.0
+            for k in range(nb_ptr[v], nb_ptr[v + 1]):
+                sx += x[nb[k]]
+                sy += y[nb[k]]
+            ox, oy = x[v], y[v]
+            x[v], y[v] = sx / n, sy / n
+            for k in range(star_ptr[v], star_ptr[v + 1]):
+                a, b, c = tris[star[k], 0], tris[star[k], 1], tris[star[k], 2]
+                if not (x[b] - x[a]) * (y[c] - y[a]) - (y[b] - y[a]) * (x[c] - x[a]) > eps:
+                    x[v], y[v] = ox, oy
+                    refused += 1
+                    break
+    return refused

@@ -22,11 +22,6 @@ from .compatible import CompatibleMesh
 __all__ = ["simplify", "flip", "smooth"]
 
 
-def _ccw(pos: list[list[float]], a: int, b: int, c: int, eps: float) -> bool:
-    pa, pb, pc = pos[a], pos[b], pos[c]
-    return (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]) > eps
-
-
 def simplify(mesh: CompatibleMesh, rounds: int = 32) -> CompatibleMesh:
     """``mesh`` with Steiner vertices collapsed (see the module docstring); vertices renumbered
     (the contour vertices and the frame keep their numbers)."""
@@ -57,32 +52,35 @@ def simplify(mesh: CompatibleMesh, rounds: int = 32) -> CompatibleMesh:
 def smooth(mesh: CompatibleMesh, rounds: int = 4) -> CompatibleMesh:
     """``mesh`` with each Steiner vertex moved, on each side separately, to the mean of its
     neighbours there wherever that keeps all its triangles counterclockwise (Laplacian
-    smoothing, Gauss–Seidel order): better shaped triangles, so that the embedding's weights
-    change smoothly with t. Contour and frame vertices stay."""
+    smoothing, Gauss–Seidel order; a numba kernel, :func:`vecblend.mesh._kernels.smooth_rounds`):
+    better shaped triangles, so that the embedding's weights change smoothly with t.
+    Contour and frame vertices stay."""
+    from ._kernels import smooth_rounds
+
     first = mesh.contour_vertices + len(mesh.frame)
-    tris = mesh.triangles
-    if first >= len(mesh.a):
+    tris = np.ascontiguousarray(mesh.triangles, dtype=np.int64)
+    nv = len(mesh.a)
+    if first >= nv:
         return mesh
-    star: list[list[int]] = [[] for _ in range(len(mesh.a))]
-    for k, t in enumerate(tris.tolist()):
-        for v in t:
-            star[v].append(k)
+    if tris.size and (int(tris.max()) >= nv or int(tris.min()) < 0):  # the kernel checks no bounds
+        raise ValueError("triangles name vertices the mesh does not have")
+    # per vertex its triangles, and its neighbours in increasing order, as CSR arrays
+    corner = tris.ravel()
+    order = np.argsort(corner, kind="stable")
+    star = (order // 3).astype(np.int64)
+    star_ptr = np.searchsorted(corner[order], np.arange(nv + 1)).astype(np.int64)
+    pairs = np.unique(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]],
+                                      tris[:, [1, 0]], tris[:, [2, 1]], tris[:, [0, 2]]]) @ np.array([nv, 1]))
+    nb = (pairs % nv).astype(np.int64)
+    nb_ptr = np.searchsorted(pairs // nv, np.arange(nv + 1)).astype(np.int64)
     sides = []
-    tl = tris.tolist()
     for arr in (mesh.a, mesh.b):
         scale = float(max(np.ptp(arr, axis=0).max(), 1e-300))
-        eps = 1e-12 * scale * scale
-        pos = arr.tolist()
-        for _ in range(rounds):
-            for v in range(first, len(pos)):
-                ks = star[v]
-                nb = {w for k in ks for w in tl[k] if w != v}
-                old = pos[v]
-                pos[v] = [sum(pos[w][0] for w in nb) / len(nb), sum(pos[w][1] for w in nb) / len(nb)]
-                if not all(_ccw(pos, tl[k][0], tl[k][1], tl[k][2], eps) for k in ks):
-                    pos[v] = old
-        sides.append(np.array(pos, dtype=np.float64))
-    return CompatibleMesh(sides[0], sides[1], tris, mesh.contour_vertices, mesh.frame, mesh.inside, mesh.offsets)
+        x, y = np.ascontiguousarray(arr[:, 0]).copy(), np.ascontiguousarray(arr[:, 1]).copy()
+        smooth_rounds(x, y, tris, star_ptr, star, nb_ptr, nb, first, 1e-12 * scale * scale, rounds)
+        sides.append(np.column_stack([x, y]))
+    return CompatibleMesh(sides[0], sides[1], mesh.triangles, mesh.contour_vertices, mesh.frame, mesh.inside,
+                          mesh.offsets)
 
 
 def flip(mesh: CompatibleMesh, rounds: int = 8) -> CompatibleMesh:
