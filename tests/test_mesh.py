@@ -165,6 +165,8 @@ def test_linear_contacts_agree_with_dense_sampling(r, squash, seed) -> None:
     if ring_knots([a]) or ring_knots([b]):
         return
     contacts = linear_contacts([a], [b])
+    some = linear_contacts([a], [b], chunk=3, first=True)  # stops at the first vertices with any
+    assert bool(some) == bool(contacts) and set(some) <= set(contacts)
     sampled = [t for t in np.linspace(0, 1, 2002)[1:-1] if ring_knots([(1 - t) * a + t * b])]
     if sampled:
         assert contacts, "sampling found a knot the continuous test missed"

@@ -122,13 +122,16 @@ def _cross(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64
 
 
 def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[NDArray[np.float64]],
-                    fill_rule: str = "nonzero", chunk: int = 256) -> list[tuple[float, int, int, int, int]]:
+                    fill_rule: str = "nonzero", chunk: int = 256, first: bool = False
+                    ) -> list[tuple[float, int, int, int, int]]:
     """Contacts of closed polygons moving on straight lines from ``rings_a[i]`` to
     ``rings_b[i]`` (the same vertex count each) at some t in (0, 1): ``(t, ring, vertex,
     ring, edge)`` per vertex meeting an edge (edge e joins vertices e and e + 1), only for
     contour pairs whose crossing changes the fill on both sides (a pair winding the same
     way at one end and not at the other counts as touching). Empty: the straight-line
-    path has no knot the ends do not have."""
+    path has no knot the ends do not have. ``first``: the contacts of the first vertices
+    (``chunk`` at a time) that have any, not necessarily the earliest — enough to tell
+    whether there is one."""
     ra = [np.asarray(r, np.float64) for r in rings_a]
     rb = [np.asarray(r, np.float64) for r in rings_b]
     wa = [signed_area(r) for r in ra]
@@ -199,5 +202,7 @@ def linear_contacts(rings_a: Sequence[NDArray[np.float64]], rings_b: Sequence[ND
             inside = (s >= -1e-9) & (s <= 1 + 1e-9)
             for tt, a_, b_ in zip(th[inside].tolist(), vi[hit][inside].tolist(), ei[hit][inside].tolist()):
                 out.append((tt, int(owner[a_]), int(local[a_]), int(owner[b_]), int(local[b_])))
+        if first and out:
+            break
     out.sort()
     return out

@@ -361,7 +361,7 @@ def _choose(path: str, ra: list[NDArray[np.float64]], rb: list[NDArray[np.float6
         if ring_knots([r for r in ra if not is_point(r)], rule) or (
                 not moved and ring_knots([r for r in rb if not is_point(r)], rule)):
             return _Choice("linear", "the drawings themselves knot")
-        if moved or not linear_contacts(ra, rb, rule):
+        if moved or not linear_contacts(ra, rb, rule, first=True):
             return _Choice("linear", "proved knot-free")
     from ..mesh.embed import closest_reference
     from ..mesh.rigid import Rigid
