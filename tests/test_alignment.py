@@ -6,6 +6,8 @@ import dataclasses
 from pathlib import Path
 
 import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 
 from vecblend import morph, parse_svg, read_svg
@@ -168,3 +170,66 @@ def test_a_correspondence_that_stands_still_at_a_node_keeps_the_mirror() -> None
         lo, hi = p.min(axis=0), p.max(axis=0)
         mirrored = p * [-1, 1] + [lo[0] + hi[0], 0]
         assert _hausdorff(p, mirrored) / _diag(p) < 0.01, (a, b)
+
+
+def test_outlines_on_the_axis_are_cut_in_two_to_pair_with_mirrored_couples() -> None:
+    """Outlines on the mirror axis on one side, mirrored couples on the other: no pairing
+    of mirror orbits exists, and the plain pairing left the middle frame 17% lopsided (the
+    drop's partner bar taken, the other bar grown from a point beside it). The outlines on the axis are cut in two along it; the halves pair with the
+    couples, and the in-betweens stay symmetric. Other masters are cut alike (transfer)."""
+    icons = Path(__file__).resolve().parent / "data" / "icons"
+    ns = 'xmlns="http://www.w3.org/2000/svg" width="100" height="100"'
+    drop = parse_svg(f'<svg {ns}><path d="M50 10C80 40 80 90 50 90C20 90 20 40 50 10Z"/></svg>')
+    bars = parse_svg(f'<svg {ns}><path d="M20 20H40V80H20Z M60 20H80V80H60Z"/></svg>')
+    for a_name, b_name, a, b in (("viblo", "tablecheck", read_svg(icons / "viblo.svg"), read_svg(icons / "tablecheck.svg")),
+                                 ("drop", "bars", drop, bars)):
+        m = morph(a, b)
+        shape = m.plan.shapes[0]
+        cuts = shape.halved_a + shape.halved_b
+        assert cuts and shape.mirror == "vertical", (a_name, b_name)
+        for t in (0.25, 0.5, 0.75):
+            # every segment evaluated along it (flatten keeps only a line's ends: its mirror
+            # image's nodes along the same line would look far away)
+            seg = np.vstack([c.segments for s in m.at(t).shapes for c in s.contours])
+            u = np.linspace(0.0, 1.0, 24)[None, :, None]
+            p = ((1 - u) ** 3 * seg[:, None, 0] + 3 * (1 - u) ** 2 * u * seg[:, None, 1]
+                 + 3 * (1 - u) * u * u * seg[:, None, 2] + u ** 3 * seg[:, None, 3]).reshape(-1, 2)
+            lo, hi = p.min(axis=0), p.max(axis=0)
+            assert _hausdorff(p, p * [-1, 1] + [lo[0] + hi[0], 0]) / _diag(p) < 0.01, (a_name, b_name, t)
+        for side, d in ((0, a), (1, b)):
+            for x, y in zip(m.transfer(d, side), m.compatible_shapes()[side]):
+                assert len(x.contours) == len(y.contours)
+                for cx, cy in zip(x.contours, y.contours):
+                    np.testing.assert_allclose(cx.segments, cy.segments, atol=1e-9)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(1.0, 10.0), min_size=2, max_size=12), st.floats(-5.0, 5.0), st.booleans())
+def test_an_outline_on_the_axis_cut_in_two_fills_what_it_filled(radii, at, node_on_axis) -> None:
+    """A star symmetric about the vertical line x = at (its nodes on the axis or not):
+    two crossings; the halves, each closed along the axis, keep the direction, split the
+    area evenly, mirror each other, and meet the axis exactly."""
+    from vecblend.correspondence.symmetry import Mirror, axis_crossings, halves_at
+    from vecblend.geometry.polygon import signed_area
+
+    n = len(radii)
+    # angles on the right half-turn, mirrored onto the left; top and bottom on the axis
+    ang = np.pi / 2 - np.pi * (np.arange(1, n + 1) / (n + 1))
+    right = np.column_stack([np.cos(ang), np.sin(ang)]) * np.array(radii)[:, None]
+    ends = [[[0.0, 6.0]], [[0.0, -6.0]]] if node_on_axis else [[], []]
+    half = np.vstack(ends[0] + [right] + ends[1]) if node_on_axis else right
+    left = (half * [-1, 1])[::-1][1:-1] if node_on_axis else (half * [-1, 1])[::-1]
+    poly = np.vstack([half, left]) + [at, 0.0]
+    c = Contour.polygon(poly[::-1])  # counterclockwise
+    m = Mirror("vertical", at)
+    places = axis_crossings(c, m)
+    assert len(places) == 2
+    h1, h2 = halves_at(c, places[0], places[1], m)
+    area = signed_area(flatten(c))
+    a1, a2 = signed_area(flatten(h1)), signed_area(flatten(h2))
+    assert np.sign(a1) == np.sign(a2) == np.sign(area)
+    np.testing.assert_allclose([a1 + a2, a1 - a2], [area, 0.0], atol=1e-9 * abs(area))
+    for h in (h1, h2):
+        assert h.segments[0, 0, 0] == at and h.segments[-1, 0, 0] == at and h.segments[-1, 3, 0] == at
+    p1, p2 = flatten(h1), flatten(h2)
+    assert _hausdorff(p1 * [-1, 1] + [2 * at, 0], p2) < 1e-9 * _diag(poly)

@@ -16,6 +16,10 @@ So symmetry is imposed where it holds, at the two places it can break:
   contour its own mirror image, or two contours mirroring each other), and orbits are
   paired with orbits — a contour on the axis only with one on the axis, a mirrored couple
   only with a couple, the two ways round compared;
+  When one side's outlines are all on the axis and the other's all in couples (a bowl
+  into two bars), no orbit pairing exists; the outlines on the axis are then cut in two
+  along it (:func:`axis_crossings`, :func:`halves_at`), a mirrored couple of halves each
+  closed by the axis between them, which fill what the outline filled;
 * **correspondence** (:func:`symmetric_locations`): a correspondence is a monotone curve
   of arc-length positions ``(u on A, v on B)``. The mirror maps positions by
   ``u ↦ k − u``, so the mirror image of the curve found for a pair (or for its mirrored
@@ -38,11 +42,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import config
+from ..geometry.bezier import evaluate, subcurve
 from ..geometry.polygon import even_points, nearest_on_edges
 from ..model import Affine, Contour, apply_affine
 from .pairing import BIG, assign
 
-__all__ = ["Mirror", "mirror_of", "mirror_partners", "symmetric_pairs", "ArcTable", "symmetric_locations", "mirror_cuts"]
+__all__ = ["Mirror", "mirror_of", "mirror_partners", "symmetric_pairs", "ArcTable", "symmetric_locations", "mirror_cuts",
+           "axis_crossings", "halves_at"]
 
 Loc = tuple[int, float]
 
@@ -439,3 +445,73 @@ def mirror_cuts(c: Contour, partner: Contour, m: Mirror, tol: float) -> list[tup
         ts = sorted(cuts[k]) + [1.0]
         pieces.extend((k, float(t0), float(t1)) for t0, t1 in zip(ts[:-1], ts[1:]))
     return pieces
+
+
+def axis_crossings(c: Contour, m: Mirror) -> list[Loc]:
+    """The places ``(segment, t)`` where closed contour ``c`` crosses the mirror's axis from
+    one side to the other, in order along it (touching the axis without crossing is no
+    crossing; a node on the axis is one place)."""
+    k = 0 if m.axis == "vertical" else 1
+    seg = c.segments
+    n = len(seg)
+    found: list[float] = []
+    for s in range(n):
+        p = seg[s, :, k] - m.at
+        power = [p[3] - 3 * p[2] + 3 * p[1] - p[0], 3 * (p[2] - 2 * p[1] + p[0]), 3 * (p[1] - p[0]), p[0]]
+        lead = next((i for i, x in enumerate(power) if x != 0.0), None)
+        if lead is None or lead == 3:
+            continue  # on the axis all along (no crossing inside it) or never on it
+        for r in np.roots(power[lead:]):
+            if abs(r.imag) < 1e-7 and -1e-9 <= r.real < 1.0 - 1e-9:
+                found.append(s + min(max(float(r.real), 0.0), 1.0))
+
+    def side(u: float) -> float:
+        u %= n
+        s = min(int(u), n - 1)
+        return float(evaluate(seg[s], u - s)[k] - m.at)
+
+    out: list[Loc] = []
+    for u in sorted(set(round(u, 9) for u in found)):
+        step = 1e-6
+        if side(u - step) * side(u + step) < 0 and not (out and abs(out[-1][0] + out[-1][1] - u) < 2 * step):
+            s = int(u) % n
+            out.append((s, max(u - int(u), 0.0)))
+    return out
+
+
+def halves_at(c: Contour, first: Loc, second: Loc, m: Mirror | None = None) -> tuple[Contour, Contour]:
+    """Closed contour ``c`` cut in two at the places ``first`` and ``second`` (in order
+    along it): the arc from ``first`` to ``second`` closed by a straight segment back, then
+    the arc from ``second`` round to ``first`` closed likewise. Each keeps ``c``'s
+    direction, so under either fill rule the two fill what ``c`` filled (the closing
+    segments run both ways and cancel). Segments of no length (a closing ``Z`` back to
+    the start) are left out: the halves mirror each other segment for segment. With
+    ``m``, the cut points are put on its axis exactly (they lie on it up to the
+    crossings' rounding)."""
+    n = len(c)
+    seg = c.segments
+    k = None if m is None else (0 if m.axis == "vertical" else 1)
+    at = 0.0 if m is None else m.at
+
+    def arc(a: Loc, b: Loc) -> NDArray[np.float64]:
+        steps = (b[0] - a[0]) % n + (1 if (b[0] == a[0] and b[1] <= a[1]) else 0) * n
+        pieces: list[NDArray[np.float64]] = []
+        for i in range(steps + 1):
+            s = (a[0] + i) % n
+            t0 = a[1] if i == 0 else 0.0
+            t1 = b[1] if i == steps else 1.0
+            if t1 > t0 and (np.any(seg[s] != seg[s, 0]) or not pieces and i == steps):
+                pieces.append(subcurve(seg[s], t0, t1))  # (segments of no length left out)
+        out = np.array(pieces, dtype=np.float64)
+        for i in range(len(out) - 1):  # consecutive pieces meet exactly
+            out[i + 1, 0] = out[i, 3]
+        if k is not None:
+            out[0, 0, k] = out[-1, 3, k] = at
+        return out
+
+    def closed(a: NDArray[np.float64]) -> Contour:
+        e, b = a[-1, 3], a[0, 0]
+        line = np.array([e, e + (b - e) / 3.0, e + 2.0 * (b - e) / 3.0, b])
+        return Contour(np.vstack([a, line[None]]), True)
+
+    return closed(arc(first, second)), closed(arc(second, first))

@@ -43,8 +43,8 @@ from ..correspondence.compatible import Piece, compatible_pieces, cut, matched_l
 from ..correspondence.pairing import (ShapeInfo, contour_costs, pair_contours, pair_shapes, points_correspond,
                                       shape_info)
 from ..correspondence.result import Correspondence
-from ..correspondence.symmetry import (Mirror, mirror_cuts, mirror_of, mirror_partners, symmetric_locations,
-                                       symmetric_pairs)
+from ..correspondence.symmetry import (Mirror, axis_crossings, halves_at, mirror_cuts, mirror_of, mirror_partners,
+                                       symmetric_locations, symmetric_pairs)
 from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.bezier import straightened
 from ..geometry.polygon import area_moments, centroid, fit_affine, flatten, flatten_all, signed_area, winding_numbers
@@ -59,6 +59,7 @@ __all__ = [
     "Recipe",
     "ContourPlan",
     "ShapePlan",
+    "AxisCut",
     "MorphPlan",
     "plan_morph",
     "closed_for_fill",
@@ -124,6 +125,21 @@ class ContourPlan:
 
 
 @dataclass(frozen=True)
+class AxisCut:
+    """A contour on a mirror axis cut in two along it (:func:`vecblend.correspondence.symmetry.halves_at`)
+    before matching: contour ``index`` of its shape, at the places ``first`` and ``second``
+    (``(segment, t)``, in order along it). The arc from ``first`` to ``second`` takes the
+    contour's place in the shape's contour list, the other arc comes after the shape's
+    contours (in the order of the cuts), as contour ``other``; each is closed by the axis
+    between them. The recipes' contour indices count that list."""
+
+    index: int
+    first: tuple[int, float]
+    second: tuple[int, float]
+    other: int
+
+
+@dataclass(frozen=True)
 class ShapePlan:
     """One shape of the morph: shape ``a`` of A with shape ``b`` of B (``None``: it has no
     partner and fades ``"in"`` or ``"out"``), both sides' paint (group opacity folded in)
@@ -133,7 +149,9 @@ class ShapePlan:
     (``"vertical"``, ``"horizontal"``) both shapes are mirror-symmetric about, when their
     correspondence was made symmetric (:mod:`vecblend.correspondence.symmetry`);
     ``mirror_knots``: its straight-line frames knot (kept for a mesh path, whose frames are
-    made symmetric: :mod:`vecblend.morph.mirror`)."""
+    made symmetric: :mod:`vecblend.morph.mirror`). ``halved_a``, ``halved_b``: the
+    contours on the axis cut in two (:class:`AxisCut`), where one side's outlines lie on
+    the axis and the other's mirror each other in couples."""
 
     a: int | None
     b: int | None
@@ -149,6 +167,8 @@ class ShapePlan:
     alignment: Alignment = NO_ALIGNMENT
     mirror: str | None = None
     mirror_knots: bool = False
+    halved_a: tuple[AxisCut, ...] = ()
+    halved_b: tuple[AxisCut, ...] = ()
 
 
 def _frozen(x: NDArray[Any]) -> NDArray[Any]:
@@ -696,13 +716,16 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                 flat_b: list[NDArray[np.float64]], auto_align: bool,
                 keep_symmetry: bool,
                 union_box: Callable[[], tuple[float, float, float, float]],
-                trust_nodes: bool = True, keep_knotted_mirror: bool = False) -> tuple[dict[str, Any], list[_Planned]]:
+                trust_nodes: bool = True, keep_knotted_mirror: bool = False,
+                halving: bool = True) -> tuple[dict[str, Any], list[_Planned]]:
     """The contours of one shape pair. ``carried`` takes a contour of A to where pairing
     and matching see it (with features: aligned onto B), and ``seen`` is shape i of A so
     carried. With ``auto_align``, the alignment of the two shapes is estimated and A's
     contours are carried by it too. ``trust_nodes``: pairs whose nodes already correspond
     are kept as drawn (else matched like any other). ``keep_knotted_mirror``: a symmetric
-    correspondence whose straight-line frames knot is kept (a mesh path follows)."""
+    correspondence whose straight-line frames knot is kept (a mesh path follows).
+    ``halving``: symmetric shapes whose contours cannot pair symmetrically may have their
+    outlines on the axis cut in two (:func:`_halved`; the plan made again with them)."""
     sa, sb = a.shapes[i], b.shapes[j]
     oa = [_oriented(c, r, f) for c, r, f in zip(sa.contours, ia.roles, flat_a)]
     ob = [_oriented(c, r, f) for c, r, f in zip(sb.contours, ib.roles, flat_b)]
@@ -740,7 +763,17 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
         ca, cb = [_straight(c) for c in ca], [_straight(c) for c in cb]
         cpairs = symmetric_pairs(contour_costs(ia, ib), sym[2], sym[3], config.PAIR_UNMATCHED)
         if not any(ia.roles[p] == "outer" for p, _ in cpairs) and "outer" in ia.roles and "outer" in ib.roles:
-            sym, cpairs = None, pair_contours(ia, ib)  # the outlines cannot pair symmetrically
+            # the outlines cannot pair symmetrically: on the axis on one side, in couples on
+            # the other, unless the ones on the axis are cut in two
+            halved = _halved(a, b, i, j, ia, ib, sym) if halving and not pins else None
+            if halved is not None:
+                a2, b2, ia2, ib2, flat_a2, flat_b2, cuts_a, cuts_b = halved
+                made = _pair_shape(a2, b2, i, j, ia2, ib2, method, params, pins, used, carried, override,
+                                   a2.shapes[i], flat_a2, flat_b2, auto_align, keep_symmetry, union_box, trust_nodes,
+                                   keep_knotted_mirror, halving=False)
+                made[0].update(halved_a=cuts_a, halved_b=cuts_b)
+                return made
+            sym, cpairs = None, pair_contours(ia, ib)
     else:
         cpairs = pair_contours(ia, ib) if override is None else list(override)
     cpairs = sorted(cpairs)  # A's contour order
@@ -921,6 +954,55 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
                  mirror=sym[0].axis if sym is not None and mirrored else None,
                  mirror_knots=sym is not None and bool(mirrored) and mirror_knots)
     return shape, planned
+
+
+def _halved(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo,
+            sym: tuple[Mirror, Mirror, list[int], list[int]]) -> tuple[
+                Drawing, Drawing, ShapeInfo, ShapeInfo, list[NDArray[np.float64]], list[NDArray[np.float64]],
+                tuple[AxisCut, ...], tuple[AxisCut, ...]] | None:
+    """Shapes ``a.shapes[i]`` and ``b.shapes[j]`` (symmetric about ``sym``'s axes) with the
+    outlines on the axis of the side that has some, when the other side has none, each cut
+    in two along the axis (:class:`AxisCut`): the drawings so changed, the shapes'
+    pairing features and flattened contours, and the cuts per side. None when that does
+    not let the outlines pair symmetrically, when an outline on the axis crosses it other
+    than twice, when a hole crosses the axis too, or the shape is stroked (its cuts would
+    show)."""
+    sides = [(a, i, ia, sym[0], sym[2]), (b, j, ib, sym[1], sym[3])]
+    on_axis = [[c for c, q in enumerate(perm) if q == c and info.roles[c] == "outer"] for _, _, info, _, perm in sides]
+    out: list[tuple[Drawing, ShapeInfo, list[NDArray[np.float64]], tuple[AxisCut, ...]]] = []
+    for side, (d, k, info, m, perm) in enumerate(sides):
+        shape = d.shapes[k]
+        if not on_axis[side] or on_axis[1 - side]:
+            out.append((d, info, flatten_all(shape.contours), ()))
+            continue
+        if shape.paint.stroke is not None or any(q == c and info.roles[c] != "outer" for c, q in enumerate(perm)):
+            return None  # (a hole across the axis would straddle the halves' cut, and show between them)
+        contours = list(shape.contours)
+        rest: list[Contour] = []
+        cuts = []
+        for c in on_axis[side]:
+            places = axis_crossings(contours[c], m)
+            if len(places) != 2:
+                return None
+            contours[c], right = halves_at(contours[c], places[0], places[1], m)
+            rest.append(right)
+            cuts.append(AxisCut(c, places[0], places[1], len(contours) + len(rest) - 1))
+        cut_shape = replace(shape, contours=tuple(contours + rest))
+        cut = d.replace(shapes=d.shapes[:k] + (cut_shape,) + d.shapes[k + 1:])
+        flat = flatten_all(cut_shape.contours)
+        out.append((cut, shape_info(cut, cut_shape, flat), flat, tuple(cuts)))
+    (a2, ia2, fa, cuts_a), (b2, ib2, fb, cuts_b) = out
+    if not cuts_a and not cuts_b:
+        return None
+    signs = [[-1.0 if r == "hole" else 1.0 for r in info.roles] for info in (ia2, ib2)]
+    sym2 = _symmetry(fa, fb, [True] * len(fa), [True] * len(fb), area_moments(fa, signs[0]),
+                     area_moments(fb, signs[1]))
+    if sym2 is None:
+        return None
+    cpairs = symmetric_pairs(contour_costs(ia2, ib2), sym2[2], sym2[3], config.PAIR_UNMATCHED)
+    if not any(ia2.roles[p] == "outer" for p, _ in cpairs):
+        return None
+    return a2, b2, ia2, ib2, fa, fb, cuts_a, cuts_b
 
 
 def _mirrored_pieces(matched: dict[tuple[int, int], tuple[Correspondence, Pins]], ca: list[Contour],

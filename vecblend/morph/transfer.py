@@ -10,9 +10,12 @@ compatible with everything that side was made compatible with; that is how
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ..correspondence.compatible import cut
+from ..correspondence.symmetry import halves_at
 from ..errors import IncompatibleError
 from ..geometry.polygon import fit_affine
 from ..model import Contour, Drawing, Shape, apply_affine
@@ -25,8 +28,9 @@ def transfer(plan: MorphPlan, ref: Drawing, x: Drawing, side: int = 0) -> tuple[
     """Rebuild ``x`` — a drawing with the same structure as ``ref``, the plan's A
     (``side=0``) or B (``side=1``): the same shapes with the same contour and segment
     counts — exactly as that side was rebuilt: the same contours reversed, the same
-    pieces cut, the same collapsed contours (placed by the affine map that best takes
-    ``ref``'s nodes to ``x``'s). Masters transferred this way stay compatible."""
+    pieces cut, the same outlines cut in two at the same places (:class:`~vecblend.morph.plan.AxisCut`),
+    the same collapsed contours (placed by the affine map that best takes ``ref``'s nodes
+    to ``x``'s). Masters transferred this way stay compatible."""
     ref = ref.replace(shapes=tuple(closed_for_fill(s) for s in ref.shapes))
     x = x.replace(shapes=tuple(closed_for_fill(s) for s in x.shapes))
     if [[len(c) for c in s.contours] for s in ref.shapes] != [[len(c) for c in s.contours] for s in x.shapes]:
@@ -40,6 +44,14 @@ def transfer(plan: MorphPlan, ref: Drawing, x: Drawing, side: int = 0) -> tuple[
         k = sp.a if side == 0 else sp.b
         paint = sp.paint_a if side == 0 else sp.paint_b
         shape = x.shapes[k] if k is not None else None
+        halved = sp.halved_a if side == 0 else sp.halved_b
+        if shape is not None and halved:  # its outlines on the mirror axis cut in two, as that side's were
+            contours = list(shape.contours)
+            rest = []
+            for h in halved:
+                contours[h.index], right = halves_at(contours[h.index], h.first, h.second)
+                rest.append(right)
+            shape = replace(shape, contours=tuple(contours + rest))
         cs = []
         for c in sp.contours:
             recipe = c.recipe_a if side == 0 else c.recipe_b
