@@ -12,6 +12,7 @@ from scipy.spatial import cKDTree
 
 from vecblend import morph, parse_svg, read_svg
 from vecblend.geometry.polygon import flatten
+from vecblend.knots import knots
 from vecblend.model import Contour, Drawing, apply_affine
 from vecblend.geometry.bezier import split
 
@@ -181,12 +182,13 @@ def test_outlines_on_the_axis_are_cut_in_two_to_pair_with_mirrored_couples() -> 
     ns = 'xmlns="http://www.w3.org/2000/svg" width="100" height="100"'
     drop = parse_svg(f'<svg {ns}><path d="M50 10C80 40 80 90 50 90C20 90 20 40 50 10Z"/></svg>')
     bars = parse_svg(f'<svg {ns}><path d="M20 20H40V80H20Z M60 20H80V80H60Z"/></svg>')
+    framed = parse_svg(f'<svg {ns}><path d="M10 10H90V90H10Z M30 30V70H70V30Z M40 40H60V60H40Z"/></svg>')
+    squares = parse_svg(f'<svg {ns}><path d="M5 20H45V60H5Z M55 20H95V60H55Z"/></svg>')
     for a_name, b_name, a, b in (("viblo", "tablecheck", read_svg(icons / "viblo.svg"), read_svg(icons / "tablecheck.svg")),
-                                 ("drop", "bars", drop, bars)):
+                                 ("drop", "bars", drop, bars), ("frame, hole and island", "squares", framed, squares)):
         m = morph(a, b)
         shape = m.plan.shapes[0]
-        cuts = shape.halved_a + shape.halved_b
-        assert cuts and shape.mirror == "vertical", (a_name, b_name)
+        assert (shape.halved_a or shape.halved_b) and shape.mirror == "vertical", (a_name, b_name)
         for t in (0.25, 0.5, 0.75):
             # every segment evaluated along it (flatten keeps only a line's ends: its mirror
             # image's nodes along the same line would look far away)
@@ -196,6 +198,8 @@ def test_outlines_on_the_axis_are_cut_in_two_to_pair_with_mirrored_couples() -> 
                  + 3 * (1 - u) * u * u * seg[:, None, 2] + u ** 3 * seg[:, None, 3]).reshape(-1, 2)
             lo, hi = p.min(axis=0), p.max(axis=0)
             assert _hausdorff(p, p * [-1, 1] + [lo[0] + hi[0], 0]) / _diag(p) < 0.01, (a_name, b_name, t)
+        for t in np.linspace(0.0, 1.0, 17)[1:-1]:
+            assert knots(m.at(float(t))) == [], (a_name, b_name, t)
         for side, d in ((0, a), (1, b)):
             for x, y in zip(m.transfer(d, side), m.compatible_shapes()[side]):
                 assert len(x.contours) == len(y.contours)
@@ -204,32 +208,37 @@ def test_outlines_on_the_axis_are_cut_in_two_to_pair_with_mirrored_couples() -> 
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.lists(st.floats(1.0, 10.0), min_size=2, max_size=12), st.floats(-5.0, 5.0), st.booleans())
-def test_an_outline_on_the_axis_cut_in_two_fills_what_it_filled(radii, at, node_on_axis) -> None:
-    """A star symmetric about the vertical line x = at (its nodes on the axis or not):
-    two crossings; the halves, each closed along the axis, keep the direction, split the
-    area evenly, mirror each other, and meet the axis exactly."""
-    from vecblend.correspondence.symmetry import Mirror, axis_crossings, halves_at
+@given(st.lists(st.floats(1.0, 10.0), min_size=2, max_size=12), st.floats(-5.0, 5.0), st.booleans(),
+       st.sampled_from([0.0, 0.3, 0.6]))
+def test_a_shape_cut_in_two_at_its_axis_fills_what_it_filled(radii, at, node_on_axis, hole) -> None:
+    """A star symmetric about the vertical line x = at (its nodes on the axis or not), with
+    a hole across the axis or not: the pieces on either side (a C each, with the hole)
+    keep the direction, split the area evenly, mirror each other and meet the axis
+    exactly."""
+    from vecblend.correspondence.symmetry import Mirror, axis_halves, joined
     from vecblend.geometry.polygon import signed_area
 
     n = len(radii)
     # angles on the right half-turn, mirrored onto the left; top and bottom on the axis
     ang = np.pi / 2 - np.pi * (np.arange(1, n + 1) / (n + 1))
     right = np.column_stack([np.cos(ang), np.sin(ang)]) * np.array(radii)[:, None]
-    ends = [[[0.0, 6.0]], [[0.0, -6.0]]] if node_on_axis else [[], []]
-    half = np.vstack(ends[0] + [right] + ends[1]) if node_on_axis else right
+    half = np.vstack([[[0.0, 12.0]], right, [[0.0, -12.0]]]) if node_on_axis else right
     left = (half * [-1, 1])[::-1][1:-1] if node_on_axis else (half * [-1, 1])[::-1]
     poly = np.vstack([half, left]) + [at, 0.0]
-    c = Contour.polygon(poly[::-1])  # counterclockwise
+    contours = [Contour.polygon(poly[::-1])]  # counterclockwise
+    if hole:  # a diamond well inside (the star holds a disc of half its least radius), turning the other way
+        contours.append(Contour.polygon(np.array([[0, -1], [-1, 0], [0, 1], [1, 0]]) * hole * 0.5 * min(radii) + [at, 0.0]))
     m = Mirror("vertical", at)
-    places = axis_crossings(c, m)
-    assert len(places) == 2
-    h1, h2 = halves_at(c, places[0], places[1], m)
-    area = signed_area(flatten(c))
+    halves = axis_halves(contours, list(range(len(contours))), m)
+    assert halves is not None and len(halves) == 2
+    h1, h2 = (joined(contours, h, m) for h in halves)
+    area = sum(signed_area(flatten(c)) for c in contours)
     a1, a2 = signed_area(flatten(h1)), signed_area(flatten(h2))
     assert np.sign(a1) == np.sign(a2) == np.sign(area)
     np.testing.assert_allclose([a1 + a2, a1 - a2], [area, 0.0], atol=1e-9 * abs(area))
+    assert flatten(h1)[:, 0].max() <= at and flatten(h2)[:, 0].min() >= at  # the first on the low side
     for h in (h1, h2):
-        assert h.segments[0, 0, 0] == at and h.segments[-1, 0, 0] == at and h.segments[-1, 3, 0] == at
+        on = np.isclose(h.segments[:, 0, 0], at, atol=1e-9)
+        assert np.all(h.segments[on, 0, 0] == at)
     p1, p2 = flatten(h1), flatten(h2)
     assert _hausdorff(p1 * [-1, 1] + [2 * at, 0], p2) < 1e-9 * _diag(poly)

@@ -610,13 +610,14 @@ def test_a_tiny_loop_where_a_contour_closes_is_untied_for_the_mesh() -> None:
 
 
 def test_an_island_in_a_closing_hole_shrinks_with_it_instead_of_crossing_it() -> None:
-    """A: a frame with a hole and an island in the hole; B: two squares side by side. The
-    island lies inside the hole on one side only, so no morph keeps it whole without the hole
+    """A: a frame with a hole and an island in the hole; B: two squares side by side (not
+    level: mirror-symmetric, the frame would be cut in two instead). The island lies
+    inside the hole on one side only, so no morph keeps it whole without the hole
     crossing it: embedded lets it shrink (inside the hole's closing copy) while its partner
     grows, all in one mesh, and no frame knots."""
     a = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M10 10H90V90H10Z M30 30V70H70V30Z '
                            f'M40 40H60V60H40Z"/></svg>')
-    b = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M5 20H45V60H5Z M55 20H95V60H55Z"/></svg>')
+    b = vecblend.parse_svg(f'<svg {NS} width="100" height="100"><path d="M5 20H45V60H5Z M55 24H95V64H55Z"/></svg>')
     assert knots(a) == [] and knots(b) == []
     m = vecblend.morph(a, b, path="embedded")
     assert [p.path for p in m.paths] == ["embedded"]
@@ -633,7 +634,7 @@ def test_unpaired_contours_leave_the_later_shapes_meshes_in_their_own_rows() -> 
     a little outside), and neither reaches the other's side of the canvas."""
     a = vecblend.parse_svg(f'<svg {NS} width="300" height="100"><path d="M10 10H90V90H10Z M30 30V70H70V30Z '
                            f'M40 40H60V60H40Z"/><path fill="red" d="M200 20H260V80H200Z"/></svg>')
-    b = vecblend.parse_svg(f'<svg {NS} width="300" height="100"><path d="M5 20H45V60H5Z M55 20H95V60H55Z"/>'
+    b = vecblend.parse_svg(f'<svg {NS} width="300" height="100"><path d="M5 20H45V60H5Z M55 24H95V64H55Z"/>'
                            f'<path fill="red" d="M210 30L280 50L210 70L240 50Z"/></svg>')
     m = vecblend.morph(a, b, path="embedded")
     assert [p.path for p in m.paths] == ["embedded", "embedded"]

@@ -17,9 +17,9 @@ So symmetry is imposed where it holds, at the two places it can break:
   paired with orbits — a contour on the axis only with one on the axis, a mirrored couple
   only with a couple, the two ways round compared;
   When one side's outlines are all on the axis and the other's all in couples (a bowl
-  into two bars), no orbit pairing exists; the outlines on the axis are then cut in two
-  along it (:func:`axis_crossings`, :func:`halves_at`), a mirrored couple of halves each
-  closed by the axis between them, which fill what the outline filled;
+  into two bars), no orbit pairing exists; the shape is then cut in two along the axis
+  (:func:`axis_halves`, :func:`joined`): its contours on the axis become pieces on either
+  side, each closed along the axis, mirrored couples that fill what the shape filled;
 * **correspondence** (:func:`symmetric_locations`): a correspondence is a monotone curve
   of arc-length positions ``(u on A, v on B)``. The mirror maps positions by
   ``u ↦ k − u``, so the mirror image of the curve found for a pair (or for its mirrored
@@ -48,7 +48,7 @@ from ..model import Affine, Contour, apply_affine
 from .pairing import BIG, assign
 
 __all__ = ["Mirror", "mirror_of", "mirror_partners", "symmetric_pairs", "ArcTable", "symmetric_locations", "mirror_cuts",
-           "axis_crossings", "halves_at"]
+           "axis_crossings", "axis_halves", "joined"]
 
 Loc = tuple[int, float]
 
@@ -479,39 +479,91 @@ def axis_crossings(c: Contour, m: Mirror) -> list[Loc]:
     return out
 
 
-def halves_at(c: Contour, first: Loc, second: Loc, m: Mirror | None = None) -> tuple[Contour, Contour]:
-    """Closed contour ``c`` cut in two at the places ``first`` and ``second`` (in order
-    along it): the arc from ``first`` to ``second`` closed by a straight segment back, then
-    the arc from ``second`` round to ``first`` closed likewise. Each keeps ``c``'s
-    direction, so under either fill rule the two fill what ``c`` filled (the closing
-    segments run both ways and cancel). Segments of no length (a closing ``Z`` back to
-    the start) are left out: the halves mirror each other segment for segment. With
-    ``m``, the cut points are put on its axis exactly (they lie on it up to the
-    crossings' rounding)."""
+Arc = tuple[int, Loc, Loc]  # (contour, from, to): the stretch of a closed contour between two places
+
+
+def _arc(c: Contour, a: Loc, b: Loc, m: Mirror | None) -> NDArray[np.float64]:
+    """The segments of closed contour ``c`` from place ``a`` forward to place ``b``
+    (segments of no length left out; with ``m``, the ends put on its axis exactly)."""
     n = len(c)
     seg = c.segments
-    k = None if m is None else (0 if m.axis == "vertical" else 1)
-    at = 0.0 if m is None else m.at
+    steps = (b[0] - a[0]) % n + (1 if (b[0] == a[0] and b[1] <= a[1]) else 0) * n
+    pieces: list[NDArray[np.float64]] = []
+    for i in range(steps + 1):
+        s = (a[0] + i) % n
+        t0 = a[1] if i == 0 else 0.0
+        t1 = b[1] if i == steps else 1.0
+        if t1 > t0 and (np.any(seg[s] != seg[s, 0]) or not pieces and i == steps):
+            pieces.append(subcurve(seg[s], t0, t1))
+    out = np.array(pieces, dtype=np.float64)
+    for i in range(len(out) - 1):  # consecutive pieces meet exactly
+        out[i + 1, 0] = out[i, 3]
+    if m is not None:
+        k = 0 if m.axis == "vertical" else 1
+        out[0, 0, k] = out[-1, 3, k] = m.at
+    return out
 
-    def arc(a: Loc, b: Loc) -> NDArray[np.float64]:
-        steps = (b[0] - a[0]) % n + (1 if (b[0] == a[0] and b[1] <= a[1]) else 0) * n
-        pieces: list[NDArray[np.float64]] = []
-        for i in range(steps + 1):
-            s = (a[0] + i) % n
-            t0 = a[1] if i == 0 else 0.0
-            t1 = b[1] if i == steps else 1.0
-            if t1 > t0 and (np.any(seg[s] != seg[s, 0]) or not pieces and i == steps):
-                pieces.append(subcurve(seg[s], t0, t1))  # (segments of no length left out)
-        out = np.array(pieces, dtype=np.float64)
-        for i in range(len(out) - 1):  # consecutive pieces meet exactly
-            out[i + 1, 0] = out[i, 3]
-        if k is not None:
-            out[0, 0, k] = out[-1, 3, k] = at
-        return out
 
-    def closed(a: NDArray[np.float64]) -> Contour:
-        e, b = a[-1, 3], a[0, 0]
-        line = np.array([e, e + (b - e) / 3.0, e + 2.0 * (b - e) / 3.0, b])
-        return Contour(np.vstack([a, line[None]]), True)
+def joined(contours: Sequence[Contour], arcs: Sequence[Arc], m: Mirror | None = None) -> Contour:
+    """One closed contour: the ``arcs`` (stretches of ``contours``) in order, each joined
+    to the next (the last to the first) by a straight segment. With ``m``, the arcs' ends
+    are put on its axis exactly (they lie on it up to the crossings' rounding), and so
+    are the joins."""
+    parts = []
+    for n, (c, a, b) in enumerate(arcs):
+        piece = _arc(contours[c], a, b, m)
+        nxt = _arc(contours[arcs[(n + 1) % len(arcs)][0]], *arcs[(n + 1) % len(arcs)][1:], m)[0, 0]
+        e = piece[-1, 3]
+        parts += [piece, np.array([[e, e + (nxt - e) / 3.0, e + 2.0 * (nxt - e) / 3.0, nxt]])]
+    return Contour(np.vstack(parts), True)
 
-    return closed(arc(first, second)), closed(arc(second, first))
+
+def axis_halves(contours: Sequence[Contour], cut: Sequence[int], m: Mirror) -> list[tuple[Arc, ...]] | None:
+    """The region that closed ``contours`` fill, cut along the mirror's axis where the
+    contours ``cut`` (each its own mirror image, so crossing the axis) cross it: the
+    boundaries of the pieces on either side, as arcs of those contours joined along the
+    axis (:func:`joined`), those before the axis's line first. An outline with a hole
+    across the axis makes a C on each side. Between the crossings, in order along the
+    axis, the axis runs alternately through filled and empty stretches (the contours
+    nest, and outlines and holes turn opposite ways); each filled stretch joins the arc
+    that ends at one of its ends to the arc that starts at the other. None when a
+    contour crosses the axis other than twice, or the arcs do not join so."""
+    k = 0 if m.axis == "vertical" else 1
+    arcs = []  # (contour, from, to, low side?)
+    for c in cut:
+        places = axis_crossings(contours[c], m)
+        if len(places) != 2:
+            return None
+        for a, b in ((places[0], places[1]), (places[1], places[0])):
+            piece = _arc(contours[c], a, b, m)  # (between two crossings: on one side, touching at most)
+            middles = np.array([evaluate(x, 0.5) for x in piece])
+            arcs.append((c, a, b, bool(np.mean(middles[:, k]) < m.at)))
+    out: list[tuple[Arc, ...]] = []
+    for low in (True, False):
+        mine = [x for x in arcs if x[3] == low]
+        if len(mine) != len(cut):
+            return None
+        along = 1 - k  # where each arc starts and ends along the axis
+        ends = [(float(_arc(contours[c], a, b, m)[0, 0, along]), float(_arc(contours[c], a, b, m)[-1, 3, along]))
+                for c, a, b, _ in mine]
+        points = sorted((v, n, which) for n, e in enumerate(ends) for which, v in enumerate(e))
+        partner: dict[tuple[int, int], tuple[int, int]] = {}
+        for x, y in zip(points[0::2], points[1::2]):  # the filled stretches
+            partner[(x[1], x[2])] = (y[1], y[2])
+            partner[(y[1], y[2])] = (x[1], x[2])
+        used = [False] * len(mine)
+        for first in range(len(mine)):
+            if used[first]:
+                continue
+            loop = []
+            n = first
+            while not used[n]:
+                used[n] = True
+                loop.append(mine[n][:3])
+                n, which = partner[(n, 1)]  # from the arc's end along the axis ...
+                if which != 0:  # ... to the start of another
+                    return None
+            if n != first:
+                return None
+            out.append(tuple(loop))
+    return out

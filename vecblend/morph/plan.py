@@ -43,7 +43,7 @@ from ..correspondence.compatible import Piece, compatible_pieces, cut, matched_l
 from ..correspondence.pairing import (ShapeInfo, contour_costs, pair_contours, pair_shapes, points_correspond,
                                       shape_info)
 from ..correspondence.result import Correspondence
-from ..correspondence.symmetry import (Mirror, axis_crossings, halves_at, mirror_cuts, mirror_of, mirror_partners,
+from ..correspondence.symmetry import (Mirror, axis_halves, joined, mirror_cuts, mirror_of, mirror_partners,
                                        symmetric_locations, symmetric_pairs)
 from ..errors import CorrespondenceError, IncompatibleError
 from ..geometry.bezier import straightened
@@ -126,17 +126,29 @@ class ContourPlan:
 
 @dataclass(frozen=True)
 class AxisCut:
-    """A contour on a mirror axis cut in two along it (:func:`vecblend.correspondence.symmetry.halves_at`)
-    before matching: contour ``index`` of its shape, at the places ``first`` and ``second``
-    (``(segment, t)``, in order along it). The arc from ``first`` to ``second`` takes the
-    contour's place in the shape's contour list, the other arc comes after the shape's
-    contours (in the order of the cuts), as contour ``other``; each is closed by the axis
-    between them. The recipes' contour indices count that list."""
+    """A shape cut in two along its mirror axis before matching
+    (:func:`vecblend.correspondence.symmetry.axis_halves`): its contours ``contours`` (on
+    the axis) replaced by the pieces ``halves``, each a closed contour made of arcs of
+    those contours ``(contour, from, to)`` (places ``(segment, t)``) joined by straight
+    segments along the axis (:func:`~vecblend.correspondence.symmetry.joined`). The
+    shape's contour list is then its other contours, in order, and the halves after them;
+    the recipes' contour indices count that list."""
 
-    index: int
-    first: tuple[int, float]
-    second: tuple[int, float]
-    other: int
+    contours: tuple[int, ...]
+    halves: tuple[tuple[tuple[int, tuple[int, float], tuple[int, float]], ...], ...]
+    count: int  # the shape's contours before the cut
+
+    @property
+    def numbers(self) -> tuple[int, ...]:
+        """The halves' indices in the cut contour list."""
+        first = self.count - len(self.contours)
+        return tuple(range(first, first + len(self.halves)))
+
+    def apply(self, contours: Sequence[Contour], m: Mirror | None = None) -> tuple[Contour, ...]:
+        """The cut contour list of a shape with ``contours`` (with ``m``: the halves' ends
+        put on its axis exactly)."""
+        kept = [c for k, c in enumerate(contours) if k not in self.contours]
+        return tuple(kept) + tuple(joined(contours, h, m) for h in self.halves)
 
 
 @dataclass(frozen=True)
@@ -149,9 +161,9 @@ class ShapePlan:
     (``"vertical"``, ``"horizontal"``) both shapes are mirror-symmetric about, when their
     correspondence was made symmetric (:mod:`vecblend.correspondence.symmetry`);
     ``mirror_knots``: its straight-line frames knot (kept for a mesh path, whose frames are
-    made symmetric: :mod:`vecblend.morph.mirror`). ``halved_a``, ``halved_b``: the
-    contours on the axis cut in two (:class:`AxisCut`), where one side's outlines lie on
-    the axis and the other's mirror each other in couples."""
+    made symmetric: :mod:`vecblend.morph.mirror`). ``halved_a``, ``halved_b``: the side
+    cut in two along the axis (:class:`AxisCut`), where one side's outlines lie on the
+    axis and the other's mirror each other in couples."""
 
     a: int | None
     b: int | None
@@ -167,8 +179,8 @@ class ShapePlan:
     alignment: Alignment = NO_ALIGNMENT
     mirror: str | None = None
     mirror_knots: bool = False
-    halved_a: tuple[AxisCut, ...] = ()
-    halved_b: tuple[AxisCut, ...] = ()
+    halved_a: AxisCut | None = None
+    halved_b: AxisCut | None = None
 
 
 def _frozen(x: NDArray[Any]) -> NDArray[Any]:
@@ -959,40 +971,38 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
 def _halved(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo,
             sym: tuple[Mirror, Mirror, list[int], list[int]]) -> tuple[
                 Drawing, Drawing, ShapeInfo, ShapeInfo, list[NDArray[np.float64]], list[NDArray[np.float64]],
-                tuple[AxisCut, ...], tuple[AxisCut, ...]] | None:
+                AxisCut | None, AxisCut | None] | None:
     """Shapes ``a.shapes[i]`` and ``b.shapes[j]`` (symmetric about ``sym``'s axes) with the
-    outlines on the axis of the side that has some, when the other side has none, each cut
-    in two along the axis (:class:`AxisCut`): the drawings so changed, the shapes'
-    pairing features and flattened contours, and the cuts per side. None when that does
-    not let the outlines pair symmetrically, when an outline on the axis crosses it other
-    than twice, when a hole crosses the axis too, or the shape is stroked (its cuts would
-    show)."""
+    side whose outlines lie on the axis, when the other side has none there, cut in two
+    along it (:class:`AxisCut`): the drawings so changed, the shapes' pairing features and
+    flattened contours, and the cut per side. None when that does not let the outlines
+    pair symmetrically, when a contour on the axis crosses it other than twice, or the
+    shape is stroked (its cuts would show)."""
     sides = [(a, i, ia, sym[0], sym[2]), (b, j, ib, sym[1], sym[3])]
-    on_axis = [[c for c, q in enumerate(perm) if q == c and info.roles[c] == "outer"] for _, _, info, _, perm in sides]
-    out: list[tuple[Drawing, ShapeInfo, list[NDArray[np.float64]], tuple[AxisCut, ...]]] = []
-    for side, (d, k, info, m, perm) in enumerate(sides):
+    on_axis = [[c for c, q in enumerate(perm) if q == c] for _, _, _, _, perm in sides]
+    outer = [any(info.roles[c] == "outer" for c in on_axis[n]) for n, (_, _, info, _, _) in enumerate(sides)]
+    out: list[tuple[Drawing, ShapeInfo, list[NDArray[np.float64]], AxisCut | None]] = []
+    for side, (d, k, info, m, _) in enumerate(sides):
         shape = d.shapes[k]
-        if not on_axis[side] or on_axis[1 - side]:
-            out.append((d, info, flatten_all(shape.contours), ()))
+        if not outer[side] or outer[1 - side]:
+            out.append((d, info, flatten_all(shape.contours), None))
             continue
-        if shape.paint.stroke is not None or any(q == c and info.roles[c] != "outer" for c, q in enumerate(perm)):
-            return None  # (a hole across the axis would straddle the halves' cut, and show between them)
-        contours = list(shape.contours)
-        rest: list[Contour] = []
-        cuts = []
-        for c in on_axis[side]:
-            places = axis_crossings(contours[c], m)
-            if len(places) != 2:
-                return None
-            contours[c], right = halves_at(contours[c], places[0], places[1], m)
-            rest.append(right)
-            cuts.append(AxisCut(c, places[0], places[1], len(contours) + len(rest) - 1))
-        cut_shape = replace(shape, contours=tuple(contours + rest))
-        cut = d.replace(shapes=d.shapes[:k] + (cut_shape,) + d.shapes[k + 1:])
+        if shape.paint.stroke is not None:
+            return None
+        halves = axis_halves(shape.contours, on_axis[side], m)
+        if halves is None:
+            return None
+        cut = AxisCut(tuple(on_axis[side]), tuple(halves), len(shape.contours))
+        cut_shape = replace(shape, contours=cut.apply(shape.contours, m))
+        drawing = d.replace(shapes=d.shapes[:k] + (cut_shape,) + d.shapes[k + 1:])
         flat = flatten_all(cut_shape.contours)
-        out.append((cut, shape_info(cut, cut_shape, flat), flat, tuple(cuts)))
-    (a2, ia2, fa, cuts_a), (b2, ib2, fb, cuts_b) = out
-    if not cuts_a and not cuts_b:
+        before = sum(signed_area(flatten(shape.contours[c])) for c in on_axis[side])
+        after = sum(signed_area(f) for f in flat[len(flat) - len(halves):])
+        if abs(after - before) > 1e-6 * max(abs(before), 1e-300):
+            return None  # (the pieces would not fill what the contours filled)
+        out.append((drawing, shape_info(drawing, cut_shape, flat), flat, cut))
+    (a2, ia2, fa, cut_a), (b2, ib2, fb, cut_b) = out
+    if cut_a is None and cut_b is None:
         return None
     signs = [[-1.0 if r == "hole" else 1.0 for r in info.roles] for info in (ia2, ib2)]
     sym2 = _symmetry(fa, fb, [True] * len(fa), [True] * len(fb), area_moments(fa, signs[0]),
@@ -1002,7 +1012,7 @@ def _halved(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: ShapeInfo
     cpairs = symmetric_pairs(contour_costs(ia2, ib2), sym2[2], sym2[3], config.PAIR_UNMATCHED)
     if not any(ia2.roles[p] == "outer" for p, _ in cpairs):
         return None
-    return a2, b2, ia2, ib2, fa, fb, cuts_a, cuts_b
+    return a2, b2, ia2, ib2, fa, fb, cut_a, cut_b
 
 
 def _mirrored_pieces(matched: dict[tuple[int, int], tuple[Correspondence, Pins]], ca: list[Contour],

@@ -42,9 +42,9 @@ class ShapeReport:
     """One shape pair (``a`` or ``b`` None: it fades ``fade``), with its shapes' ids, the
     alignment its contours were matched under, whether the frames blend it as a turn
     (``turns``), the mirror kept, and the vertex path it got (``path``) and why
-    (``path_reason``). ``halved_a``, ``halved_b``: outlines on the mirror axis cut in two
-    along it, ``(contour, first half, second half)`` each — the contours' numbers in the
-    rows below count the halves (:class:`~vecblend.morph.plan.AxisCut`)."""
+    (``path_reason``). ``halved_a``, ``halved_b``: a side cut in two along the mirror axis,
+    as ``(the contours cut, the pieces' numbers)`` — the rows' contour numbers count the
+    pieces (:class:`~vecblend.morph.plan.AxisCut`)."""
 
     a: int | None
     b: int | None
@@ -56,8 +56,8 @@ class ShapeReport:
     turns: bool = False
     path: str | None = None
     path_reason: str | None = None
-    halved_a: tuple[tuple[int, int, int], ...] = ()
-    halved_b: tuple[tuple[int, int, int], ...] = ()
+    halved_a: tuple[tuple[int, ...], tuple[int, ...]] | None = None
+    halved_b: tuple[tuple[int, ...], tuple[int, ...]] | None = None
 
 
 @dataclass(frozen=True)
@@ -83,7 +83,8 @@ class MorphReport:
             "shapes": [{
                 "a": s.a, "b": s.b, "id": s.id, "fade": s.fade, "alignment": alignment(s.alignment),
                 "mirror": s.mirror, "turns": s.turns, "path": s.path, "path_reason": s.path_reason,
-                "halved_a": [list(h) for h in s.halved_a], "halved_b": [list(h) for h in s.halved_b],
+                "halved_a": None if s.halved_a is None else {"contours": list(s.halved_a[0]), "halves": list(s.halved_a[1])},
+                "halved_b": None if s.halved_b is None else {"contours": list(s.halved_b[0]), "halves": list(s.halved_b[1])},
                 "contours": [{
                     "kind": c.kind, "a": c.a, "b": c.b, "role": c.role, "method": c.method,
                     "segments": c.segments, "work": c.work, "pins": c.pins,
@@ -110,8 +111,9 @@ class MorphReport:
             if s.mirror:
                 extra.append(f"kept symmetric ({s.mirror} axis)")
             for side, halved in (("A", s.halved_a), ("B", s.halved_b)):
-                for whole, first, second in halved:
-                    extra.append(f"{side}'s contour {whole} cut in two at the axis (contours {first} and {second} below)")
+                if halved is not None:
+                    cut, made = (", ".join(map(str, x)) for x in halved)
+                    extra.append(f"{side} cut in two at the axis (its contours {cut} are contours {made} below)")
             if s.path and (s.path != self.path or s.path_reason != "asked for"):
                 extra.append(f"{s.path} path ({s.path_reason})")
             lines.append(head + (": " + "; ".join(extra) if extra else ""))
@@ -158,7 +160,7 @@ def report_of(plan: MorphPlan, path: str, turning: frozenset[int] = frozenset(),
             why = "; ".join(f"contours {', '.join(map(str, g.contours))}: {g.path}, {g.reason}" for g in got)
         else:
             path_of = why = None
-        halves = [tuple((h.index, h.index, h.other) for h in cuts) for cuts in (s.halved_a, s.halved_b)]
+        halves = [None if cut is None else (cut.contours, cut.numbers) for cut in (s.halved_a, s.halved_b)]
         shapes.append(ShapeReport(s.a, s.b, s.id, s.fade, s.alignment, s.mirror, tuple(cs), k in turning,
                                   path_of, why, halves[0], halves[1]))
     return MorphReport(plan.method, path, tuple(shapes), plan.notes)

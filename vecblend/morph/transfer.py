@@ -15,7 +15,6 @@ from dataclasses import replace
 import numpy as np
 
 from ..correspondence.compatible import cut
-from ..correspondence.symmetry import halves_at
 from ..errors import IncompatibleError
 from ..geometry.polygon import fit_affine
 from ..model import Contour, Drawing, Shape, apply_affine
@@ -45,13 +44,8 @@ def transfer(plan: MorphPlan, ref: Drawing, x: Drawing, side: int = 0) -> tuple[
         paint = sp.paint_a if side == 0 else sp.paint_b
         shape = x.shapes[k] if k is not None else None
         halved = sp.halved_a if side == 0 else sp.halved_b
-        if shape is not None and halved:  # its outlines on the mirror axis cut in two, as that side's were
-            contours = list(shape.contours)
-            rest = []
-            for h in halved:
-                contours[h.index], right = halves_at(contours[h.index], h.first, h.second)
-                rest.append(right)
-            shape = replace(shape, contours=tuple(contours + rest))
+        if shape is not None and halved is not None:  # cut in two at the same places as that side was
+            shape = replace(shape, contours=halved.apply(shape.contours))
         cs = []
         for c in sp.contours:
             recipe = c.recipe_a if side == 0 else c.recipe_b
