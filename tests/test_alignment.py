@@ -242,3 +242,15 @@ def test_a_shape_cut_in_two_at_its_axis_fills_what_it_filled(radii, at, node_on_
         assert np.all(h.segments[on, 0, 0] == at)
     p1, p2 = flatten(h1), flatten(h2)
     assert _hausdorff(p1 * [-1, 1] + [2 * at, 0], p2) < 1e-9 * _diag(poly)
+
+
+def test_crossings_at_one_place_leave_the_shape_whole() -> None:
+    """A hole touching its outline where both cross the axis: which stretches of the axis
+    run through the fill is not told by the crossings' order, so no cut."""
+    from vecblend.correspondence.symmetry import Mirror, axis_halves
+
+    square = Contour.polygon([(0, 0), (4, 0), (4, 4), (0, 4)])
+    hole = Contour.polygon([(2, 4), (1, 3), (2, 2), (3, 3)][::-1])
+    m = Mirror("vertical", 2.0)
+    assert axis_halves([square, hole], [0, 1], m) is None
+    assert axis_halves([square, Contour.polygon([(2, 3.5), (1, 3), (2, 2), (3, 3)][::-1])], [0, 1], m) is not None

@@ -509,11 +509,10 @@ def joined(contours: Sequence[Contour], arcs: Sequence[Arc], m: Mirror | None = 
     to the next (the last to the first) by a straight segment. With ``m``, the arcs' ends
     are put on its axis exactly (they lie on it up to the crossings' rounding), and so
     are the joins."""
+    pieces = [_arc(contours[c], a, b, m) for c, a, b in arcs]
     parts = []
-    for n, (c, a, b) in enumerate(arcs):
-        piece = _arc(contours[c], a, b, m)
-        nxt = _arc(contours[arcs[(n + 1) % len(arcs)][0]], *arcs[(n + 1) % len(arcs)][1:], m)[0, 0]
-        e = piece[-1, 3]
+    for n, piece in enumerate(pieces):
+        e, nxt = piece[-1, 3], pieces[(n + 1) % len(pieces)][0, 0]
         parts += [piece, np.array([[e, e + (nxt - e) / 3.0, e + 2.0 * (nxt - e) / 3.0, nxt]])]
     return Contour(np.vstack(parts), True)
 
@@ -529,7 +528,7 @@ def axis_halves(contours: Sequence[Contour], cut: Sequence[int], m: Mirror) -> l
     that ends at one of its ends to the arc that starts at the other. None when a
     contour crosses the axis other than twice, or the arcs do not join so."""
     k = 0 if m.axis == "vertical" else 1
-    arcs = []  # (contour, from, to, low side?)
+    arcs = []  # (contour, from, to, low side?, where it starts and ends along the axis)
     for c in cut:
         places = axis_crossings(contours[c], m)
         if len(places) != 2:
@@ -537,15 +536,16 @@ def axis_halves(contours: Sequence[Contour], cut: Sequence[int], m: Mirror) -> l
         for a, b in ((places[0], places[1]), (places[1], places[0])):
             piece = _arc(contours[c], a, b, m)  # (between two crossings: on one side, touching at most)
             middles = np.array([evaluate(x, 0.5) for x in piece])
-            arcs.append((c, a, b, bool(np.mean(middles[:, k]) < m.at)))
+            arcs.append((c, a, b, bool(np.mean(middles[:, k]) < m.at),
+                         (float(piece[0, 0, 1 - k]), float(piece[-1, 3, 1 - k]))))
     out: list[tuple[Arc, ...]] = []
     for low in (True, False):
         mine = [x for x in arcs if x[3] == low]
         if len(mine) != len(cut):
             return None
-        along = 1 - k  # where each arc starts and ends along the axis
-        ends = [(float(_arc(contours[c], a, b, m)[0, 0, along]), float(_arc(contours[c], a, b, m)[-1, 3, along]))
-                for c, a, b, _ in mine]
+        ends = [x[4] for x in mine]
+        if len({v for e in ends for v in e}) != 2 * len(mine):
+            return None  # two crossings at one place: which stretches are filled is not told
         points = sorted((v, n, which) for n, e in enumerate(ends) for which, v in enumerate(e))
         partner: dict[tuple[int, int], tuple[int, int]] = {}
         for x, y in zip(points[0::2], points[1::2]):  # the filled stretches
