@@ -254,3 +254,18 @@ def test_crossings_at_one_place_leave_the_shape_whole() -> None:
     m = Mirror("vertical", 2.0)
     assert axis_halves([square, hole], [0, 1], m) is None
     assert axis_halves([square, Contour.polygon([(2, 3.5), (1, 3), (2, 2), (3, 3)][::-1])], [0, 1], m) is not None
+
+
+def test_contours_whose_nodes_happen_to_correspond_keep_the_mirror() -> None:
+    """In a symmetric pair, a contour pair with the same node count and start is no longer
+    kept as drawn: its nodes' correspondence need not commute with the mirror (instructure
+    → substack: 3.5% lopsided halfway), and the symmetric averaging makes one that does."""
+    icons = Path(__file__).resolve().parent / "data" / "icons"
+    m = morph(read_svg(icons / "instructure.svg"), read_svg(icons / "substack.svg"))
+    assert m.plan.shapes[0].mirror == "vertical"
+    seg = np.vstack([c.segments for s in m.at(0.5).shapes for c in s.contours])
+    u = np.linspace(0.0, 1.0, 24)[None, :, None]
+    p = ((1 - u) ** 3 * seg[:, None, 0] + 3 * (1 - u) ** 2 * u * seg[:, None, 1]
+         + 3 * (1 - u) * u * u * seg[:, None, 2] + u ** 3 * seg[:, None, 3]).reshape(-1, 2)
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    assert _hausdorff(p, p * [-1, 1] + [lo[0] + hi[0], 0]) / _diag(p) < 0.01

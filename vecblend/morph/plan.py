@@ -797,7 +797,10 @@ def _pair_shape(a: Drawing, b: Drawing, i: int, j: int, ia: ShapeInfo, ib: Shape
     matched: dict[tuple[int, int], tuple[Correspondence, Pins]] = {}
     axis_matched: dict[tuple[int, int], dict[str, Any]] = {}  # matched through the axis: their options
     for p, q in cpairs:
-        if not as_drawn and not (trust_nodes and points_correspond(carried(ca[p]), cb[q])):
+        # (a pair whose nodes happen to correspond is kept as drawn, except in a symmetric
+        # shape: its nodes' correspondence need not commute with the mirror, and the
+        # symmetric averaging below makes one that does)
+        if not as_drawn and not (trust_nodes and sym is None and points_correspond(carried(ca[p]), cb[q])):
             kw = dict(params)
             if not ca[p].closed:
                 kw.setdefault("allow_reverse", True)
