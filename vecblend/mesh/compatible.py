@@ -48,7 +48,7 @@ from ..geometry.polygon import corner_bisector, distance_to_edges, inside_even_o
 from ..geometry.predicates import box_pairs, crosses_any, orient, point_on_segment
 
 __all__ = ["CompatibleMesh", "MeshError", "MeetError", "NestingError", "compatible_mesh", "is_point", "FRAME_MARGIN",
-           "endpoint_rings", "face_walk", "mesh_face", "check_tiles", "CutCount"]
+           "endpoint_rings", "face_walk", "mesh_face", "check_tiles", "CutCount", "vertex_stars"]
 
 #: the frame's margin around both endpoints, a fraction of their joint box's larger side
 FRAME_MARGIN = 0.2
@@ -687,6 +687,15 @@ def _keeping(poly: NDArray[np.float64], tris: NDArray[np.int64]) -> NDArray[np.i
             k += 1
     out.append(made)
     return np.vstack(out)
+
+
+def vertex_stars(tris: NDArray[np.int64], nv: int) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """Each vertex's triangles as CSR arrays: vertex ``v``'s are ``tri[ptr[v]:ptr[v + 1]]``,
+    where it is corner ``corner[...]`` (by corner, then by triangle)."""
+    corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
+    by_vertex = np.argsort(corner_of, kind="stable")
+    ptr = np.searchsorted(corner_of[by_vertex], np.arange(nv + 1)).astype(np.int64)
+    return ptr, (by_vertex % len(tris)).astype(np.int64), (by_vertex // len(tris)).astype(np.int64)
 
 
 def _chord_keys(tris: NDArray[np.int64], n: int) -> NDArray[np.int64]:

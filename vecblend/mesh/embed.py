@@ -56,7 +56,7 @@ from numpy.typing import NDArray
 
 from .. import config
 from ..geometry.predicates import orient
-from .compatible import CompatibleMesh
+from .compatible import CompatibleMesh, vertex_stars
 from .rigid import Rigid
 
 __all__ = ["Embedding", "closest_reference", "mean_value_weights", "corner_terms", "colour_classes"]
@@ -410,11 +410,7 @@ def colour_classes(tris: NDArray[np.int64], nv: int, fixed: NDArray[np.bool_],
     free = np.nonzero(colour >= 0)[0]
     order = free[np.argsort(colour[free], kind="stable")]
     class_ptr = np.searchsorted(colour[order], np.arange(int(colour.max()) + 2 if len(free) else 1)).astype(np.int64)
-    corner_of = np.concatenate([tris[:, 0], tris[:, 1], tris[:, 2]])
-    by_vertex = np.argsort(corner_of, kind="stable")
-    star_ptr = np.searchsorted(corner_of[by_vertex], np.arange(nv + 1)).astype(np.int64)
-    star_tri = by_vertex % len(tris)
-    star_corner = by_vertex // len(tris)
+    star_ptr, star_tri, star_corner = vertex_stars(tris, nv)
     star_a = tris[star_tri, (star_corner + 1) % 3].astype(np.int64)
     star_b = tris[star_tri, (star_corner + 2) % 3].astype(np.int64)
     return class_ptr, order.astype(np.int64), star_ptr, star_a, star_b

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .compatible import CompatibleMesh
+from .compatible import CompatibleMesh, vertex_stars
 
 __all__ = ["simplify", "flip", "smooth"]
 
@@ -65,10 +65,7 @@ def smooth(mesh: CompatibleMesh, rounds: int = 4) -> CompatibleMesh:
     if tris.size and (int(tris.max()) >= nv or int(tris.min()) < 0):  # the kernel checks no bounds
         raise ValueError("triangles name vertices the mesh does not have")
     # per vertex its triangles, and its neighbours in increasing order, as CSR arrays
-    corner = tris.ravel()
-    order = np.argsort(corner, kind="stable")
-    star = (order // 3).astype(np.int64)
-    star_ptr = np.searchsorted(corner[order], np.arange(nv + 1)).astype(np.int64)
+    star_ptr, star, _ = vertex_stars(tris, nv)
     pairs = np.unique(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]],
                                       tris[:, [1, 0]], tris[:, [2, 1]], tris[:, [0, 2]]]) @ np.array([nv, 1]))
     nb = (pairs % nv).astype(np.int64)
