@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -219,3 +220,51 @@ def test_concentric_rings_are_each_their_own_mirror_image(n, wobble, seed) -> No
     # and a mirrored couple among them keeps its pairing
     pair = [np.column_stack([5 + np.cos(th), 12 + np.sin(th)]), np.column_stack([19 + np.cos(th), 12 + np.sin(th)])]
     assert mirror_partners(rings + pair, m) == list(range(n)) + [n + 1, n]
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(3, 9), st.floats(0.15, 1.0), st.floats(0.2, 0.8), st.integers(0, 2**31 - 1))
+def test_a_point_placed_across_an_axis_crossing_is_moved_into_its_face(n: int, depth: float, y: float,
+                                                                     seed: int) -> None:
+    """On side B the outline has a notch from the top down to just above its bottom, and
+    the centre hole closes to a point in the notch (outside the outline): its small copy
+    is put inside the outline beside the notch, off the axis, and made symmetric it would
+    sit on the axis across the outline's crossings. The mirrored mesh puts it back on the
+    axis in its face (the stretch below the notch), and is its own mirror image."""
+    from vecblend.geometry.predicates import orient
+    from vecblend.mesh.mirrored import mirrored_mesh
+
+    rng = np.random.default_rng(seed)
+    ra = _symmetric_rings(rng, n, 0.0)[:2]  # (the outline and the centre hole)
+    rb = [r.copy() for r in ra]
+    bottom = ra[0][n + 1]
+    rb[0][0] = bottom + [0.0, depth]
+    assert shapely.LinearRing(rb[0]).is_simple
+    at = bottom[1] + depth + y * (ra[0][0, 1] - bottom[1] - depth)  # (in the notch)
+    rb[1] = np.repeat([[0.0, at]], len(ra[1]), axis=0)
+    mesh, _, _ = mirrored_mesh(ra, rb, _mirror_of(ra, 0.0), "vertical")
+    for side in (mesh.a, mesh.b):
+        assert np.array_equal(side[mesh.mirror] * [-1.0, 1.0], side)
+        tris = mesh.triangles
+        assert np.all(orient(side[tris[:, 0]], side[tris[:, 1]], side[tris[:, 2]]) > 0)
+    start = len(ra[0])
+    copy = mesh.b[start:start + len(ra[1])]
+    assert shapely.Polygon(mesh.b[:start]).contains(shapely.Polygon(copy))
+    assert bottom[1] < copy[:, 1].min() and copy[:, 1].max() < bottom[1] + depth
+
+
+def test_leftovers_placed_across_crossings_keep_the_mirror_on_a_mesh() -> None:
+    """MainWP's and tqdm's icons (CC0): mirror-symmetric, the straight in-betweens of the
+    symmetric correspondence knot, and the plan's points for the leftovers put their small
+    copies across the outline's axis crossing (and across each other). The default path
+    still meshes them on a mesh that is its own mirror image: every in-between symmetric,
+    none knotted."""
+    a, b = (vecblend.read_svg(ICONS / f"{n}.svg") for n in ("mainwp", "tqdm"))
+    m = vecblend.morph(a, b)
+    assert m.plan.shapes[0].mirror == "vertical"
+    meshed = [p for p in m.paths if p.path in ("rigid", "embedded")]
+    assert meshed and all("mirror-symmetric mesh" in p.reason for p in meshed)
+    for t in (0.25, 0.5, 0.75):
+        assert asymmetry(m.sample(t).segments, "vertical") < 0.002, t
+    for t in np.linspace(0.05, 0.95, 19):
+        assert not knots(m.at(float(t))), t

@@ -117,19 +117,21 @@ def _axis_order(face: list[int], span: tuple[int, int], sides: tuple[NDArray[np.
                 grown: tuple[list[bool], list[bool]], ends: Any, offsets: NDArray[np.int64],
                 sigma: NDArray[np.int64]) -> None:
     """Contours on the axis within one face (``face``; the face meets the axis from vertex
-    ``span[0]`` to ``span[1]``) must meet it in the same order on both sides. A contour
-    that grows or shrinks (a point on one side, ``grown``, there a small copy) may sit out
-    of that order where the plan put its point: it is put back on that side (in place),
-    a small copy again, on the axis amid the free stretch between the contours it lies
-    between on the other side. Left alone when contours of both kinds or none are out of
-    order (no mirrored mesh then)."""
+    ``span[0]`` to ``span[1]``) must meet it in the same order on both sides, each
+    between its neighbours. A contour that grows or shrinks (a point on one side,
+    ``grown``, there a small copy) may sit out of that order where the plan put its point,
+    or across a neighbour's crossing or the face's own: it is put back on that side (in
+    place), a small copy again, on the axis amid the free stretch between the contours it
+    lies between on the other side. Left alone when contours of both kinds or none are out
+    of order (no mirrored mesh then)."""
     for side in (0, 1):
         here, there = sides[side], sides[1 - side]
         loose = [k for k in face if grown[side][k]]
         if not loose or any(grown[1 - side][k] for k in face):
             continue
         order = sorted(face, key=lambda k: there[ends(k)[0], 1])
-        if order == sorted(face, key=lambda k: here[ends(k)[0], 1]):
+        along = [span[0]] + [v for k in order for v in ends(k)] + [span[1]]
+        if order == sorted(face, key=lambda k: here[ends(k)[0], 1]) and np.all(np.diff(here[along, 1]) > 0):
             continue
         firm = [k for k in order if k not in loose]
         if firm != sorted(firm, key=lambda k: here[ends(k)[0], 1]):
@@ -237,7 +239,7 @@ def mirrored_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.f
     grown = ([is_point(r) for r in rings_a], [is_point(r) for r in rings_b])
     for outer in [-1] + [k for k in range(len(ra)) if kinds[k] == "axis"]:
         face = [k for k, p in enumerate(parents) if p == outer and kinds[k] == "axis"]
-        if len(face) > 1:
+        if face:
             span = (int(frame[1]), int(frame[4])) if outer < 0 else ends(outer)
             _axis_order(face, span, (pa, pb), grown, ends, offsets, sigma)
     faces: list[tuple[int, list[int], list[list[int]]]] = []  # (outer contour or -1, outer walk, holes)
