@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -253,13 +254,15 @@ def test_a_point_placed_across_an_axis_crossing_is_moved_into_its_face(n: int, d
     assert bottom[1] < copy[:, 1].min() and copy[:, 1].max() < bottom[1] + depth
 
 
-def test_leftovers_placed_across_crossings_keep_the_mirror_on_a_mesh() -> None:
-    """MainWP's and tqdm's icons (CC0): mirror-symmetric, the straight in-betweens of the
-    symmetric correspondence knot, and the plan's points for the leftovers put their small
-    copies across the outline's axis crossing (and across each other). The default path
+@pytest.mark.parametrize("pair", [("mainwp", "tqdm"), ("expo", "kdeneon")])
+def test_leftovers_placed_across_crossings_keep_the_mirror_on_a_mesh(pair: tuple[str, str]) -> None:
+    """MainWP → tqdm and Expo → KDE neon (icons, CC0): mirror-symmetric, the straight
+    in-betweens of the symmetric correspondence knot, and the plan's points for the
+    leftovers put their small copies across the outline's axis crossing (and across each
+    other; in Expo → KDE neon contours close and others open in one face). The default path
     still meshes them on a mesh that is its own mirror image: every in-between symmetric,
     none knotted."""
-    a, b = (vecblend.read_svg(ICONS / f"{n}.svg") for n in ("mainwp", "tqdm"))
+    a, b = (vecblend.read_svg(ICONS / f"{n}.svg") for n in pair)
     m = vecblend.morph(a, b)
     assert m.plan.shapes[0].mirror == "vertical"
     meshed = [p for p in m.paths if p.path in ("rigid", "embedded")]
@@ -268,3 +271,60 @@ def test_leftovers_placed_across_crossings_keep_the_mirror_on_a_mesh() -> None:
         assert asymmetry(m.sample(t).segments, "vertical") < 0.002, t
     for t in np.linspace(0.05, 0.95, 19):
         assert not knots(m.at(float(t))), t
+
+
+def _star(rng: np.random.Generator, n: int, radius: tuple[float, float], centre: float,
+          clockwise: bool) -> np.ndarray:
+    """A ring mirror-symmetric about x = 0 round (0, ``centre``): a vertex on the axis at
+    its top and bottom, n jittered ones on each side between."""
+    gap = np.pi / (n + 1)
+    ang = np.pi / 2 + gap * (np.arange(1, n + 1) + rng.uniform(-0.3, 0.3, n))
+    radii = rng.uniform(*radius, n)
+    left = np.column_stack([radii * np.cos(ang), radii * np.sin(ang)])
+    ring = np.vstack([[0.0, rng.uniform(*radius)], left, [0.0, -rng.uniform(*radius)], left[::-1] * [-1.0, 1.0]])
+    return (ring[::-1] if clockwise else ring) + [0.0, centre]
+
+
+def _own_mirror(rings: list[np.ndarray]) -> np.ndarray:
+    """Each vertex's mirror image about x = 0 within its own ring, numbered through the rings."""
+    out, start = [], 0
+    for r in rings:
+        reflected = r * [-1.0, 1.0]
+        out.append(start + np.array([int(np.argmin(np.hypot(*(r - q).T))) for q in reflected]))
+        start += len(r)
+    return np.concatenate(out)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(3, 8), st.integers(0, 2**31 - 1))
+def test_a_hole_that_closes_and_one_that_opens_on_the_axis_keep_their_order(n: int, seed: int) -> None:
+    """One face, both sides with a copy: a hole low on the axis closes, and another, high on
+    the axis with an island inside it, opens. Each side's points lie inside the other's
+    hole, so their copies are put beside it and, made symmetric, would sit across it on the
+    axis. The copies are put back in the stretch of the axis the order leaves them (the
+    island's copy inside its hole's), and the mesh is its own mirror image."""
+    from vecblend.geometry.predicates import orient
+    from vecblend.mesh.mirrored import mirrored_mesh
+
+    rng = np.random.default_rng(seed)
+    outer = _star(rng, n, (2.6, 3.0), 0.0, False)
+    low = _star(rng, n, (0.5, 0.7), -1.1, True)
+    high = _star(rng, n, (0.6, 0.8), 1.2, True)
+    island = _star(rng, n, (0.15, 0.25), 1.2, False)
+    sigma = _own_mirror([outer, low, high, island])
+
+    def point(ring: np.ndarray, y: float) -> np.ndarray:
+        return np.repeat([[0.0, y]], len(ring), axis=0)
+
+    ra = [outer, low, point(high, -1.1), point(island, -1.1)]  # (the opening ones: inside the low hole)
+    rb = [outer, point(low, 1.2), high, island]  # (the closing one: inside the island)
+    mesh, _, _ = mirrored_mesh(ra, rb, sigma, "vertical")
+    for side in (mesh.a, mesh.b):
+        assert np.array_equal(side[mesh.mirror] * [-1.0, 1.0], side)
+        tris = mesh.triangles
+        assert np.all(orient(side[tris[:, 0]], side[tris[:, 1]], side[tris[:, 2]]) > 0)
+    off = np.cumsum([0] + [len(r) for r in ra])
+    a, b = ([shapely.Polygon(side[off[k]:off[k + 1]]) for k in range(4)] for side in (mesh.a, mesh.b))
+    assert a[0].contains(a[2]) and a[2].contains(a[3]) and not a[1].intersects(a[2])
+    assert a[1].bounds[3] < a[2].bounds[1]  # (the opening hole's copy above the closing one)
+    assert b[0].contains(b[1]) and not b[1].intersects(b[2]) and b[1].bounds[3] < b[2].bounds[1]

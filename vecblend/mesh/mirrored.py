@@ -115,54 +115,90 @@ def _keep_sides(pa: NDArray[np.float64], pb: NDArray[np.float64], ring: NDArray[
 
 def _axis_order(face: list[int], span: tuple[int, int], sides: tuple[NDArray[np.float64], NDArray[np.float64]],
                 grown: tuple[list[bool], list[bool]], ends: Any, offsets: NDArray[np.int64],
-                sigma: NDArray[np.int64]) -> None:
+                sigma: NDArray[np.int64], parents: list[int]) -> None:
     """Contours on the axis within one face (``face``; the face meets the axis from vertex
     ``span[0]`` to ``span[1]``) must meet it in the same order on both sides, each
     between its neighbours. A contour that grows or shrinks (a point on one side,
     ``grown``, there a small copy) may sit out of that order where the plan put its point,
-    or across a neighbour's crossing or the face's own: it is put back on that side (in
-    place), a small copy again, on the axis amid the free stretch between the contours it
-    lies between on the other side. Left alone when contours of both kinds or none are out
-    of order (no mirrored mesh then)."""
+    or across a neighbour's crossing or the face's own. The order kept: the contours drawn
+    on both sides as they are (when they agree: else no mirrored mesh), each of the others
+    between them where the side it is drawn on has it (and, between the same two, by
+    where it is drawn, the two drawings' heights taken as one). A side whose copies break
+    that order has them put back (in place), small copies again — with the contours inside
+    them, copies too — on the axis amid the free stretch between their neighbours."""
+    keys = [lambda k, p=p: float(p[ends(k)[0], 1]) for p in sides]
+    firm = sorted((k for k in face if not grown[0][k] and not grown[1][k]), key=keys[0])
+    if firm != sorted(firm, key=keys[1]):
+        return
+
+    def gap(k: int, side: int) -> int:
+        """Which stretch between the firm contours contour k starts in on ``side``."""
+        return sum(keys[side](f) < keys[side](k) for f in firm)
+
+    def drawn(k: int) -> int:
+        """The side where contour k is drawn (not a copy)."""
+        return 1 if grown[0][k] else 0
+
+    order: list[int] = []
+    for g in range(len(firm) + 1):  # (a gap's copies by where they are drawn, either side's)
+        order += sorted((k for k in face if grown[0][k] != grown[1][k] and gap(k, drawn(k)) == g),
+                        key=lambda k: keys[drawn(k)](k))
+        if g < len(firm):
+            order.append(firm[g])
     for side in (0, 1):
         here, there = sides[side], sides[1 - side]
-        loose = [k for k in face if grown[side][k]]
-        if not loose or any(grown[1 - side][k] for k in face):
-            continue
-        order = sorted(face, key=lambda k: there[ends(k)[0], 1])
         along = [span[0]] + [v for k in order for v in ends(k)] + [span[1]]
-        if order == sorted(face, key=lambda k: here[ends(k)[0], 1]) and np.all(np.diff(here[along, 1]) > 0):
+        if not any(grown[side][k] for k in face) or np.all(np.diff(here[along, 1]) > 0):
             continue
-        firm = [k for k in order if k not in loose]
-        if firm != sorted(firm, key=lambda k: here[ends(k)[0], 1]):
-            return
         i = 0
         while i < len(order):
-            if order[i] not in loose:
+            if not grown[side][order[i]]:
                 i += 1
                 continue
             j = i
-            while j < len(order) and order[j] in loose:
+            while j < len(order) and grown[side][order[j]]:
                 j += 1
             lo = here[span[0], 1] if i == 0 else here[ends(order[i - 1])[1], 1]
             hi = here[span[1], 1] if j == len(order) else here[ends(order[j])[0], 1]
             if hi <= lo:
                 return
-            rings = [np.arange(offsets[k], offsets[k + 1]) for k in range(len(offsets) - 1) if k not in order[i:j]]
+            nests = [_nest(k, parents) for k in order[i:j]]
+            if any(not grown[side][c] for nest in nests for c in nest):
+                return
+            moved = {c for nest in nests for c in nest}
+            rings = [np.arange(offsets[k], offsets[k + 1]) for k in range(len(offsets) - 1) if k not in moved]
             p0 = here[np.concatenate(rings)]
             p1 = here[np.concatenate([np.roll(r, -1) for r in rings])]
             step = (hi - lo) / (j - i + 1)
-            for n, k in enumerate(order[i:j]):
-                vs = np.arange(offsets[k], offsets[k + 1])
+            for n, nest in enumerate(nests):
+                vs = np.arange(offsets[nest[0]], offsets[nest[0] + 1])
+                every = np.concatenate([np.arange(offsets[c], offsets[c + 1]) for c in nest])
                 at = np.array([0.0, lo + (n + 1) * step])
-                shape = there[vs] - there[vs].mean(axis=0)
+                centre = there[vs].mean(axis=0)
                 room = min(float(distance_to_edges(at[None], p0, p1)[0]), 0.5 * step)
-                radius = float(np.hypot(*shape.T).max())
+                radius = float(np.hypot(*(there[vs] - centre).T).max())
                 if radius <= 0:
                     return
-                here[vs] = at + shape * (0.2 * room / radius)
-                _exact(here, sigma, vs)
+                here[every] = at + (there[every] - centre) * (0.2 * room / radius)
+                _exact(here, sigma, every)
             i = j
+
+
+def _ancestors(k: int, parents: list[int]) -> list[int]:
+    """The contours that contour k lies inside, innermost first."""
+    out = []
+    while parents[k] >= 0:
+        k = parents[k]
+        out.append(k)
+    return out
+
+
+def _nest(k: int, parents: list[int]) -> list[int]:
+    """Contour k and the contours inside it, k first."""
+    out = [k]
+    for c in out:
+        out += [d for d, p in enumerate(parents) if p == c]
+    return out
 
 
 def mirrored_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.float64]], sigma: NDArray[np.int64],
@@ -237,11 +273,12 @@ def mirrored_mesh(rings_a: list[NDArray[np.float64]], rings_b: list[NDArray[np.f
         return low[0], low[1]
 
     grown = ([is_point(r) for r in rings_a], [is_point(r) for r in rings_b])
-    for outer in [-1] + [k for k in range(len(ra)) if kinds[k] == "axis"]:
+    depth = [len(_ancestors(k, parents)) for k in range(len(ra))]
+    for outer in [-1] + sorted((k for k in range(len(ra)) if kinds[k] == "axis"), key=lambda k: depth[k]):
         face = [k for k, p in enumerate(parents) if p == outer and kinds[k] == "axis"]
-        if face:
+        if face:  # (outermost first: a copy moved takes the copies inside it along)
             span = (int(frame[1]), int(frame[4])) if outer < 0 else ends(outer)
-            _axis_order(face, span, (pa, pb), grown, ends, offsets, sigma)
+            _axis_order(face, span, (pa, pb), grown, ends, offsets, sigma, parents)
     faces: list[tuple[int, list[int], list[list[int]]]] = []  # (outer contour or -1, outer walk, holes)
     for outer in [-1] + list(range(len(ra))):
         children = [k for k, p in enumerate(parents) if p == outer]
