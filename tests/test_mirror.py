@@ -328,3 +328,37 @@ def test_a_hole_that_closes_and_one_that_opens_on_the_axis_keep_their_order(n: i
     assert a[0].contains(a[2]) and a[2].contains(a[3]) and not a[1].intersects(a[2])
     assert a[1].bounds[3] < a[2].bounds[1]  # (the opening hole's copy above the closing one)
     assert b[0].contains(b[1]) and not b[1].intersects(b[2]) and b[1].bounds[3] < b[2].bounds[1]
+
+
+def _circle_path(n: int, start: int, r: float = 12.0, c: float = 12.0) -> str:
+    """A circle of n cubic arcs (its top a node when ``start`` is 0), starting at node
+    ``start`` counted clockwise on screen from the top."""
+    k = 4.0 / 3.0 * np.tan(np.pi / (2 * n))
+    out = []
+    for i in range(start, start + n):
+        a0, a1 = -np.pi / 2 + 2 * np.pi * i / n, -np.pi / 2 + 2 * np.pi * (i + 1) / n
+        p0, p3 = c + r * np.array([np.cos(a0), np.sin(a0)]), c + r * np.array([np.cos(a1), np.sin(a1)])
+        p1 = p0 + k * r * np.array([-np.sin(a0), np.cos(a0)])
+        p2 = p3 - k * r * np.array([-np.sin(a1), np.cos(a1)])
+        if not out:
+            out.append(f"M{p0[0]:.9f} {p0[1]:.9f}")
+        out.append("C" + " ".join(f"{v:.9f}" for v in (*p1, *p2, *p3)))
+    return "".join(out) + "Z"
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(3, 16), st.integers(0, 15), st.booleans())
+def test_a_triangle_and_a_circle_correspond_symmetrically(n: int, start: int, swap: bool) -> None:
+    """An upright equilateral triangle and a circle of n arcs: the least-work
+    correspondence stands still at the triangle's corners while the circle's nodes pass,
+    and the averaged one's places once came out fewer on one side of the axis (a
+    stand-still's end found on one side only, a node's image a rounding error off): the
+    in-betweens leaned by up to 5%. Its places now mirror one another one for one."""
+    svg = '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 24 24"><path d="{}"/></svg>'
+    tri = vecblend.parse_svg(svg.format("M12 1.608 0 22.392h24z"))
+    circle = vecblend.parse_svg(svg.format(_circle_path(n, start % n)))
+    a, b = (circle, tri) if swap else (tri, circle)
+    m = vecblend.morph(a, b, path="linear")
+    assert m.plan.shapes[0].mirror == "vertical"
+    for t in (0.25, 0.5, 0.75):
+        assert asymmetry(m.sample(t).segments, "vertical") < 1e-3, t

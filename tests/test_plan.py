@@ -304,19 +304,16 @@ def test_a_symmetric_contour_is_matched_through_its_axis() -> None:
 
 
 def test_a_symmetric_correspondence_whose_straight_frames_knot_is_not_kept() -> None:
-    """Helium's and Vue's icons are both mirror-symmetric, but the symmetric correspondence's
-    straight in-betweens knot (a symmetric shape keeps the straight path): the plan takes the
-    search's own correspondence, whose path is chosen like any other's, and no in-between
-    knots."""
+    """Data.ai's and Broadcom's icons are both mirror-symmetric, but the symmetric
+    correspondence's straight in-betweens knot: on the straight-line path the plan takes
+    the search's own correspondence, and no in-between knots; when a mesh path follows
+    (the default) the symmetric one is kept, marked, for a mirror-symmetric mesh."""
     from vecblend.knots import knots
 
     icons = SAMPLES.parent / "tests" / "data" / "icons"
-    a, b = (vecblend.read_svg(icons / f"{n}.svg") for n in ("heliumbrowser", "vuedotjs"))
-    for d in (a, b):  # mirror-symmetric about the vertical line through the box
-        ring = np.vstack(flatten_all(d.shapes[0].contours))
-        x = (ring[:, 0].min() + ring[:, 0].max()) / 2
-        from scipy.spatial import cKDTree
-        assert cKDTree(ring * [-1.0, 1.0] + [2 * x, 0.0]).query(ring)[0].max() < 0.05
-    m = vecblend.morph(a, b)
+    a, b = (vecblend.read_svg(icons / f"{n}.svg") for n in ("datadotai", "broadcom"))
+    m = vecblend.morph(a, b, path="linear")
     assert m.plan.shapes[0].mirror is None
     assert not any(knots(m.at(t)) for t in np.linspace(0.1, 0.9, 9))
+    kept = vecblend.morph(a, b).plan.shapes[0]
+    assert kept.mirror == "vertical" and kept.mirror_knots

@@ -94,6 +94,14 @@ SYMMETRY_TOLERANCE = 0.003
 #: reflected and its mirror-image segment's, for a mesh path's frames to be made symmetric
 #: row by row (:mod:`vecblend.morph.mirror`; the drawings' own tolerance, twice: both nodes).
 MIRROR_ROW_TOLERANCE = 2 * SYMMETRY_TOLERANCE
+#: How near (in turns of a contour's arc length) a node's mirror image must fall to a node
+#: to be taken as that node, in a symmetric correspondence
+#: (:func:`vecblend.correspondence.symmetry.symmetric_locations`).
+MIRROR_SNAP = 1e-4
+#: How near (in turns) a place's mirror image must fall to a place of a symmetric
+#: correspondence to count as that place (the drawings are symmetric only to
+#: ``SYMMETRY_TOLERANCE``): farther, the image is a place the correspondence lacks.
+MIRROR_PLACE = 1e-3
 #: Flatness tolerance for sampling curves for matching, relative to the contour's size.
 SAMPLE_TOLERANCE = 0.01
 

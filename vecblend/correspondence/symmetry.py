@@ -28,6 +28,11 @@ So symmetry is imposed where it holds, at the two places it can break:
   search already returned a symmetric answer it is that answer unchanged. Where the
   curve stands still (one side's node held while the other moves), both ends of the
   stand-still are places: the mirror reverses the order, the first end becoming the last.
+  The places found on the averaged curve can still be fewer on one side of the axis (a
+  stand-still's end a rounding error from its image's, a node's image a rounding error
+  from the node, the drawings symmetric only to a tolerance): a pair that is its own
+  mirror image gets the images its places lack, and of a mirrored couple the second
+  pair's places are the first's images, so that the pieces mirror one another one for one.
 
 Detection (:func:`mirror_of`) tries the vertical and the horizontal line through the
 centre of the shape's box, to ``config.SYMMETRY_TOLERANCE`` of its diagonal.
@@ -251,12 +256,16 @@ def _on_s(u: NDArray, v: NDArray, s: NDArray) -> NDArray[np.float64]:
 
 
 def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc]], x1: Contour, y1: Contour,
-                        x2: Contour, y2: Contour, ma: Mirror, mb: Mirror) -> tuple[
+                        x2: Contour, y2: Contour, ma: Mirror, mb: Mirror, repair: bool = True) -> tuple[
                             list[tuple[Loc, Loc]], list[tuple[Loc, Loc]]] | None:
     """Matched places for the closed pairs (x1, y1) and (x2, y2) — x2 the mirror image of x1
     under ``ma``, y2 of y1 under ``mb`` (x2 may be x1 itself) — that are mirror images of
     each other: the average of the first pair's correspondence ``locs1`` and the mirror
-    image of the second's ``locs2``. None when the contours' positions do not mirror."""
+    image of the second's ``locs2``. None when the contours' positions do not mirror.
+    ``repair``: places whose mirror images the places found on the curve lack (a hair from
+    a stand-still's end, a node's image on one side only) get them: for a pair its own
+    mirror image, the images added; for a couple, the second pair's places made the first's
+    images (False: the places as found, which may be fewer on one side of the axis)."""
     t = [ArcTable(c) for c in (x1, y1, x2, y2)]
     kx, ky = _offset(t[0], t[2], ma), _offset(t[1], t[3], mb)
     if kx is None or ky is None:
@@ -279,21 +288,95 @@ def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc
     # cuts at every node of all four contours, each also at its mirror image, so that the
     # pieces of the two pairs are mirror images too
     nx1, ny1, nx2, ny2 = (_node_positions(tb_) for tb_ in t)
+    # (a node's mirror image a rounding error from a node is that node; and the curve,
+    # where it stands still a rounding error from a node, stands still at the node: else
+    # the node's place on the curve could take one end of the stand-still and its mirror
+    # image's both)
+    ex1, ey1 = _snapped((kx - nx2) % 1.0, nx1), _snapped((ky - ny2) % 1.0, ny1)
+    ex2, ey2 = _snapped((kx - nx1) % 1.0, nx2), _snapped((ky - ny1) % 1.0, ny2)
+    ua, va_ = _snapped(ua, np.concatenate([nx1, ex1])), _snapped(va_, np.concatenate([ny1, ey1]))
     mu, mv = _lift((kx - ua[::-1]) % 1.0), _lift((ky - va_[::-1]) % 1.0)
-
+    mu, mv = _snapped(mu, np.concatenate([nx2, ex2])), _snapped(mv, np.concatenate([ny2, ey2]))
     both_ends = True
-    first = _places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0)
+    first = _places(ua, va_, t[0], t[1], nx1, ex1, ny1, ey1)
     if x1 is x2 and y1 is y2:
         # a pair that is its own mirror image (for a mirrored couple the second curve is the
         # first's image exactly): its averaged curve is so up to rounding, and where it
         # stands still, the ends of the stand-still and of its image may then differ a
         # little; of the places with and without both ends, those with fewer places whose
         # images are none (as many: those whose images miss by less; both ends when they tie)
-        one = _places(ua, va_, t[0], t[1], nx1, (kx - nx2) % 1.0, ny1, (ky - ny2) % 1.0, False)
+        one = _places(ua, va_, t[0], t[1], nx1, ex1, ny1, ey1, False)
         if _unmirrored(one, t[0], t[1], kx, ky) < _unmirrored(first, t[0], t[1], kx, ky):
             first, both_ends = one, False
-    second = _places(mu, mv, t[2], t[3], nx2, (kx - nx1) % 1.0, ny2, (ky - ny1) % 1.0, both_ends)
+        if repair:
+            # and the mirror images of those places that have none among them (a place at
+            # one end of a stand-still whose image has the other end, a place a node's
+            # image makes on one side only): as many places either side of the axis
+            images = _mirror_places(first, t[0], t[1], t[0], t[1], kx, ky)
+            if _lonely(images, first, t[0], t[1]):
+                first = _merged(first, images, t[0], t[1])
+        return first, first
+    second = _places(mu, mv, t[2], t[3], nx2, ex2, ny2, ey2, both_ends)
+    if repair:
+        # the second pair's places not the first's mirror images one for one: the images
+        images = _mirror_places(first, t[0], t[1], t[2], t[3], kx, ky)
+        if len(images) != len(second) or _lonely(images, second, t[2], t[3]) or _lonely(second, images, t[2], t[3]):
+            second = images
     return first, second
+
+
+def _lonely(places: list[tuple[Loc, Loc]], among: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable) -> bool:
+    """Whether a place of ``places`` is not within ``config.MIRROR_PLACE`` of one of
+    ``among`` on both sides."""
+    if not places or not among:
+        return bool(places)
+    p = np.array([[ta.position(a), tb.position(b)] for a, b in places])
+    q = np.array([[ta.position(a), tb.position(b)] for a, b in among])
+    gap = np.abs((p[:, None, :] - q[None, :, :] + 0.5) % 1.0 - 0.5).max(axis=2)
+    return bool(np.any(gap.min(axis=1) >= config.MIRROR_PLACE))
+
+
+def _mirror_places(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, ta2: ArcTable, tb2: ArcTable,
+                   kx: float, ky: float) -> list[tuple[Loc, Loc]]:
+    """The mirror images of matched places along (x, y) (tables ``ta``, ``tb``) as places
+    along their mirror images (``ta2``, ``tb2``; positions ``k − u``), in order along them;
+    an image within ``config.MIRROR_SNAP`` of a node is that node."""
+    def image(loc: Loc, here: ArcTable, there: ArcTable, k: float) -> Loc:
+        w = (k - here.position(loc)) % 1.0
+        d = np.abs((w - there.nodes + 0.5) % 1.0 - 0.5)
+        j = int(np.argmin(d))
+        return (j, 0.0) if d[j] < config.MIRROR_SNAP else there.place(w)
+
+    out = [(image(a, ta, ta2, kx), image(b, tb, tb2, ky)) for a, b in reversed(places)]
+    return list(zip(_monotone([a for a, _ in out], ta2.nseg), _monotone([b for _, b in out], tb2.nseg)))
+
+
+def _merged(first: list[tuple[Loc, Loc]], more: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable
+            ) -> list[tuple[Loc, Loc]]:
+    """Matched places ``first`` and those of ``more`` (both in order along one closed
+    monotone curve) not within ``config.MIRROR_PLACE`` of one of them on both sides, in
+    order along the curve: each put after the place of ``first`` that the last place of
+    ``more`` before it matches (positions alone cannot order them: where the curve stands
+    still across its start, one place is there twice, a turn apart)."""
+    if not first or not more:
+        return first
+    have = np.array([[ta.position(a), tb.position(b)] for a, b in first])
+    here = np.array([[ta.position(a), tb.position(b)] for a, b in more])
+    gap = np.abs((here[:, None, :] - have[None, :, :] + 0.5) % 1.0 - 0.5).max(axis=2)
+    match = np.where(gap.min(axis=1) < config.MIRROR_PLACE, np.argmin(gap, axis=1), -1)
+    anchors = np.nonzero(match >= 0)[0]
+    if len(anchors) == len(more) or not len(anchors):
+        return first
+    after: dict[int, list[tuple[Loc, Loc]]] = {}
+    for j in np.nonzero(match < 0)[0]:
+        before = anchors[anchors < j]
+        k = int(match[before[-1] if len(before) else anchors[-1]])  # (cyclically: the last anchor)
+        after.setdefault(k, []).append(more[j])
+    out = []
+    for k, p in enumerate(first):
+        out.append(p)
+        out.extend(after.get(k, []))
+    return list(zip(_monotone([a for a, _ in out], ta.nseg), _monotone([b for _, b in out], tb.nseg)))
 
 
 def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: float, ky: float) -> tuple[int, float]:
@@ -308,6 +391,29 @@ def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: f
     far = gap(pa[None, :] - (kx - pa)[:, None]) + gap(pb[None, :] - (ky - pb)[:, None])
     miss = far.min(axis=1)
     return int(np.count_nonzero(miss > 1e-9)), float(miss.sum())
+
+
+def _snapped(x: NDArray[np.float64], places: NDArray[np.float64], tol: float = 1e-9) -> NDArray[np.float64]:
+    """Lifted positions ``x`` (turns), each within ``tol`` of one of ``places`` (taken
+    modulo 1) moved onto it exactly (that place plus a whole number of turns). Places
+    that are the same to 1e-12 count once; places nearer each other than ``2 tol`` (the
+    two nodes of a segment of no length) are left alone: which is meant is not known."""
+    x = np.asarray(x, dtype=np.float64)
+    p = np.sort(np.mod(np.asarray(places, dtype=np.float64), 1.0))
+    if not len(p) or not len(x):
+        return x
+    p = p[np.concatenate([[True], np.diff(p) > 1e-12])]
+    if len(p) > 1:
+        gaps = np.diff(np.concatenate([p, [p[0] + 1.0]]))  # (to the next place, round the turn)
+        alone = (gaps > 2 * tol) & (np.roll(gaps, 1) > 2 * tol)
+        p = p[alone]
+        if not len(p):
+            return x
+    turns = np.round(x[:, None] - p[None, :])
+    d = np.abs(x[:, None] - p[None, :] - turns)
+    j = np.argmin(d, axis=1)
+    rows = np.arange(len(x))
+    return np.where(d[rows, j] < tol, p[j] + turns[rows, j], x)
 
 
 def _node_positions(t: ArcTable) -> NDArray[np.float64]:
@@ -358,7 +464,9 @@ def _places(u: NDArray[np.float64], v: NDArray[np.float64], ta: ArcTable, tb: Ar
     tb_nodes = {(k, 0.0) for k in range(tb.nseg)}
     s0 = u[0] + v[0]
     # at equal s, a node's own (exact) place first
-    events.sort(key=lambda e: (s0 + (e[0] - s0) % 2.0, e[1] not in ta_nodes and e[2] not in tb_nodes))
+    # (a hair before the start counts as at it: the start is a place of the curve, found
+    # again by other arithmetic)
+    events.sort(key=lambda e: (s0 + (e[0] - s0 + 1e-12) % 2.0, e[1] not in ta_nodes and e[2] not in tb_nodes))
     # rounding may put a place a hair behind the one before it: hold it there instead
     a_side = _monotone([la for _, la, _ in events], ta.nseg)
     b_side = _monotone([lb for _, _, lb in events], tb.nseg)
