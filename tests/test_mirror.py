@@ -362,3 +362,17 @@ def test_a_triangle_and_a_circle_correspond_symmetrically(n: int, start: int, sw
     assert m.plan.shapes[0].mirror == "vertical"
     for t in (0.25, 0.5, 0.75):
         assert asymmetry(m.sample(t).segments, "vertical") < 1e-3, t
+
+
+def test_arc_tables_place_many_as_they_place_one() -> None:
+    """ArcTable.positions / places (the vectorised forms) against position / place."""
+    from vecblend.correspondence.symmetry import ArcTable
+
+    c = vecblend.read_svg(ROOT / "svg_samples" / "heart.svg").shapes[0].contours[0]
+    table = ArcTable(c)
+    rng = np.random.default_rng(5)
+    locs = [(int(s), float(t)) for s, t in zip(rng.integers(0, len(c), 300),
+                                                np.where(rng.random(300) < 0.3, 0.0, rng.random(300)))]
+    assert np.array_equal(table.positions(locs), [table.position(loc) for loc in locs])
+    u = rng.uniform(-1.0, 2.0, 500)
+    assert table.places(u) == [table.place(float(x)) for x in u]

@@ -214,6 +214,20 @@ class ArcTable:
         # rounded, so that one place found twice by different arithmetic compares equal
         return (seg, round(min(max(x / self.PER - seg, 0.0), 1.0), 11))
 
+    def positions(self, locs: Sequence[Loc]) -> NDArray[np.float64]:
+        """:meth:`position` of each place."""
+        seg = np.array([loc[0] for loc in locs], dtype=np.int64)
+        t = np.array([loc[1] for loc in locs], dtype=np.float64)
+        along = np.interp((seg + t) * self.PER, np.arange(len(self.u)), self.u)
+        return np.where(t == 0.0, self.nodes[seg] if len(seg) else along, along)
+
+    def places(self, u: NDArray[np.float64]) -> list[Loc]:
+        """:meth:`place` of each position."""
+        x = np.interp(np.mod(u, 1.0), self.u, np.arange(len(self.u)))
+        seg = np.minimum((x // self.PER).astype(np.int64), self.nseg - 1)
+        t = np.round(np.clip(x / self.PER - seg, 0.0, 1.0), 11)
+        return [(int(a), float(b)) for a, b in zip(seg, t)]
+
     def locate(self, pts: NDArray[np.float64]) -> NDArray[np.float64]:
         """The positions of the places nearest ``pts``."""
         k, f = nearest_on_edges(pts, self.points, np.roll(self.points, -1, axis=0))
@@ -330,10 +344,15 @@ def _lonely(places: list[tuple[Loc, Loc]], among: list[tuple[Loc, Loc]], ta: Arc
     ``among`` on both sides."""
     if not places or not among:
         return bool(places)
-    p = np.array([[ta.position(a), tb.position(b)] for a, b in places])
-    q = np.array([[ta.position(a), tb.position(b)] for a, b in among])
-    gap = np.abs((p[:, None, :] - q[None, :, :] + 0.5) % 1.0 - 0.5).max(axis=2)
-    return bool(np.any(gap.min(axis=1) >= config.MIRROR_PLACE))
+    return bool(np.any(_gaps(places, among, ta, tb).min(axis=1) >= config.MIRROR_PLACE))
+
+
+def _gaps(places: list[tuple[Loc, Loc]], among: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable
+          ) -> NDArray[np.float64]:
+    """How far (in turns, the farther side) each of ``places`` is from each of ``among``."""
+    p = np.column_stack([ta.positions([a for a, _ in places]), tb.positions([b for _, b in places])])
+    q = np.column_stack([ta.positions([a for a, _ in among]), tb.positions([b for _, b in among])])
+    return np.abs((p[:, None, :] - q[None, :, :] + 0.5) % 1.0 - 0.5).max(axis=2)
 
 
 def _mirror_places(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, ta2: ArcTable, tb2: ArcTable,
@@ -341,14 +360,16 @@ def _mirror_places(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, ta
     """The mirror images of matched places along (x, y) (tables ``ta``, ``tb``) as places
     along their mirror images (``ta2``, ``tb2``; positions ``k − u``), in order along them;
     an image within ``config.MIRROR_SNAP`` of a node is that node."""
-    def image(loc: Loc, here: ArcTable, there: ArcTable, k: float) -> Loc:
-        w = (k - here.position(loc)) % 1.0
-        d = np.abs((w - there.nodes + 0.5) % 1.0 - 0.5)
-        j = int(np.argmin(d))
-        return (j, 0.0) if d[j] < config.MIRROR_SNAP else there.place(w)
+    def images(locs: list[Loc], here: ArcTable, there: ArcTable, k: float) -> list[Loc]:
+        w = np.mod(k - here.positions(locs[::-1]), 1.0)
+        d = np.abs((w[:, None] - there.nodes[None, :] + 0.5) % 1.0 - 0.5)
+        j = np.argmin(d, axis=1)
+        near = d[np.arange(len(w)), j] < config.MIRROR_SNAP
+        return [(int(n), 0.0) if close else loc for n, close, loc in zip(j, near, there.places(w))]
 
-    out = [(image(a, ta, ta2, kx), image(b, tb, tb2, ky)) for a, b in reversed(places)]
-    return list(zip(_monotone([a for a, _ in out], ta2.nseg), _monotone([b for _, b in out], tb2.nseg)))
+    a_side = images([a for a, _ in places], ta, ta2, kx)
+    b_side = images([b for _, b in places], tb, tb2, ky)
+    return list(zip(_monotone(a_side, ta2.nseg), _monotone(b_side, tb2.nseg)))
 
 
 def _merged(first: list[tuple[Loc, Loc]], more: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable
@@ -360,9 +381,7 @@ def _merged(first: list[tuple[Loc, Loc]], more: list[tuple[Loc, Loc]], ta: ArcTa
     still across its start, one place is there twice, a turn apart)."""
     if not first or not more:
         return first
-    have = np.array([[ta.position(a), tb.position(b)] for a, b in first])
-    here = np.array([[ta.position(a), tb.position(b)] for a, b in more])
-    gap = np.abs((here[:, None, :] - have[None, :, :] + 0.5) % 1.0 - 0.5).max(axis=2)
+    gap = _gaps(more, first, ta, tb)
     match = np.where(gap.min(axis=1) < config.MIRROR_PLACE, np.argmin(gap, axis=1), -1)
     anchors = np.nonzero(match >= 0)[0]
     if len(anchors) == len(more) or not len(anchors):
