@@ -1033,16 +1033,17 @@ def _mirrored_pieces(matched: dict[tuple[int, int], tuple[Correspondence, Pins]]
             continue
         if not ca[p].closed or corr.reversed or matched[partner][0].reversed:
             continue
+        try:
+            locs1 = matched_locations(corr, len(ca[p]), len(cb[q]))
+            locs2 = matched_locations(matched[partner][0], len(ca[partner[0]]), len(cb[partner[1]]))
+        except IncompatibleError:
+            continue
         got = None
         for repair in (True, False):  # (places repaired to mirror one another; else as found)
-            try:
-                locs1 = matched_locations(corr, len(ca[p]), len(cb[q]))
-                locs2 = matched_locations(matched[partner][0], len(ca[partner[0]]), len(cb[partner[1]]))
-                both = symmetric_locations(locs1, locs2, ca[p], cb[q], ca[partner[0]], cb[partner[1]], ma, mb,
-                                           repair)
-                if both is None:
-                    break
-                # not simplified: joining pieces greedily would not join mirror images alike
+            both = symmetric_locations(locs1, locs2, ca[p], cb[q], ca[partner[0]], cb[partner[1]], ma, mb, repair)
+            if both is None:
+                break
+            try:  # (not simplified: joining pieces greedily would not join mirror images alike)
                 got = (pieces_from_locations(both[0], len(ca[p]), len(cb[q]), True, simplify=False),
                        pieces_from_locations(both[1], len(ca[partner[0]]), len(cb[partner[1]]), True, simplify=False))
                 break
