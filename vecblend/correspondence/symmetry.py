@@ -307,11 +307,7 @@ def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc
     # the node's place on the curve could take one end of the stand-still and its mirror
     # image's both)
     ex1, ey1 = _snapped((kx - nx2) % 1.0, nx1), _snapped((ky - ny2) % 1.0, ny1)
-    ex2, ey2 = _snapped((kx - nx1) % 1.0, nx2), _snapped((ky - ny1) % 1.0, ny2)
     ua, va_ = _snapped(ua, np.concatenate([nx1, ex1])), _snapped(va_, np.concatenate([ny1, ey1]))
-    mu, mv = _lift((kx - ua[::-1]) % 1.0), _lift((ky - va_[::-1]) % 1.0)
-    mu, mv = _snapped(mu, np.concatenate([nx2, ex2])), _snapped(mv, np.concatenate([ny2, ey2]))
-    both_ends = True
     first = _places(ua, va_, t[0], t[1], nx1, ex1, ny1, ey1)
     if x1 is x2 and y1 is y2:
         # a pair that is its own mirror image (for a mirrored couple the second curve is the
@@ -321,16 +317,17 @@ def symmetric_locations(locs1: list[tuple[Loc, Loc]], locs2: list[tuple[Loc, Loc
         # images are none (as many: those whose images miss by less; both ends when they tie)
         one = _places(ua, va_, t[0], t[1], nx1, ex1, ny1, ey1, False)
         if _unmirrored(one, t[0], t[1], kx, ky) < _unmirrored(first, t[0], t[1], kx, ky):
-            first, both_ends = one, False
+            first = one
         if repair:
             # and the mirror images of those places that have none among them (a place at
             # one end of a stand-still whose image has the other end, a place a node's
             # image makes on one side only): as many places either side of the axis
-            images = _mirror_places(first, t[0], t[1], t[0], t[1], kx, ky)
-            if _lonely(images, first, t[0], t[1]):
-                first = _merged(first, images, t[0], t[1])
+            first = _merged(first, _mirror_places(first, t[0], t[1], t[0], t[1], kx, ky), t[0], t[1])
         return first, first
-    second = _places(mu, mv, t[2], t[3], nx2, ex2, ny2, ey2, both_ends)
+    ex2, ey2 = _snapped((kx - nx1) % 1.0, nx2), _snapped((ky - ny1) % 1.0, ny2)
+    mu, mv = _lift((kx - ua[::-1]) % 1.0), _lift((ky - va_[::-1]) % 1.0)
+    mu, mv = _snapped(mu, np.concatenate([nx2, ex2])), _snapped(mv, np.concatenate([ny2, ey2]))
+    second = _places(mu, mv, t[2], t[3], nx2, ex2, ny2, ey2)
     if repair:
         # the second pair's places not the first's mirror images one for one: the images
         images = _mirror_places(first, t[0], t[1], t[2], t[3], kx, ky)
@@ -401,8 +398,7 @@ def _merged(first: list[tuple[Loc, Loc]], more: list[tuple[Loc, Loc]], ta: ArcTa
 def _unmirrored(places: list[tuple[Loc, Loc]], ta: ArcTable, tb: ArcTable, kx: float, ky: float) -> tuple[int, float]:
     """How many of a self-mirrored pair's places have no place at their mirror image, and
     how far (in turns, summed) their images are from the nearest place."""
-    pa = np.array([ta.position(a) for a, _ in places])
-    pb = np.array([tb.position(b) for _, b in places])
+    pa, pb = ta.positions([a for a, _ in places]), tb.positions([b for _, b in places])
 
     def gap(x: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.abs((x + 0.5) % 1.0 - 0.5)
